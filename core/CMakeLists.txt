@@ -11,6 +11,10 @@ add_library(pba_core STATIC
   collision/sphere_sphere.cpp
   response/sphere_sphere.cpp
   response/point_plane.cpp
+  rigid2d/polygon.cpp
+  rigid2d/rigid_body.cpp
+  collision/polygon_contact.cpp
+  response/rigid_impulse.cpp
   broadphase/broadphase.cpp
   broadphase/brute_force.cpp
   broadphase/sweep_and_prune.cpp

@@ -19,4 +19,17 @@ double Scene::dampingOf(std::size_t i) const {
   return k;
 }
 
+std::vector<Vec2> outline(const Body& b) {
+  if (b.shape == Shape::Polygon) return b.vertices;
+  if (b.shape != Shape::Box) return {};
+  const double hx = 0.5 * b.size.x(), hy = 0.5 * b.size.y();
+  return {Vec2(-hx, -hy), Vec2(hx, -hy), Vec2(hx, hy), Vec2(-hx, hy)};
+}
+
+bool Scene::hasRigid2D() const {
+  for (const Body& b : bodies)
+    if (isRigid2D(b)) return true;
+  return false;
+}
+
 }  // namespace pba

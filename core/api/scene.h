@@ -10,18 +10,23 @@
 
 namespace pba {
 
-/// Shape of a dynamic body. A particle is a sphere of radius 0 (F10–F12 apply to its centre).
-enum class Shape { Particle, Sphere };
+/// Shape of a dynamic body. A particle is a sphere of radius 0 (F10–F12 apply to its centre). Boxes and convex
+/// polygons are 2D rigid bodies (F17–F28): they move in the xy plane and turn about z.
+enum class Shape { Particle, Sphere, Box, Polygon };
 
 /// A dynamic body. SI units; angle in radians.
 struct Body {
   std::string name;
   Shape shape = Shape::Sphere;
-  double radius = 0.0;              ///< m; 0 for a particle
+  double radius = 0.0;              ///< m; 0 for a particle; unused by boxes and polygons
+  Vec2 size = Vec2::Zero();         ///< m, box only: l (along the body's x axis) × h
+  /// Polygon only: the outline in the body frame, counter-clockwise, convex, with its area centroid at the
+  /// origin (the loader shifts the given vertices so), so that `position` is the centre of mass G.
+  std::vector<Vec2> vertices;
   double mass = 1.0;                ///< kg, > 0
   Vec3 position = Vec3::Zero();     ///< m, centre of mass
   Vec3 velocity = Vec3::Zero();     ///< m/s
-  double angle = 0.0;               ///< rad (about z; unused by spheres in this issue)
+  double angle = 0.0;               ///< rad, about z (boxes and polygons; spheres do not turn)
   double angularVelocity = 0.0;     ///< rad/s
 };
 
@@ -59,6 +64,24 @@ struct LinearDamping {
   double k = 0.0;                   ///< N·s/m (kg/s), ≥ 0
 };
 
+/// Whether a body is a 2D rigid body (box or polygon).
+inline bool isRigid2D(const Body& b) { return b.shape == Shape::Box || b.shape == Shape::Polygon; }
+/// Outline of a box or polygon in its body frame, counter-clockwise, centroid at the origin (empty otherwise).
+/// A box l × h gives (-l/2,-h/2), (l/2,-h/2), (l/2,h/2), (-l/2,h/2).
+std::vector<Vec2> outline(const Body& b);
+
+/// In which frame a point force's direction is given.
+enum class ForceFrame { World, Body };
+
+/// A force applied at a material point of a 2D rigid body (F18: it also gives a moment about G).
+struct PointForce {
+  std::string body;
+  Vec2 force = Vec2::Zero();        ///< N; world axes, or body axes (turning with the body) if frame == Body
+  Vec2 point = Vec2::Zero();        ///< m, in the body frame, relative to G (a point of the body)
+  ForceFrame frame = ForceFrame::World;
+  double until = 1e300;             ///< s: applied during the steps that start before this time
+};
+
 /// Integrators that core offers (F4 is the course's).
 enum class Integrator { ExplicitEuler, SymplecticEuler };
 
@@ -92,6 +115,7 @@ struct Scene {
   std::vector<Triangle> triangles;
   std::vector<Material> materials;
   std::vector<LinearDamping> dampings;
+  std::vector<PointForce> pointForces;
   Material defaultMaterial;         ///< used for pairs without a [[materials]] entry: ε = 1, μ = 0
   SolverSettings core;              ///< the scene's choices for core (passes, broad phase); profiles set the rest
 
@@ -99,6 +123,8 @@ struct Scene {
   const Material& material(const std::string& a, const std::string& b) const;
   /// Total F7 coefficient on body i (sum of its damping entries), N·s/m.
   double dampingOf(std::size_t i) const;
+  /// Whether any body is a box or polygon (the scene is then a 2D rigid-body scene).
+  bool hasRigid2D() const;
   /// Duration in s.
   double duration() const { return timeStep * stepCount; }
 };
