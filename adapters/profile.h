@@ -39,6 +39,7 @@ inline bool checkSceneShapes(const Scene& s, std::string* why) {
   for (const Body& b : s.bodies) {
     if (!reason.empty()) break;
     if (!(b.mass > 0.0)) reason = "body '" + b.name + "' needs mass > 0";
+    else if (isRigid2D(b)) reason = "'" + b.name + "' is a 2D box or polygon; this adapter runs particles and spheres";
     else if (!isParticle(b) && !(b.radius > 0.0)) reason = "sphere '" + b.name + "' needs radius > 0";
   }
   for (const Plane& p : s.planes)

@@ -5,6 +5,7 @@ target_link_libraries(pba_api PUBLIC Eigen3::Eigen)
 
 add_library(pba_core STATIC
   engine/core_engine.cpp
+  engine/rigid_world.cpp
   integrators/euler.cpp
   forces/forces.cpp
   collision/point_plane.cpp

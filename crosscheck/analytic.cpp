@@ -87,8 +87,20 @@ bool AnalyticEngine::usesEvents(const Scene& scene) {
   return spheres > 1 || !scene.staticSpheres.empty() || !scene.triangles.empty();
 }
 
+AnalyticEngine::RigidMode AnalyticEngine::rigidMode(const Scene& scene, std::string* why) {
+  if (!RigidEventSimulation::fits(scene, why)) return RigidMode::None;
+  if (scene.bodies.size() == 1 && flatDropOffset(scene, 0) >= 0.0) return RigidMode::Flat;
+  RigidEventSimulation sim;
+  return sim.build(scene, scene.duration() + scene.timeStep, why) ? RigidMode::Events : RigidMode::None;
+}
+
 bool AnalyticEngine::supports(const Scene& scene, std::string* whyNot) const {
   std::string why;
+  if (scene.hasRigid2D()) {
+    if (rigidMode(scene, &why) != RigidMode::None) return true;
+    if (whyNot) *whyNot = why;
+    return false;
+  }
   if (usesEvents(scene)) {
     if (EventSimulation::fits(scene, &why)) return true;
     if (whyNot) *whyNot = why;
@@ -112,7 +124,13 @@ void AnalyticEngine::load(const Scene& scene) {
   if (!supports(scene, &why)) throw std::invalid_argument(why);
   scene_ = scene;
   stepIndex_ = 0;
-  events_ = usesEvents(scene);
+  const RigidMode rigid = scene.hasRigid2D() ? rigidMode(scene, &why) : RigidMode::None;
+  rigidEvents_ = rigid == RigidMode::Events;
+  if (rigidEvents_) {
+    rigidSim_.build(scene, scene.duration() + scene.timeStep, &why);
+    return;
+  }
+  events_ = rigid == RigidMode::None && usesEvents(scene);
   if (events_) {
     eventSim_.build(scene, scene.duration() + scene.timeStep);
     return;
@@ -122,7 +140,8 @@ void AnalyticEngine::load(const Scene& scene) {
   const Plane& p = scene.planes.front();
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
     const Body& b = scene.bodies[i];
-    const double s0 = (b.position - p.point).dot(p.normal) - b.radius;
+    tracks_[i].offset = rigid == RigidMode::Flat ? flatDropOffset(scene, i) : b.radius;
+    const double s0 = (b.position - p.point).dot(p.normal) - tracks_[i].offset;
     const double e = scene.material(b.name, p.name).restitution;
     tracks_[i].plane = 0;
     tracks_[i].bounce = BounceSequence::build(s0, b.velocity.dot(p.normal), scene.gravity.dot(p.normal), e,
@@ -132,6 +151,7 @@ void AnalyticEngine::load(const Scene& scene) {
 
 std::vector<BodyState> AnalyticEngine::state() const {
   const double t = static_cast<double>(stepIndex_) * scene_.timeStep;
+  if (rigidEvents_) return rigidSim_.at(t);
   if (events_) return eventSim_.at(t);
   std::vector<BodyState> out(scene_.bodies.size());
   for (std::size_t i = 0; i < out.size(); ++i) {
@@ -143,11 +163,15 @@ std::vector<BodyState> AnalyticEngine::state() const {
       const Plane& p = scene_.planes[static_cast<std::size_t>(tracks_[i].plane)];
       double s, u;
       tracks_[i].bounce.at(t, &s, &u);
-      x += ((s + b.radius) - (x - p.point).dot(p.normal)) * p.normal;
+      x += ((s + tracks_[i].offset) - (x - p.point).dot(p.normal)) * p.normal;
       v += (u - v.dot(p.normal)) * p.normal;
     }
     out[i].position = x;
     out[i].velocity = v;
+    if (isRigid2D(b)) {  // torque-free rotation; spheres do not turn in any profile
+      out[i].angle = b.angle + b.angularVelocity * t;
+      out[i].angularVelocity = b.angularVelocity;
+    }
   }
   return out;
 }
@@ -156,7 +180,10 @@ std::string AnalyticEngine::settings() const {
   return "closed forms at t = n dt: F2; linear drag v = v_term + (v0 - v_term) exp(-k t / m); "
          "event-exact bounce on one plane (impact at s = 0, F11 on the exact impact speed, Zeno limit for the rest "
          "time); with pairs, static spheres or triangles: ballistic flights between exact contact instants, impulses "
-         "along the unit normal at contact (F11, F14), simultaneous contacts resolved one pair at a time";
+         "along the unit normal at contact (F11, F14), simultaneous contacts resolved one pair at a time; boxes and "
+         "polygons: G by F2, theta = theta0 + omega0 t + alpha t^2 / 2 under a constant couple (F18, F20), a flat "
+         "drop as a point, otherwise flights between exact contact instants (bisection to 1e-15 s) with F23 or F27 "
+         "(corrected) at the F22/F26 contact point, at most 200 contacts";
 }
 
 }  // namespace pba::crosscheck

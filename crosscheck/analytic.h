@@ -5,6 +5,7 @@
 
 #include "core/api/engine.h"
 #include "crosscheck/analytic_events.h"
+#include "crosscheck/analytic_rigid.h"
 
 namespace pba::crosscheck {
 
@@ -36,11 +37,17 @@ class AnalyticEngine final : public Engine {
   struct Track {
     int plane = -1;            // the one plane this body can hit, or -1
     BounceSequence bounce;     // normal motion against that plane
+    double offset = 0.0;       // height of the centre above the body's lowest point (radius, or a flat box's h/2)
   };
+  // Which closed form a scene of boxes and polygons takes: none (n/a), the flat drop, or the events.
+  enum class RigidMode { None, Flat, Events };
+  static RigidMode rigidMode(const Scene& scene, std::string* why);
   static bool usesEvents(const Scene& scene);  // pairs, static spheres or triangles
   Scene scene_;
   bool events_ = false;
   EventSimulation eventSim_;
+  bool rigidEvents_ = false;
+  RigidEventSimulation rigidSim_;
   std::vector<Track> tracks_;
   long long stepIndex_ = 0;
 };

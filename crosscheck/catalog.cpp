@@ -6,22 +6,24 @@
 namespace pba::crosscheck {
 const std::vector<std::string>& profileNames() {
   static const std::vector<std::string> names = {"analytic", "core", "core-symplectic", "core-printed", "bullet",
-                                                 "bullet-defaults", "ode", "ode-defaults"};
+                                                 "bullet-defaults", "ode", "ode-defaults", "box2d",
+                                                 "box2d-defaults"};
   return names;
 }
 const std::vector<std::string>& metricNames() {
   static const std::vector<std::string> names = {
       "apex_heights", "impact_times", "rest_height", "time_to_rest", "trajectory", "energy_drift",
       "convergence_order", "error_sign", "final_velocity", "final_direction", "rebound_velocity",
+      "angle", "rest_tilt", "displacement",
       // over all bodies (no `body` key):
       "total_momentum_change", "total_energy_change", "max_penetration", "mean_height", "max_speed",
-      "kinetic_energy"};
+      "kinetic_energy", "mass_center_drift"};
   return names;
 }
 
 bool isSceneWideMetric(const std::string& metric) {
   static const std::vector<std::string> names = {"total_momentum_change", "total_energy_change", "max_penetration",
-                                                 "mean_height", "max_speed", "kinetic_energy"};
+                                                 "mean_height", "max_speed", "kinetic_energy", "mass_center_drift"};
   return std::find(names.begin(), names.end(), metric) != names.end();
 }
 }  // namespace pba::crosscheck

@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "crosscheck/analytic_rigid.h"
 #include "crosscheck/expr.h"
 #include "crosscheck/catalog.h"
 #include "crosscheck/metrics.h"
@@ -32,6 +33,11 @@ std::map<std::string, double> sceneVars(const Scene& s, std::size_t body, double
   initial.position = s.bodies[body].position;
   v["h0"] = f.height(initial);
   v["e"] = s.planes.empty() ? 1.0 : s.material(s.bodies[body].name, s.planes.front().name).restitution;
+  if (isRigid2D(s.bodies[body])) {  // F19 inertia and the constant angular acceleration of the body's couples
+    const double alpha = RigidEventSimulation::angularAcceleration(s, body);
+    v["alpha"] = alpha;
+    v["omega0"] = s.bodies[body].angularVelocity;
+  }
   return v;
 }
 
@@ -84,16 +90,19 @@ std::vector<Item> measure(const CheckSpec& c, RunCache& runs, const std::string&
   if (c.metric == "rest_height") return restHeight(tr, f, body);
   if (c.metric == "time_to_rest") return timeToRest(tr, body, restSpeed(s, body, s.timeStep));
   if (c.metric == "energy_drift") return energyDrift(tr, s, body);
-  if (c.metric == "final_velocity") return finalVelocity(tr, body);
+  if (c.metric == "final_velocity") return finalVelocity(tr, body, isRigid2D(s.bodies[body]));
+  if (c.metric == "displacement") return displacement(tr, body, isRigid2D(s.bodies[body]));
+  if (c.metric == "mass_center_drift") return massCenterDrift(tr, s);
   if (c.metric == "final_direction") return finalDirection(tr, body);
-  if (c.metric == "rebound_velocity") return reboundVelocity(tr, s.gravity, body);
+  if (c.metric == "rebound_velocity") return reboundVelocity(tr, s.gravity, body, isRigid2D(s.bodies[body]));
+  if (c.metric == "rest_tilt") return restTilt(tr, s, body);
   if (c.metric == "total_momentum_change") return totalMomentumChange(tr, s);
   if (c.metric == "total_energy_change") return totalEnergyChange(tr, s);
   if (c.metric == "max_penetration") return maxPenetration(tr, s);
   if (c.metric == "mean_height") return meanHeight(tr, s);
   if (c.metric == "max_speed") return maxSpeed(tr);
   if (c.metric == "kinetic_energy") return kineticEnergy(tr, s);
-  if (c.metric == "trajectory") {
+  if (c.metric == "trajectory" || c.metric == "angle") {
     const Trajectory& ref = runs.get(c.reference);
     if (!ref.ok()) return *failure = "reference " + c.reference + ": " + ref.message, std::vector<Item>{};
     std::vector<double> offset;
@@ -105,6 +114,7 @@ std::vector<Item> measure(const CheckSpec& c, RunCache& runs, const std::string&
         offset.push_back(e.eval(vars));
       }
     }
+    if (c.metric == "angle") return angleDeviation(tr, ref, body, offset);
     const Vec3 down = s.gravity.norm() > 0 ? Vec3(s.gravity.normalized()) : Vec3::Zero();
     return trajectoryDeviation(tr, ref, body, down, offset);
   }
@@ -128,7 +138,7 @@ std::vector<Item> measure(const CheckSpec& c, RunCache& runs, const std::string&
 // Reference items: the reference profile's own measurement, or zeros for a deviation metric.
 std::vector<Item> referenceItems(const CheckSpec& c, RunCache& runs, std::size_t body, const std::vector<Item>& measured,
                                  std::string* failure) {
-  if (!c.expected.empty() || c.metric == "trajectory") {
+  if (!c.expected.empty() || c.metric == "trajectory" || c.metric == "angle") {
     std::vector<Item> ref = measured;
     for (Item& it : ref) it.value = c.expected.empty() ? 0.0 : kNaN;  // expected is evaluated per item
     return ref;
@@ -141,6 +151,15 @@ std::vector<Item> referenceItems(const CheckSpec& c, RunCache& runs, std::size_t
 }  // namespace
 
 namespace {
+// The items named by the check's `quantities` (all when it names none), in the metric's order.
+std::vector<Item> select(const CheckSpec& c, std::vector<Item> items) {
+  if (c.quantities.empty()) return items;
+  std::vector<Item> out;
+  for (Item& it : items)
+    if (std::find(c.quantities.begin(), c.quantities.end(), it.label) != c.quantities.end()) out.push_back(std::move(it));
+  return out;
+}
+
 Row baseRow(const SceneFile& file, const CheckSpec& c, std::size_t index, const std::string& profile) {
   Row row;
   row.scene = file.scene.name;
@@ -168,8 +187,8 @@ std::vector<Row> rowsAt(const SceneFile& file, std::size_t index, RunCache& runs
   const Trajectory& tr = runs.get(profile);
   if (!tr.ok()) return base.verdict = statusVerdict(tr.status), base.note = tr.message, std::vector<Row>{base};
   std::string note, failure;
-  const std::vector<Item> meas = measure(c, runs, profile, body, &note, &failure);
-  const std::vector<Item> ref = failure.empty() ? referenceItems(c, runs, body, meas, &failure) : meas;
+  const std::vector<Item> meas = select(c, measure(c, runs, profile, body, &note, &failure));
+  const std::vector<Item> ref = failure.empty() ? select(c, referenceItems(c, runs, body, meas, &failure)) : meas;
   if (!failure.empty()) return base.verdict = "n/a", base.note = failure, std::vector<Row>{base};
   const std::size_t n = c.count > 0 ? static_cast<std::size_t>(c.count) : ref.size();
   const Expr tol = Expr::parse(c.tolerance);
@@ -219,6 +238,7 @@ std::vector<Row> evaluateCheck(const SceneFile& file, std::size_t index, RunCach
                                const std::vector<std::string>& selected) {
   const CheckSpec& c = file.checks[index];
   std::vector<Row> rows;
+  runs.setWindow(c.until);
   for (const auto* list : {&c.profiles, &c.info}) {
     for (const std::string& p : *list) {
       if (std::find(selected.begin(), selected.end(), p) == selected.end()) continue;
@@ -226,6 +246,7 @@ std::vector<Row> evaluateCheck(const SceneFile& file, std::size_t index, RunCach
       rows.insert(rows.end(), r.begin(), r.end());
     }
   }
+  runs.setWindow(0.0);
   return rows;
 }
 

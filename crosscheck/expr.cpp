@@ -22,6 +22,8 @@ const std::vector<Quantity>& knownQuantities() {
       {"m", "mass of the body, kg"},
       {"v_rest", "speed below which a body counts as at rest: (2 e / (1 - e) + 2) g dt, m/s"},
       {"expected", "the reference value of this item (for relative tolerances)"},
+      {"alpha", "box or polygon: angular acceleration of its couples, sum of (point x force) / I_G, rad/s^2 (F18-F20)"},
+      {"omega0", "box or polygon: angular velocity at t = 0, rad/s"},
   };
   return q;
 }

@@ -12,6 +12,7 @@
 #include <optional>
 #include <utility>
 
+#include "core/rigid2d/polygon.h"
 #include "crosscheck/catalog.h"
 #include "crosscheck/loader_fields.h"
 
@@ -30,9 +31,11 @@ using detail::TableReader;
 const std::vector<std::string> kTopKeys = {"name",         "title",          "note",      "dimension", "gravity",
                                            "dt",           "duration",       "sample_every", "core",   "default_material", "bodies",
                                            "planes",       "static_spheres", "triangles", "materials", "damping",
-                                           "checks"};
-const std::vector<std::string> kBodyKeys = {"name",     "shape",    "radius", "mass",
+                                           "point_forces", "checks"};
+const std::vector<std::string> kBodyKeys = {"name",     "shape",    "radius", "size",            "vertices", "mass",
                                             "position", "velocity", "angle",  "angular_velocity"};
+const std::vector<std::string> kPointForceKeys = {"body", "force", "point", "frame", "until"};
+const std::vector<std::string> kFrames = {"world", "body"};
 const std::vector<std::string> kPlaneKeys = {"name", "point", "normal"};
 const std::vector<std::string> kStaticSphereKeys = {"name", "center", "radius"};
 const std::vector<std::string> kTriangleKeys = {"name", "vertices"};
@@ -42,12 +45,13 @@ const std::vector<std::string> kBroadPhases = {"brute_force", "sweep_and_prune",
 const std::vector<std::string> kMaterialKeys = {"pair", "restitution", "friction"};
 const std::vector<std::string> kDampingKeys = {"body", "k"};
 const std::vector<std::string> kDefaultMaterialKeys = {"restitution", "friction"};
-const std::vector<std::string> kShapes = {"sphere", "particle"};
+const std::vector<std::string> kShapes = {"sphere", "particle", "box", "polygon"};
 
 constexpr double kMaxSteps = 1e8;    // steps per run; more is a typo in dt or duration, not a scene
 constexpr double kStepSlack = 1e-6;  // relative miss of duration/dt from a whole number that is round-off
 constexpr Range kUnitInterval{0.0, false, 1.0};
 constexpr double kMinTriangleArea = 1e-12;  // m²; below it the normal (b - a) × (c - a) is round-off
+constexpr double kMinPolygonEdge = 1e-6;    // m; shorter edges have no meaningful normal for F24
 
 using detail::PairKey;
 
@@ -64,6 +68,8 @@ void readIdentity(const TableReader& r, Scene& s, const std::optional<std::strin
 void readWorld(const TableReader& r, Scene& s) {
   if (auto v = r.integer("dimension", false, 2, 3)) s.dimension = static_cast<int>(*v);
   if (auto v = r.vec3("gravity", false)) s.gravity = *v;
+  if (s.dimension == 2 && s.gravity.z() != 0.0)
+    r.report("gravity", "has z = " + formatShortest(s.gravity.z()) + " in a 2D scene (dimension = 2): z must be 0");
   if (auto v = r.integer("sample_every", false, 1)) s.sampleEvery = static_cast<int>(*v);
 }
 
@@ -96,13 +102,55 @@ void readTiming(const TableReader& r, Scene& s) {
   s.stepCount = static_cast<int>(whole);
 }
 
+Shape shapeOf(const std::string& name) {
+  if (name == "sphere") return Shape::Sphere;
+  if (name == "particle") return Shape::Particle;
+  return name == "box" ? Shape::Box : Shape::Polygon;
+}
+
+/// A polygon's vertices: convex, either orientation (turned counter-clockwise), shifted so that their area
+/// centroid is the body's origin: `position` is then the centre of mass G (uniform density).
+void readVertices(const TableReader& r, Body& b) {
+  std::optional<std::vector<Vec2>> v = r.vec2s("vertices", true, 3);
+  if (!v) return;
+  if (rigid2d::polygonArea(*v) < 0.0) std::reverse(v->begin(), v->end());
+  std::string why;
+  if (!rigid2d::isConvexCounterClockwise(*v, kMinPolygonEdge, &why)) {
+    r.report("vertices", "must outline a convex polygon (vertices in order around it, edges >= 1e-6 m): " + why);
+    return;
+  }
+  const Vec2 centroid = rigid2d::polygonCentroid(*v);
+  for (Vec2& p : *v) p -= centroid;
+  b.vertices = std::move(*v);
+}
+
 void readShape(const TableReader& r, Body& b) {
   const std::optional<std::string> shape = r.string("shape", true);
   const bool known =
       shape && checkChoice(*shape, r.posOfField("shape"), r.keyOf("shape"), kShapes, "shape", r.problems());
-  if (known) b.shape = *shape == "sphere" ? Shape::Sphere : Shape::Particle;
+  if (known) b.shape = shapeOf(*shape);
   const bool sphere = known && b.shape == Shape::Sphere;
   const bool particle = known && b.shape == Shape::Particle;
+  const bool box = known && b.shape == Shape::Box;
+  const bool polygon = known && b.shape == Shape::Polygon;
+  // Keys of another shape would be silently ignored: each is an error naming the shape that uses it.
+  if (known && !box && r.find("size", false)) r.report("size", "is for shape = \"box\" only; remove it");
+  if (known && !polygon && r.find("vertices", false))
+    r.report("vertices", "is for shape = \"polygon\" only; remove it");
+  if (box) {
+    if (const std::optional<Vec2> size = r.vec2("size", true)) {
+      if (size->x() > 0.0 && size->y() > 0.0)
+        b.size = *size;
+      else
+        r.report("size", "both sides must be > 0, found [" + formatShortest(size->x()) + ", " +
+                             formatShortest(size->y()) + "]");
+    }
+  }
+  if (polygon) readVertices(r, b);
+  if ((box || polygon) && r.find("radius", false)) {
+    r.report("radius", "is for spheres; a " + *shape + " is given by its " + (box ? "size" : "vertices"));
+    return;
+  }
   // A particle is a sphere of radius 0 (scene.h): a radius other than 0 would be silently ignored.
   const std::optional<double> radius = r.number("radius", sphere, sphere ? detail::kPositive : Range{});
   if (!radius) return;
@@ -114,6 +162,12 @@ void readShape(const TableReader& r, Body& b) {
     b.radius = *radius;
 }
 
+/// In a 2D scene (x, y, angle about z) every z must be 0: a z component would be silently dropped by Box2D.
+void requirePlanar(const TableReader& r, std::string_view key, const Vec3& v, int dimension) {
+  if (dimension == 2 && v.z() != 0.0)
+    r.report(key, "has z = " + formatShortest(v.z()) + " in a 2D scene (dimension = 2): z must be 0");
+}
+
 void readBody(const TableReader& r, Scene& s, ObjectNames& names) {
   r.rejectUnknown(kBodyKeys);
   Body b;
@@ -122,9 +176,17 @@ void readBody(const TableReader& r, Scene& s, ObjectNames& names) {
     names.claim(r, *v, "body");
   }
   readShape(r, b);
+  if (isRigid2D(b) && s.dimension != 2)
+    r.report("shape", "boxes and polygons are 2D rigid bodies (F17-F28): the scene needs dimension = 2");
   if (auto v = r.number("mass", true, detail::kPositive)) b.mass = *v;
-  if (auto v = r.vec3("position", true)) b.position = *v;
-  if (auto v = r.vec3("velocity", false)) b.velocity = *v;
+  if (auto v = r.vec3("position", true)) {
+    b.position = *v;
+    requirePlanar(r, "position", *v, s.dimension);
+  }
+  if (auto v = r.vec3("velocity", false)) {
+    b.velocity = *v;
+    requirePlanar(r, "velocity", *v, s.dimension);
+  }
   if (auto v = r.number("angle", false)) b.angle = *v;
   if (auto v = r.number("angular_velocity", false)) b.angularVelocity = *v;
   s.bodies.push_back(b);
@@ -137,8 +199,12 @@ void readPlane(const TableReader& r, Scene& s, ObjectNames& names) {
     p.name = *v;
     names.claim(r, *v, "plane");
   }
-  if (auto v = r.vec3("point", true)) p.point = *v;
+  if (auto v = r.vec3("point", true)) {
+    p.point = *v;
+    requirePlanar(r, "point", *v, s.dimension);
+  }
   if (auto v = r.vec3("normal", true)) {
+    requirePlanar(r, "normal", *v, s.dimension);
     // F10 uses the unit normal; stableNorm avoids overflow for huge components.
     const double length = v->stableNorm();
     if (length > 0.0)
@@ -257,6 +323,28 @@ void readDamping(const TableReader& r, Scene& s, const ObjectNames& names) {
   s.dampings.push_back(d);
 }
 
+/// A force at a point of a box or polygon (F18). The body must be a 2D rigid body: spheres do not turn.
+void readPointForce(const TableReader& r, Scene& s, const ObjectNames& names) {
+  r.rejectUnknown(kPointForceKeys);
+  PointForce f;
+  if (auto v = r.string("body", true)) {
+    if (checkBody(r, "body", *v, names)) {
+      f.body = *v;
+      for (const Body& b : s.bodies)
+        if (b.name == *v && !isRigid2D(b))
+          r.report("body", "'" + *v + "' is not a box or polygon; point forces act on 2D rigid bodies only");
+    }
+  }
+  if (auto v = r.vec2("force", true)) f.force = *v;
+  if (auto v = r.vec2("point", false)) f.point = *v;
+  if (auto v = r.string("frame", false)) {
+    if (checkChoice(*v, r.posOfField("frame"), r.keyOf("frame"), kFrames, "frame", r.problems()))
+      f.frame = *v == "body" ? ForceFrame::Body : ForceFrame::World;
+  }
+  if (auto v = r.number("until", false, detail::kPositive)) f.until = *v;
+  s.pointForces.push_back(f);
+}
+
 void readScene(const toml::table& root, const std::optional<std::string>& stem, Problems& p, SceneFile& out) {
   const TableReader top(root, "", SourcePos{1, 1}, p);  // a missing top-level key is reported at 1:1
   top.rejectUnknown(kTopKeys);
@@ -275,6 +363,7 @@ void readScene(const toml::table& root, const std::optional<std::string>& stem, 
   std::map<PairKey, std::string> seen;
   forEachTable(root, "materials", p, [&](const TableReader& r) { readMaterial(r, s, names, seen); });
   forEachTable(root, "damping", p, [&](const TableReader& r) { readDamping(r, s, names); });
+  forEachTable(root, "point_forces", p, [&](const TableReader& r) { readPointForce(r, s, names); });
   forEachTable(root, "checks", p, [&](const TableReader& r) { out.checks.push_back(detail::readCheck(r, names)); });
 }
 

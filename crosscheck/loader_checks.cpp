@@ -12,7 +12,7 @@ namespace pba::crosscheck::detail {
 namespace {
 const std::vector<std::string> kCheckKeys = {"metric",   "body",   "count",     "profiles", "info", "reference",
                                              "expected", "offset", "tolerance", "why",      "mode", "dts",
-                                             "passes"};
+                                             "passes",   "until",  "quantities"};
 const std::vector<std::string> kModes = {"agree", "differ"};
 
 /// The body a metric is taken on: required, except for scene-wide metrics, which must not name one.
@@ -72,8 +72,8 @@ void checkReferenceKeys(const TableReader& r, const CheckSpec& c) {
     return;
   }
   // A deviation is measured between two runs: it needs a reference profile.
-  if (c.metric == "trajectory" && !hasReference)
-    r.report("reference", "missing required key: metric 'trajectory' compares with a reference profile");
+  if ((c.metric == "trajectory" || c.metric == "angle") && !hasReference)
+    r.report("reference", "missing required key: metric '" + c.metric + "' compares with a reference profile");
   // Otherwise the reference value comes from a profile's run or from an expression, never both.
   if (hasReference && hasExpected) r.report("expected", "give either 'reference' (a profile) or 'expected', not both");
   if (!hasReference && !hasExpected)
@@ -87,8 +87,8 @@ void readCheckReference(const TableReader& r, CheckSpec& c) {
       c.reference = *v;
   }
   if (auto v = readExpression(r, "expected", false, Range{})) c.expected = *v;
-  if (r.find("offset", false) && !c.metric.empty() && c.metric != "trajectory")
-    r.report("offset", "only allowed with metric 'trajectory', not '" + c.metric + "'");
+  if (r.find("offset", false) && !c.metric.empty() && c.metric != "trajectory" && c.metric != "angle")
+    r.report("offset", "only allowed with metrics 'trajectory' and 'angle', not '" + c.metric + "'");
   if (auto v = readExpression(r, "offset", false, Range{})) c.offset = *v;
   if (auto v = readExpression(r, "tolerance", true, kNonNegative)) c.tolerance = *v;
 }
@@ -136,6 +136,8 @@ CheckSpec readCheck(const TableReader& r, const ObjectNames& names) {
   readCheckReference(r, c);
   readCheckSweep(r, c);
   readCheckPasses(r, c);
+  if (auto v = r.number("until", false, kPositive)) c.until = *v;
+  if (auto v = r.strings("quantities", false, true)) c.quantities = *v;
   return c;
 }
 

@@ -238,6 +238,37 @@ std::optional<Vec3> readVec3(const toml::node& node, const std::string& key, Pro
   return v ? std::optional<Vec3>(Vec3((*v)[0], (*v)[1], (*v)[2])) : std::nullopt;
 }
 
+std::optional<Vec2> readVec2(const toml::node& node, const std::string& key, Problems& problems) {
+  const toml::array* a = node.as_array();
+  if (!a) {
+    problems.add(posOf(node.source()), key, "expected an array of 2 numbers, found " + typeName(node));
+    return std::nullopt;
+  }
+  if (a->size() != 2) {
+    problems.add(posOf(node.source()), key, "expected 2 numbers, found " + std::to_string(a->size()));
+    return std::nullopt;
+  }
+  const std::optional<std::vector<double>> v = readElements<double>(
+      *a, key, [&](const toml::node& e, const std::string& k) { return readNumber(e, k, problems); });
+  return v ? std::optional<Vec2>(Vec2((*v)[0], (*v)[1])) : std::nullopt;
+}
+
+std::optional<Vec2> TableReader::vec2(std::string_view key, bool required) const {
+  const toml::node* n = find(key, required);
+  return n ? readVec2(*n, keyOf(key), problems_) : std::nullopt;
+}
+
+std::optional<std::vector<Vec2>> TableReader::vec2s(std::string_view key, bool required, std::size_t minCount) const {
+  const toml::array* a = arrayField(key, required, "an array of points ([x, y] each)");
+  if (!a) return std::nullopt;
+  if (a->size() < minCount) {
+    report(key, "expected at least " + std::to_string(minCount) + " points, found " + std::to_string(a->size()));
+    return std::nullopt;
+  }
+  return readElements<Vec2>(
+      *a, keyOf(key), [&](const toml::node& e, const std::string& k) { return readVec2(e, k, problems_); });
+}
+
 std::optional<Vec3> TableReader::vec3(std::string_view key, bool required) const {
   const toml::node* n = find(key, required);
   return n ? readVec3(*n, keyOf(key), problems_) : std::nullopt;

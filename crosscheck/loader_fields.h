@@ -65,6 +65,8 @@ std::optional<long long> readInteger(const toml::node& node, const std::string& 
                                      Problems& problems);
 /// Exactly three finite numbers from `node` (an array).
 std::optional<Vec3> readVec3(const toml::node& node, const std::string& key, Problems& problems);
+/// Exactly two finite numbers from `node` (an array).
+std::optional<Vec2> readVec2(const toml::node& node, const std::string& key, Problems& problems);
 /// True if `value` is among `options`; otherwise reports "unknown <what> 'value'" with a suggestion.
 bool checkChoice(const std::string& value, SourcePos pos, const std::string& key,
                  const std::vector<std::string>& options, const std::string& what, Problems& problems);
@@ -89,6 +91,10 @@ class TableReader {
   std::optional<Vec3> vec3(std::string_view key, bool required) const;
   /// Exactly `count` arrays of three finite numbers (e.g. a triangle's vertices).
   std::optional<std::vector<Vec3>> vec3s(std::string_view key, bool required, std::size_t count) const;
+  /// Exactly two finite numbers.
+  std::optional<Vec2> vec2(std::string_view key, bool required) const;
+  /// At least `minCount` arrays of two finite numbers (e.g. a polygon's vertices).
+  std::optional<std::vector<Vec2>> vec2s(std::string_view key, bool required, std::size_t minCount) const;
   /// Integers >= lo; at least one when `nonEmpty`.
   std::optional<std::vector<int>> integers(std::string_view key, bool required, bool nonEmpty, int lo) const;
   std::optional<std::vector<std::string>> strings(std::string_view key, bool required, bool nonEmpty) const;

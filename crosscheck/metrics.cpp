@@ -10,6 +10,7 @@ namespace pba::crosscheck {
 HeightFrame HeightFrame::of(const Scene& scene, std::size_t body) {
   HeightFrame f;
   f.radius = scene.bodies.at(body).radius;
+  f.outline = pba::outline(scene.bodies.at(body));
   if (!scene.planes.empty()) {
     f.point = scene.planes.front().point;
     f.up = scene.planes.front().normal;
@@ -17,6 +18,19 @@ HeightFrame HeightFrame::of(const Scene& scene, std::size_t body) {
     f.up = -scene.gravity.normalized();
   }
   return f;
+}
+
+double HeightFrame::height(const BodyState& s) const {
+  const double centre = (s.position - point).dot(up);
+  if (outline.empty()) return centre - radius;
+  const double c = std::cos(s.angle), sn = std::sin(s.angle);
+  double lowest = 0.0;
+  for (std::size_t i = 0; i < outline.size(); ++i) {
+    const Vec2& v = outline[i];
+    const double along = (c * v.x() - sn * v.y()) * up.x() + (sn * v.x() + c * v.y()) * up.y();
+    lowest = i == 0 ? along : std::min(lowest, along);
+  }
+  return centre + lowest;
 }
 
 namespace {
@@ -103,6 +117,33 @@ std::vector<Item> trajectoryDeviation(const Trajectory& tr, const Trajectory& re
   }
   const double rms = n ? std::sqrt(sumSq / static_cast<double>(n)) : 0.0;
   return {item("max_deviation", worst, "m", tWorst, 1), item("rms_deviation", rms, "m", tWorst, 2)};
+}
+
+std::vector<Item> restTilt(const Trajectory& tr, const Scene& scene, std::size_t body) {
+  const std::vector<Vec2> v = outline(scene.bodies.at(body));
+  const std::size_t last = tr.sampleCount() - 1;
+  const double angle = tr.at(last, body).angle;
+  const Vec3 up = scene.planes.empty() ? Vec3(-scene.gravity.normalized()) : scene.planes.front().normal;
+  const double planeAngle = std::atan2(-up.x(), up.y());  // direction of the plane's tangent (x for up = y)
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Vec2 e = v[(i + 1) % v.size()] - v[i];
+    // Edge direction in the world, relative to the tangent, folded into [0, π/2].
+    double a = std::remainder(std::atan2(e.y(), e.x()) + angle - planeAngle, M_PI);
+    best = std::min(best, std::fabs(a));
+  }
+  return {item("rest_tilt", best, "rad", tr.time(last), 1)};
+}
+
+std::vector<Item> angleDeviation(const Trajectory& tr, const Trajectory& ref, std::size_t body,
+                                 const std::vector<double>& offset) {
+  const std::size_t n = std::min(tr.sampleCount(), ref.sampleCount());
+  double worst = 0.0, tWorst = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double d = std::fabs(tr.at(i, body).angle - ref.at(i, body).angle - (offset.empty() ? 0.0 : offset[i]));
+    if (d > worst) worst = d, tWorst = tr.time(i);
+  }
+  return {item("max_angle_deviation", worst, "rad", tWorst, 1)};
 }
 
 std::vector<Item> energyDrift(const Trajectory& tr, const Scene& scene, std::size_t body) {

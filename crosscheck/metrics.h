@@ -18,13 +18,15 @@ struct Item {
   std::map<std::string, double> vars;
 };
 
-/// Height of the body's lowest point above the scene's first plane (or along -g when there is none).
+/// Height of the body's lowest point above the scene's first plane (or along -g when there is none). For a box
+/// or polygon the lowest point is its lowest vertex at the state's angle.
 struct HeightFrame {
   Vec3 point = Vec3::Zero();
   Vec3 up = Vec3::UnitY();
   double radius = 0.0;
+  std::vector<Vec2> outline;  ///< body frame (boxes and polygons), empty for spheres and particles
   static HeightFrame of(const Scene& scene, std::size_t body);
-  double height(const BodyState& s) const { return (s.position - point).dot(up) - radius; }
+  double height(const BodyState& s) const;
   double speedUp(const BodyState& s) const { return s.velocity.dot(up); }
 };
 
@@ -46,6 +48,12 @@ std::vector<Item> timeToRest(const Trajectory& tr, std::size_t body, double vRes
 /// `offset[k]` is the expected signed displacement along ĝ at sample k (empty: none).
 std::vector<Item> trajectoryDeviation(const Trajectory& tr, const Trajectory& ref, std::size_t body,
                                       const Vec3& gravityDir, const std::vector<double>& offset);
+/// Tilt at the last sample of a box or polygon resting on the first plane: the smallest angle between one of its
+/// edges and the plane, rad (0 = lying flat on a side).
+std::vector<Item> restTilt(const Trajectory& tr, const Scene& scene, std::size_t body);
+/// Angle deviation from a reference run, minus an expected signed offset per sample: max |Δθ| and its time, rad.
+std::vector<Item> angleDeviation(const Trajectory& tr, const Trajectory& ref, std::size_t body,
+                                 const std::vector<double>& offset);
 /// Mechanical energy change E(end) - E(0), E = ½ m v² - m g·x, J.
 std::vector<Item> energyDrift(const Trajectory& tr, const Scene& scene, std::size_t body);
 /// Least-squares slope of log(error) against log(dt).

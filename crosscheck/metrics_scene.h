@@ -7,13 +7,20 @@
 
 namespace pba::crosscheck {
 
-/// Velocity at the last sample: vx, vy, vz, m/s.
-std::vector<Item> finalVelocity(const Trajectory& tr, std::size_t body);
+/// Velocity at the last sample: vx, vy, vz, m/s, and ω (rad/s) for a box or polygon (`rigid`).
+std::vector<Item> finalVelocity(const Trajectory& tr, std::size_t body, bool rigid);
+/// Displacement from the first to the last sample: dx, dy, dz (m), and the turn d_angle (rad) for a box or polygon.
+std::vector<Item> displacement(const Trajectory& tr, std::size_t body, bool rigid);
+/// Drift of the centre of mass from free motion: |X(end) − X(0) − V(0) T − ½ g T²|, X and V the mass-weighted
+/// mean position and velocity, m. Zero whenever the internal forces and corrections come in equal and opposite
+/// pairs (F14, F27; F15 and F28 in their corrected forms), whatever the collisions did.
+std::vector<Item> massCenterDrift(const Trajectory& tr, const Scene& scene);
 /// Direction of the last velocity in the x–y plane, atan2(vy, vx), rad.
 std::vector<Item> finalDirection(const Trajectory& tr, std::size_t body);
 /// Velocity once the first contact is over: from the first sample whose change departs from free flight
-/// (Δv ≠ g dt by more than 1e-6 of the speed), to the last consecutive such sample: vx, vy, vz, speed.
-std::vector<Item> reboundVelocity(const Trajectory& tr, const Vec3& gravity, std::size_t body);
+/// (Δv ≠ g dt, or Δω ≠ 0, by more than 1e-6 of the speed), to the last consecutive such sample: vx, vy, vz,
+/// speed, and ω for a box or polygon (`rigid`).
+std::vector<Item> reboundVelocity(const Trajectory& tr, const Vec3& gravity, std::size_t body, bool rigid);
 /// |Σ m v(end) − Σ m v(0)|, kg·m/s.
 std::vector<Item> totalMomentumChange(const Trajectory& tr, const Scene& scene);
 /// (E(end) − E(0)) / |E(0)| over all bodies, E = Σ ½ m v² − m g·x.

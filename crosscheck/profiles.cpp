@@ -13,6 +13,9 @@
 #ifdef PBA_HAVE_ODE
 #include "adapters/ode/ode_engine.h"
 #endif
+#ifdef PBA_HAVE_BOX2D
+#include "adapters/box2d/box2d_engine.h"
+#endif
 
 namespace pba::crosscheck {
 
@@ -39,6 +42,15 @@ const ProfileInfo& profileInfo(const std::string& name) {
        "ODE as its demos set it up (ODE has no contact defaults): dWorldQuickStep, soft_cfm 0.01 (the contact "
        "impulse is scaled by about 1/(1 + CFM/(h m_eff)), so bounces come back low), bounce_vel 0.1, "
        "mu = infinity; damping through dBodySetLinearDamping, a per-step law that depends on dt"},
+      {"box2d", false,
+       "Box2D 2.4.1 (float) set up as the textbook scene: Step(dt, 8, 3), friction 0, the pair's restitution set "
+       "per contact, restitution threshold 0, no sleeping, mass through density. Left as Box2D has them: the "
+       "polygon skin of 0.01 m on every polygon and edge (a resting box floats 0.02 m high), restitution on the "
+       "velocity after this step's gravity, float positions and angles"},
+      {"box2d-defaults", true,
+       "Box2D as a user gets it: friction 0.2 per fixture (sqrt of the product), restitution on the body's "
+       "fixture with the 1 m/s threshold (slower impacts do not bounce), sleeping after 0.5 s below 0.01 m/s, "
+       "damping through linearDamping (v /= 1 + h c)"},
   };
   for (const ProfileInfo& p : infos) {
     if (p.name == name) return p;
@@ -56,6 +68,10 @@ std::unique_ptr<Engine> makeEngine(const std::string& name) {
 #ifdef PBA_HAVE_ODE
   if (name == "ode") return adapters::makeOdeEngine(adapters::EngineProfile::Textbook);
   if (name == "ode-defaults") return adapters::makeOdeEngine(adapters::EngineProfile::Defaults);
+#endif
+#ifdef PBA_HAVE_BOX2D
+  if (name == "box2d") return adapters::makeBox2dEngine(adapters::EngineProfile::Textbook);
+  if (name == "box2d-defaults") return adapters::makeBox2dEngine(adapters::EngineProfile::Defaults);
 #endif
   return nullptr;
 }

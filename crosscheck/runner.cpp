@@ -54,16 +54,21 @@ Trajectory runProfile(const Scene& scene, const std::string& profile) {
 
 const Trajectory& RunCache::get(const std::string& profile) { return get(profile, scene_.timeStep); }
 
+Scene RunCache::windowed(double dt) const {
+  Scene s = scene_;
+  const double duration = until_ > 0.0 ? std::min(until_, scene_.duration()) : scene_.duration();
+  s.timeStep = dt;
+  s.stepCount = dt == scene_.timeStep && !(until_ > 0.0) ? scene_.stepCount
+                                                          : static_cast<int>(std::llround(duration / dt));
+  return s;
+}
+
 const Trajectory& RunCache::get(const std::string& profile, double dt) {
   const int passes = profile.rfind("core", 0) == 0 ? passes_ : 0;
-  const auto key = std::make_tuple(profile, dt, passes);
+  Scene s = windowed(dt);
+  const auto key = std::make_tuple(profile, dt, passes, s.stepCount);
   auto it = runs_.find(key);
   if (it != runs_.end()) return it->second;
-  Scene s = scene_;
-  if (dt != scene_.timeStep) {
-    s.stepCount = static_cast<int>(std::llround(scene_.duration() / dt));
-    s.timeStep = dt;
-  }
   if (passes > 0) s.core.collisionPasses = passes;
   return runs_.emplace(key, runProfile(s, profile)).first->second;
 }

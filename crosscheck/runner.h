@@ -34,11 +34,16 @@ class RunCache {
   const Scene& scene() const { return scene_; }
   /// F16: collision passes for the core profiles of later get() calls (0: the scene's own).
   void setCorePasses(int passes) { passes_ = passes; }
+  /// Time window of later get() calls: runs end at `until` seconds (0: the scene's duration).
+  void setWindow(double until) { until_ = until; }
+  /// The scene as later get() calls run it at `dt` (duration cut to the window).
+  Scene windowed(double dt) const;
 
  private:
   Scene scene_;
   int passes_ = 0;
-  std::map<std::tuple<std::string, double, int>, Trajectory> runs_;
+  double until_ = 0.0;
+  std::map<std::tuple<std::string, double, int, int>, Trajectory> runs_;
 };
 
 struct SceneResult {

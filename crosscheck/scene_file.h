@@ -33,6 +33,8 @@ struct CheckSpec {
   CheckMode mode = CheckMode::Agree;
   std::vector<double> dts;              ///< convergence_order: the time steps of the sweep (s)
   std::vector<int> passes;              ///< F16: core collision pass counts to run the check at (empty: the scene's)
+  std::vector<std::string> quantities;  ///< items of the metric to judge, by label (empty: all)
+  double until = 0.0;                   ///< s: the check looks at the runs up to this time only (0: whole run)
   SourcePos pos;                        ///< of the [[checks]] table, for error messages
 };
 

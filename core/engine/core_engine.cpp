@@ -15,7 +15,12 @@ namespace pba {
 CoreEngine::CoreEngine(std::string profileName, Integrator integrator, FormulaVariant formulas)
     : name_(std::move(profileName)), integrator_(integrator), formulas_(formulas) {}
 
-bool CoreEngine::supports(const Scene&, std::string*) const { return true; }  // particles and spheres
+bool CoreEngine::supports(const Scene& scene, std::string* whyNot) const {
+  if (!scene.hasRigid2D()) return true;  // particles and spheres
+  const std::string why = RigidWorld::unsupported(scene);
+  if (whyNot && !why.empty()) *whyNot = why;
+  return why.empty();
+}
 
 void CoreEngine::load(const Scene& scene) {
   scene_ = scene;
@@ -23,6 +28,12 @@ void CoreEngine::load(const Scene& scene) {
   settings_.integrator = integrator_;
   settings_.formulas = formulas_;
   PBA_ASSERT(settings_.collisionPasses >= 1);
+  rigid_.reset();
+  if (scene.hasRigid2D()) {
+    rigid_ = std::make_unique<RigidWorld>();
+    rigid_->load(scene, settings_);
+    return;
+  }
   const std::size_t n = scene.bodies.size();
   bodies_.clear();
   radius_.clear();
@@ -56,6 +67,7 @@ void CoreEngine::load(const Scene& scene) {
 // F5, in the course's order: forces and integration, then the collisions found at t+dt (the course reacts
 // on the state at t+dt, F12). Sampling after the response shows the corrected state.
 void CoreEngine::step() {
+  if (rigid_) return rigid_->step();
   for (std::size_t i = 0; i < bodies_.size(); ++i) previousPositions_[i] = bodies_[i].position;
   integrate();
   resolveCollisions();
@@ -147,6 +159,7 @@ void CoreEngine::resolveStaticContacts() {
 }
 
 std::vector<BodyState> CoreEngine::state() const {
+  if (rigid_) return rigid_->state();
   std::vector<BodyState> out(bodies_.size());
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     out[i].position = bodies_[i].position;
@@ -160,12 +173,17 @@ std::string CoreEngine::settings() const {
   std::string s = integrator_ == Integrator::ExplicitEuler ? "explicit Euler (F4: x += v_old dt)"
                                                            : "semi-implicit Euler (x += v_new dt)";
   s += formulas_ == FormulaVariant::Corrected
-           ? "; corrected formulas (F14 only while approaching, F15 along the unit normal)"
-           : "; formulas as printed (F14 always, F15 along N/(N.N))";
+           ? "; corrected formulas (F14 only while approaching, F15 along the unit normal, F23/F27 omega += (GP x jN)/I, "
+             "F28 the lighter body moves more)"
+           : "; formulas as printed (F14 always, F15 along N/(N.N), F23/F27 omega += PG x jN, F28 the heavier body "
+             "moves more)";
   s += "; F6 weight, F7 -k v; planes and static spheres: F10 (behind at t+dt), F11 (approaching only), F12; "
        "triangles: plane crossing then inside test; pairs: F13, F14, F15, " +
        std::to_string(settings_.collisionPasses) + " pass(es) per step (F16); broad phase: " +
-       kBroad[static_cast<int>(settings_.broadPhase)] + " (F29); double precision";
+       kBroad[static_cast<int>(settings_.broadPhase)] +
+       " (F29); boxes and polygons: F18 moments, F20/F21, planes: F22 contact at the deepest vertex (the mean of "
+       "the vertices behind when several are), F23 while approaching, then pushed out along the normal; pairs: "
+       "bounding circles then boxes, F24 SAT, F26 contact, F27 while approaching, F28; double precision";
   return s;
 }
 

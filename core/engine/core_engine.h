@@ -9,6 +9,7 @@
 
 #include "core/api/engine.h"
 #include "core/broadphase/broadphase.h"
+#include "core/engine/rigid_world.h"
 #include "core/integrators/euler.h"
 
 namespace pba {
@@ -48,6 +49,7 @@ class CoreEngine final : public Engine {
   std::unique_ptr<BroadPhase> broadPhase_;
   std::vector<double> sx_, sy_, sz_;            // broad-phase input (structure of arrays)
   std::vector<BodyPair> pairs_;
+  std::unique_ptr<RigidWorld> rigid_;          // set when the scene has boxes or polygons (F17–F28)
 };
 
 /// The core profiles: "core" (F4), "core-symplectic", "core-printed" (F4 with the printed formulas).

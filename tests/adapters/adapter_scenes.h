@@ -155,4 +155,52 @@ inline int countOutside(const Scene& s, const std::vector<BodyState>& states) {
   return outside;
 }
 
+// 2D scenes (dimension 2: boxes and polygons move in the xy plane and turn about z).
+
+/// An empty 2D scene: g = (0, -9.81, 0), step dt, `seconds` long.
+inline Scene scene2D(double dt, double seconds) {
+  Scene s;
+  s.name = "scene2d";
+  s.dimension = 2;
+  s.timeStep = dt;
+  s.stepCount = static_cast<int>(std::lround(seconds / dt));
+  return s;
+}
+
+/// A box l × h of mass m with its centre at `position`, turned by `angle` (rad).
+inline Body box2D(const std::string& name, const Vec2& size, double mass, const Vec3& position, double angle = 0.0) {
+  Body b;
+  b.name = name;
+  b.shape = Shape::Box;
+  b.size = size;
+  b.mass = mass;
+  b.position = position;
+  b.angle = angle;
+  return b;
+}
+
+/// A regular polygon of `n` vertices on a circle of radius r around the origin, counter-clockwise.
+inline std::vector<Vec2> regularPolygon(int n, double r) {
+  std::vector<Vec2> v;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * 3.14159265358979323846 * i / n;
+    v.emplace_back(r * std::cos(a), r * std::sin(a));
+  }
+  return v;
+}
+
+/// The ground line y = 0 of a 2D scene, normal +y.
+inline Plane groundLine() { return {"ground", Vec3::Zero(), Vec3::UnitY()}; }
+
+/// The notes' tilted drop (§4): a 1 × 1 box, m 1, centre at y = 3, turned 30°, onto the ground y = 0 with
+/// ε 0.5, μ 0; 10 s.
+inline Scene tiltedBoxDropScene(double dt) {
+  Scene s = scene2D(dt, 10.0);
+  s.name = "tilted_box_drop";
+  s.bodies.push_back(box2D("box", Vec2(1.0, 1.0), 1.0, Vec3(0.0, 3.0, 0.0), 30.0 * 3.14159265358979323846 / 180.0));
+  s.planes.push_back(groundLine());
+  s.materials.push_back({"box", "ground", 0.5, 0.0});
+  return s;
+}
+
 }  // namespace pba::adapters::testing

@@ -1,0 +1,14 @@
+// SPDX-License-Identifier: MIT
+// Box2D 2.4.1 (float) behind the Engine interface, in the textbook and the shipped-defaults profile.
+#pragma once
+#include <memory>
+
+#include "adapters/profile.h"
+#include "core/api/engine.h"
+
+namespace pba::adapters {
+
+/// A Box2D engine for 2D scenes: "box2d" (Textbook) or "box2d-defaults" (Defaults); settings() lists the choices.
+std::unique_ptr<pba::Engine> makeBox2dEngine(EngineProfile profile);
+
+}  // namespace pba::adapters

@@ -1,0 +1,127 @@
+// SPDX-License-Identifier: MIT
+// Which scenes Box2D can express: 2D circles, boxes and convex polygons (F17–F20) among planes and static spheres.
+#include "adapters/box2d/box2d_scene.h"
+
+#include <box2d/box2d.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <unordered_set>
+
+#include "adapters/box2d/convert.h"
+
+namespace pba::adapters {
+namespace {
+
+double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+/// Why Box2D cannot take this outline as the polygon it is (empty if it can). b2PolygonShape::Set builds a convex
+/// hull: it would silently drop collinear, reflex or welded vertices (closer than b2_linearSlop/2), so those are
+/// refused here, and the hull it builds must keep every vertex.
+std::string polygonProblem(const Body& b) {
+  const std::vector<Vec2>& v = b.vertices;
+  const std::size_t n = v.size();
+  const std::string what = "polygon '" + b.name + "'";
+  if (n < 3) return what + " needs at least 3 vertices";
+  if (n > b2_maxPolygonVertices)
+    return what + " has " + std::to_string(n) + " vertices; Box2D allows at most b2_maxPolygonVertices = " +
+           std::to_string(b2_maxPolygonVertices);
+  double extent = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 edge = v[(i + 1) % n] - v[i];
+    const Vec2 next = v[(i + 2) % n] - v[(i + 1) % n];
+    if (!(cross2(edge, next) > 0.0)) return what + " is not strictly convex and counter-clockwise";
+    extent = std::max(extent, v[i].norm());
+  }
+  const double weld = 0.5 * b2_linearSlop;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      if ((v[i] - v[j]).norm() < weld) return what + " has two vertices closer than b2_linearSlop/2 = 2.5 mm";
+  // Scene contract: the area centroid is the origin, so that position is the centre of mass G.
+  Vec2 c = Vec2::Zero();
+  for (std::size_t i = 0; i < n; ++i) c += cross2(v[i], v[(i + 1) % n]) * (v[i] + v[(i + 1) % n]);
+  c /= 3.0 * 2.0 * outlineArea(v);
+  if (!(c.norm() <= 1e-9 * (1.0 + extent))) return what + " has its vertices' area centroid away from the origin";
+  b2Vec2 points[b2_maxPolygonVertices];
+  for (std::size_t i = 0; i < n; ++i) points[i] = toB2(v[i]);
+  b2PolygonShape shape;
+  shape.Set(points, static_cast<int32>(n));
+  if (shape.m_count != static_cast<int32>(n))
+    return what + ": Box2D's hull keeps " + std::to_string(shape.m_count) + " of its " + std::to_string(n) +
+           " vertices (nearly collinear ones are dropped in float)";
+  return {};
+}
+
+std::string bodyProblem(const Body& b, double dt) {
+  const std::string what = "body '" + b.name + "'";
+  if (b.shape == Shape::Particle)
+    return what + " is a particle: Box2D has no point body, and a small circle would still meet the edges at "
+                  "b2_polygonRadius = 0.01 m (use a sphere, box or polygon)";
+  if (!(b.mass > 0.0)) return what + " needs mass > 0";
+  if (!(b.position.z() == 0.0) || !(b.velocity.z() == 0.0))
+    return what + " must lie and move in the xy plane (position z and velocity z = 0) for Box2D";
+  if (!b.position.allFinite() || !b.velocity.allFinite() || !std::isfinite(b.angle) ||
+      !std::isfinite(b.angularVelocity))
+    return what + " has a non-finite position, velocity, angle or angular velocity";
+  // Box2D clamps the motion of one step (b2_common.h:95,100), which would change the scene's physics silently.
+  if (!(b.velocity.norm() * dt <= b2_maxTranslation))
+    return what + " moves more than b2_maxTranslation = 2 m in one step; Box2D would clamp its speed";
+  if (!(std::abs(b.angularVelocity) * dt <= b2_maxRotation))
+    return what + " turns more than b2_maxRotation = pi/2 in one step; Box2D would clamp its spin";
+  if (b.shape == Shape::Sphere && !(b.radius > 0.0)) return "sphere '" + b.name + "' needs radius > 0";
+  if (b.shape == Shape::Box && !(b.size.x() > 0.0 && b.size.y() > 0.0))
+    return "box '" + b.name + "' needs both sides > 0";
+  if (b.shape == Shape::Polygon) return polygonProblem(b);
+  return {};
+}
+
+std::string staticsProblem(const Scene& s) {
+  if (!s.triangles.empty())
+    return "triangle '" + s.triangles[0].name + "': static triangles are 3D surfaces; a 2D Box2D world has none "
+           "(use a plane, which becomes an edge)";
+  for (const Plane& p : s.planes) {
+    if (!(p.normal.z() == 0.0) || !(p.normal.head<2>().norm() > 0.0))
+      return "plane '" + p.name + "' needs a non-zero normal in the xy plane (z = 0) to be a Box2D edge";
+    if (!p.point.head<2>().allFinite()) return "plane '" + p.name + "' has a non-finite point";
+  }
+  for (const StaticSphere& q : s.staticSpheres) {
+    if (!(q.center.z() == 0.0)) return "static sphere '" + q.name + "' must have its centre at z = 0";
+    if (!(q.radius > 0.0)) return "static sphere '" + q.name + "' needs radius > 0";
+  }
+  return {};
+}
+
+std::string sceneProblem(const Scene& s) {
+  if (s.dimension != 2)
+    return "Box2D is a 2D engine and the scene has dimension " + std::to_string(s.dimension);
+  if (!(s.timeStep > 0.0)) return "timeStep must be > 0";
+  if (!(s.gravity.z() == 0.0) || !s.gravity.allFinite()) return "gravity must be finite and in the xy plane (z = 0)";
+  std::unordered_set<std::string> names;
+  for (const Body& b : s.bodies) {
+    names.insert(b.name);
+    const std::string reason = bodyProblem(b, s.timeStep);
+    if (!reason.empty()) return reason;
+  }
+  for (const PointForce& f : s.pointForces) {
+    if (names.count(f.body) == 0) return "point force on '" + f.body + "': no body has that name";
+    if (!f.force.allFinite() || !f.point.allFinite()) return "point force on '" + f.body + "' is not finite";
+  }
+  return staticsProblem(s);
+}
+
+}  // namespace
+
+double outlineArea(const std::vector<Vec2>& outline) {
+  double twice = 0.0;
+  for (std::size_t i = 0; i < outline.size(); ++i) twice += cross2(outline[i], outline[(i + 1) % outline.size()]);
+  return 0.5 * twice;
+}
+
+bool checkBox2dScene(const Scene& scene, std::string* why) {
+  const std::string reason = sceneProblem(scene);
+  if (why && !reason.empty()) *why = reason;
+  return reason.empty();
+}
+
+}  // namespace pba::adapters

@@ -1,0 +1,175 @@
+// SPDX-License-Identifier: MIT
+// F5 for 2D rigid bodies (F17–F28), with the broad phase of F29.
+#include "core/engine/rigid_world.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/collision/polygon_contact.h"
+#include "core/response/rigid_impulse.h"
+
+namespace pba {
+
+namespace {
+Vec2 xy(const Vec3& v) { return Vec2(v.x(), v.y()); }
+std::uint64_t pairKey(std::size_t i, std::size_t j) {
+  return static_cast<std::uint64_t>(std::min(i, j)) << 32 | static_cast<std::uint64_t>(std::max(i, j));
+}
+}  // namespace
+
+std::string RigidWorld::unsupported(const Scene& scene) {
+  if (scene.dimension != 2) return "boxes and polygons need a 2D scene";
+  for (const Body& b : scene.bodies)
+    if (!isRigid2D(b))
+      return "core has no circle/polygon contact: '" + b.name + "' is a " +
+             (b.shape == Shape::Sphere ? "sphere" : "particle") + " in a scene of boxes and polygons";
+  if (!scene.staticSpheres.empty()) return "core has no static circles for polygons";
+  if (!scene.triangles.empty()) return "triangles are 3D colliders; a 2D scene uses planes";
+  return {};
+}
+
+void RigidWorld::load(const Scene& scene, const SolverSettings& settings) {
+  PBA_ASSERT(unsupported(scene).empty());
+  PBA_ASSERT(settings.collisionPasses >= 1);
+  scene_ = scene;
+  settings_ = settings;
+  time_ = 0.0;
+  const std::size_t n = scene.bodies.size();
+  bodies_.assign(n, {});
+  local_.assign(n, {});
+  world_.assign(n, {});
+  lo_.assign(n, Vec2::Zero());
+  hi_.assign(n, Vec2::Zero());
+  boundingRadius_.assign(n, 0.0);
+  damping_.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Body& b = scene.bodies[i];
+    PBA_ASSERT(b.mass > 0.0);
+    local_[i] = outline(b);
+    const double inertia = b.shape == Shape::Box ? rigid2d::boxInertia(b.mass, b.size.x(), b.size.y())  // F19
+                                                 : rigid2d::polygonInertia(local_[i], b.mass);
+    PBA_ASSERT(inertia > 0.0);
+    bodies_[i] = {xy(b.position), xy(b.velocity), b.angle, b.angularVelocity, 1.0 / b.mass, 1.0 / inertia};
+    for (const Vec2& v : local_[i]) boundingRadius_[i] = std::max(boundingRadius_[i], v.norm());
+    damping_[i] = scene.dampingOf(i);
+    refresh(i);
+  }
+  forces_.clear();
+  for (const PointForce& f : scene.pointForces)
+    for (std::size_t i = 0; i < n; ++i)
+      if (scene.bodies[i].name == f.body) forces_.push_back({i, f.force, f.point, f.frame == ForceFrame::Body, f.until});
+  planePoint_.clear(), planeNormal_.clear(), planeRestitution_.clear();
+  for (const Plane& p : scene.planes) {
+    planePoint_.push_back(xy(p.point));
+    planeNormal_.push_back(xy(p.normal).normalized());
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    for (const Plane& p : scene.planes) planeRestitution_.push_back(scene.material(scene.bodies[i].name, p.name).restitution);
+  explicitPairs_.clear();
+  for (const Material& m : scene.materials) {
+    std::size_t a = n, b = n;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (scene.bodies[i].name == m.first) a = i;
+      if (scene.bodies[i].name == m.second) b = i;
+    }
+    if (a < n && b < n) explicitPairs_[pairKey(a, b)] = m.restitution;
+  }
+  broadPhase_ = makeBroadPhase(settings_.broadPhase);
+}
+
+void RigidWorld::refresh(std::size_t i) {
+  rigid2d::worldVertices(bodies_[i], local_[i], world_[i]);
+  Vec2 lo = world_[i][0], hi = world_[i][0];
+  for (const Vec2& v : world_[i]) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  lo_[i] = lo, hi_[i] = hi;
+}
+
+double RigidWorld::pairRestitution(std::size_t i, std::size_t j) const {
+  const auto it = explicitPairs_.find(pairKey(i, j));
+  return it == explicitPairs_.end() ? scene_.defaultMaterial.restitution : it->second;
+}
+
+// F5 in the course's order, as for spheres: forces and integration, then the collisions found at t+dt.
+void RigidWorld::step() {
+  integrate();
+  for (int pass = 0; pass < settings_.collisionPasses; ++pass) {  // F16
+    if (bodies_.size() > 1) resolvePairs();
+    resolvePlanes();
+  }
+  time_ += scene_.timeStep;
+}
+
+void RigidWorld::integrate() {
+  const double dt = scene_.timeStep;
+  const std::size_t n = bodies_.size();
+  std::vector<Vec2>& force = force_;
+  std::vector<double>& torque = torque_;
+  force.assign(n, Vec2::Zero());
+  torque.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    // F6 weight and F7 damping act at G: no moment.
+    force[i] = xy(scene_.gravity) / bodies_[i].invMass - damping_[i] * bodies_[i].velocity;
+  }
+  for (const AppliedForce& f : forces_) {
+    if (!(time_ < f.until)) continue;  // applied during the steps that start before `until`
+    const rigid2d::RigidBody& b = bodies_[f.body];
+    const Vec2 F = f.bodyFrame ? Vec2(rigid2d::rotation(b.angle) * f.force) : f.force;
+    const Vec2 at = rigid2d::worldPoint(b, f.point);
+    force[f.body] += F;
+    torque[f.body] += rigid2d::moment(F, at, b.position);  // F18 about G
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (settings_.integrator == Integrator::ExplicitEuler)
+      rigid2d::stepExplicitEuler(bodies_[i], force[i], torque[i], dt);  // F20, F21, F4
+    else
+      rigid2d::stepSymplecticEuler(bodies_[i], force[i], torque[i], dt);
+    refresh(i);
+  }
+}
+
+void RigidWorld::resolvePairs() {
+  const std::size_t n = bodies_.size();
+  sx_.resize(n), sy_.resize(n), sz_.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) sx_[i] = bodies_[i].position.x(), sy_[i] = bodies_[i].position.y();
+  // F29: bounding circles through the broad phase, then bounding boxes, then the exact test (F24).
+  broadPhase_->findPairs(sx_.data(), sy_.data(), sz_.data(), boundingRadius_.data(), n, 0.0, pairs_);
+  for (const BodyPair& pr : pairs_) {
+    const auto i = static_cast<std::size_t>(pr.first), j = static_cast<std::size_t>(pr.second);
+    if ((lo_[i].array() > hi_[j].array()).any() || (lo_[j].array() > hi_[i].array()).any()) continue;
+    const rigid2d::PolygonContact c = rigid2d::polygonContact(world_[i], world_[j]);  // F24, F26
+    if (!c.overlap) continue;
+    // The normal points from j to i: body 1 of F27/F28 is i.
+    rigid2d::applyPairImpulse(bodies_[i], bodies_[j], c.point, c.normal, pairRestitution(i, j), settings_.formulas);
+    rigid2d::correctPairPositions(bodies_[i], bodies_[j], c.depth, c.normal, settings_.formulas);
+    refresh(i);
+    refresh(j);
+  }
+}
+
+void RigidWorld::resolvePlanes() {
+  const std::size_t planes = planePoint_.size();
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    for (std::size_t k = 0; k < planes; ++k) {
+      const rigid2d::PlaneContact c = rigid2d::polygonPlaneContact(world_[i], planePoint_[k], planeNormal_[k]);  // F22
+      if (!c.hit) continue;
+      rigid2d::applyPlaneImpulse(bodies_[i], c.point, planeNormal_[k], planeRestitution_[i * planes + k],
+                                 settings_.formulas);  // F23
+      rigid2d::correctPlanePosition(bodies_[i], c.depth, planeNormal_[k]);
+      refresh(i);
+    }
+  }
+}
+
+std::vector<BodyState> RigidWorld::state() const {
+  std::vector<BodyState> out(bodies_.size());
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    const rigid2d::RigidBody& b = bodies_[i];
+    out[i].position = Vec3(b.position.x(), b.position.y(), 0.0);
+    out[i].velocity = Vec3(b.velocity.x(), b.velocity.y(), 0.0);
+    out[i].angle = b.angle;
+    out[i].angularVelocity = b.angularVelocity;
+  }
+  return out;
+}
+
+}  // namespace pba

@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: MIT
+// The course's loop (F5) for 2D rigid bodies: boxes and convex polygons against planes and each other.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "core/api/engine.h"
+#include "core/broadphase/broadphase.h"
+#include "core/rigid2d/rigid_body.h"
+
+namespace pba {
+
+/// What CoreEngine runs when a scene has boxes or polygons. Per step: forces (F6, F7, point forces with their
+/// moment F18), integration (F20, F21 with F4 or semi-implicit), then `collisionPasses` sweeps (F16) of: body
+/// pairs found by a broad phase on bounding circles (F29) and bounding boxes, SAT (F24) with the contact of F26,
+/// the impulse F27 and the correction F28; then planes: F22 contact, F23 impulse, and a push out along the normal.
+class RigidWorld {
+ public:
+  /// Why core cannot run `scene` as a rigid-body scene (empty if it can).
+  static std::string unsupported(const Scene& scene);
+  void load(const Scene& scene, const SolverSettings& settings);
+  void step();
+  std::vector<BodyState> state() const;
+
+ private:
+  struct AppliedForce {
+    std::size_t body;
+    Vec2 force, point;  // N; m, body frame
+    bool bodyFrame;
+    double until;       // s
+  };
+  void integrate();
+  void resolvePairs();
+  void resolvePlanes();
+  void refresh(std::size_t i);  // world vertices and bounding box of body i after it moved
+  double pairRestitution(std::size_t i, std::size_t j) const;
+
+  Scene scene_;
+  SolverSettings settings_;
+  double time_ = 0.0;
+  std::vector<rigid2d::RigidBody> bodies_;
+  std::vector<std::vector<Vec2>> local_, world_;  // outlines: body frame, and world frame at the current state
+  std::vector<Vec2> lo_, hi_;                      // world bounding boxes
+  std::vector<double> boundingRadius_, damping_;
+  std::vector<AppliedForce> forces_;
+  std::vector<Vec2> planePoint_, planeNormal_;
+  std::vector<double> planeRestitution_;           // [body * planes + k]
+  std::unordered_map<std::uint64_t, double> explicitPairs_;
+  std::unique_ptr<BroadPhase> broadPhase_;
+  std::vector<double> sx_, sy_, sz_;
+  std::vector<BodyPair> pairs_;
+  std::vector<Vec2> force_;     // per step: sum of forces (N) and of their moments about G (N m)
+  std::vector<double> torque_;
+};
+
+}  // namespace pba

@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: MIT
+// Event-exact motion of 2D rigid bodies for the `analytic` profile: closed-form flights (F2 for G, θ quadratic
+// under a constant couple, F20) between exact contact instants, where F23 (plane) or F27 (pair) acts at the
+// F22/F26 contact point, in their corrected forms.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/api/engine.h"
+#include "core/rigid2d/rigid_body.h"
+
+namespace pba::crosscheck {
+
+class RigidEventSimulation {
+ public:
+  /// Whether the scene has a closed-form flight: only boxes and polygons, no F7 drag, and point forces only as
+  /// couples (forces in the body frame summing to zero on each body, applied for the whole run).
+  static bool fits(const Scene& scene, std::string* why);
+  /// Finds every contact up to `horizon` (s). Returns false, with the reason, when the contacts come too often
+  /// to follow one by one (a body coming to rest by rocking or bouncing: an infinite sequence of impacts).
+  bool build(const Scene& scene, double horizon, std::string* why);
+  /// Bodies at time t.
+  std::vector<BodyState> at(double t) const;
+  /// Constant angular acceleration of body i from its couples, rad/s² (F18, F20).
+  static double angularAcceleration(const Scene& scene, std::size_t i);
+
+  static constexpr std::size_t kMaxEvents = 200;
+
+ private:
+  struct Snapshot {
+    double t;
+    std::vector<rigid2d::RigidBody> bodies;  // right after the event's impulse
+  };
+  std::vector<rigid2d::RigidBody> advance(const Snapshot& s, double t) const;
+  // Gaps of every contact candidate (body–plane, then body pairs) for bodies in these states.
+  void gaps(const std::vector<rigid2d::RigidBody>& b, std::vector<double>& out) const;
+  void apply(std::vector<rigid2d::RigidBody>& b, std::size_t candidate) const;
+
+  Scene scene_;
+  std::vector<std::vector<Vec2>> outlines_;
+  std::vector<double> alpha_;
+  std::vector<Snapshot> snapshots_;
+};
+
+/// I_G of a box (F19) or polygon (uniform density), kg m².
+double rigidInertia(const Body& b);
+
+/// A body that falls flat onto a plane: not turning, no couple, and the mean of its lowest vertices right below G
+/// along the normal, so F23 acts through G and the body moves as a point (the bounce sequence applies). Returns
+/// the height of G above its lowest point, or a negative number when the body is not such a case.
+double flatDropOffset(const Scene& scene, std::size_t body);
+
+}  // namespace pba::crosscheck
