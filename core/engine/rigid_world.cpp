@@ -33,7 +33,7 @@ void RigidWorld::load(const Scene& scene, const SolverSettings& settings) {
   PBA_ASSERT(settings.collisionPasses >= 1);
   scene_ = scene;
   settings_ = settings;
-  time_ = 0.0;
+  steps_ = 0;
   const std::size_t n = scene.bodies.size();
   bodies_.assign(n, {});
   local_.assign(n, {});
@@ -96,7 +96,7 @@ void RigidWorld::step() {
     if (bodies_.size() > 1) resolvePairs();
     resolvePlanes();
   }
-  time_ += scene_.timeStep;
+  ++steps_;
 }
 
 void RigidWorld::integrate() {
@@ -110,8 +110,9 @@ void RigidWorld::integrate() {
     // F6 weight and F7 damping act at G: no moment.
     force[i] = xy(scene_.gravity) / bodies_[i].invMass - damping_[i] * bodies_[i].velocity;
   }
+  const double t = static_cast<double>(steps_) * dt;  // start of this step (a product: no summed round-off)
   for (const AppliedForce& f : forces_) {
-    if (!(time_ < f.until)) continue;  // applied during the steps that start before `until`
+    if (!(t < f.until)) continue;  // applied during the steps that start before `until`
     const rigid2d::RigidBody& b = bodies_[f.body];
     const Vec2 F = f.bodyFrame ? Vec2(rigid2d::rotation(b.angle) * f.force) : f.force;
     const Vec2 at = rigid2d::worldPoint(b, f.point);

@@ -40,7 +40,7 @@ class RigidWorld {
 
   Scene scene_;
   SolverSettings settings_;
-  double time_ = 0.0;
+  long long steps_ = 0;  // steps taken
   std::vector<rigid2d::RigidBody> bodies_;
   std::vector<std::vector<Vec2>> local_, world_;  // outlines: body frame, and world frame at the current state
   std::vector<Vec2> lo_, hi_;                      // world bounding boxes
