@@ -191,6 +191,12 @@ std::vector<Row> rowsAt(const SceneFile& file, std::size_t index, RunCache& runs
   const std::vector<Item> ref = failure.empty() ? select(c, referenceItems(c, runs, body, meas, &failure)) : meas;
   if (!failure.empty()) return base.verdict = "n/a", base.note = failure, std::vector<Row>{base};
   const std::size_t n = c.count > 0 ? static_cast<std::size_t>(c.count) : ref.size();
+  if (n == 0) {  // nothing to compare is a failure of the check, never a silent pass
+    base.verdict = informational ? "info" : "fail";
+    base.note = "the metric found nothing to measure (" + std::to_string(meas.size()) + " measured item(s), " +
+                std::to_string(ref.size()) + " reference item(s)" + (c.until > 0 ? ", window until " + std::to_string(c.until) + " s" : "") + ")";
+    return {base};
+  }
   const Expr tol = Expr::parse(c.tolerance);
   const Expr expected = Expr::parse(c.expected.empty() ? "0" : c.expected);
   std::vector<Row> rows;
