@@ -125,8 +125,13 @@ bool RigidEventSimulation::build(const Scene& scene, double horizon, std::string
   const double h = scene.timeStep / 4.0;
   std::vector<double> before, after;
   gaps(s.bodies, before);
-  std::vector<bool> armed(before.size());
-  for (std::size_t c = 0; c < before.size(); ++c) armed[c] = before[c] > 0.0;
+  for (double gap : before) {
+    if (gap <= 0.0) {
+      if (why) *why = "bodies start touching or overlapping: a resting contact has no event-exact solution";
+      return false;
+    }
+  }
+  std::vector<bool> armed(before.size(), true);
   double t = s.t;
   while (t < horizon) {
     const double t1 = std::min(horizon, t + h);

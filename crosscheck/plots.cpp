@@ -82,19 +82,20 @@ constexpr std::size_t kMaxPlottedBodies = 8;  // above this, one curve per profi
 constexpr std::size_t kPointsPerCurve = 400;
 
 
+// What a curve shows of body b at sample i.
+using Extract = double (*)(const Scene&, const HeightFrame&, const BodyState&);
+
 // The plotted curves of a run: one per body, or their mean for a many-body scene.
-std::vector<std::vector<double>> plottedHeights(const Scene& s, const Trajectory& tr) {
+std::vector<std::vector<double>> plottedCurves(const Scene& s, const Trajectory& tr, Extract value) {
   const std::size_t stride = std::max<std::size_t>(1, tr.sampleCount() / kPointsPerCurve);
   const bool mean = tr.bodyCount > kMaxPlottedBodies;
   std::vector<std::vector<double>> curves(mean ? 1 : tr.bodyCount);
-  // What is plotted of a body: the height of its lowest point, or x when there is no gravity.
-  const bool alongX = s.gravity.norm() == 0.0;
   std::vector<HeightFrame> frames;
   for (std::size_t b = 0; b < tr.bodyCount; ++b) frames.push_back(HeightFrame::of(s, b));
   for (std::size_t i = 0; i < tr.sampleCount(); i += stride) {
     double sum = 0.0;
     for (std::size_t b = 0; b < tr.bodyCount; ++b) {
-      const double h = alongX ? tr.at(i, b).position.x() : frames[b].height(tr.at(i, b));
+      const double h = value(s, frames[b], tr.at(i, b));
       if (mean) sum += h;
       else curves[b].push_back(h);
     }
@@ -102,22 +103,21 @@ std::vector<std::vector<double>> plottedHeights(const Scene& s, const Trajectory
   }
   return curves;
 }
-}  // namespace
 
-std::string trajectorySvg(const SceneResult& r) {
+// Every profile's curves on one time axis.
+std::string curvesSvg(const SceneResult& r, Extract value, const std::string& what) {
   const Scene& s = r.file.scene;
   Axes a{0.0, s.duration(), 1e300, -1e300};
   std::vector<std::vector<std::vector<double>>> curves;  // per run, per curve, per plotted sample
   for (const Trajectory& tr : r.runs) {
-    curves.push_back(tr.ok() ? plottedHeights(s, tr) : std::vector<std::vector<double>>{});
+    curves.push_back(tr.ok() ? plottedCurves(s, tr, value) : std::vector<std::vector<double>>{});
     for (const auto& c : curves.back())
       for (double h : c) a.y0 = std::min(a.y0, h), a.y1 = std::max(a.y1, h);
   }
   if (a.y0 > a.y1) a.y0 = 0.0, a.y1 = 1.0;  // nothing ran
   if (a.y1 - a.y0 < 1e-9) a.y1 = a.y0 + 1.0;
   const bool mean = s.bodies.size() > kMaxPlottedBodies;
-  const char* what = s.gravity.norm() == 0.0 ? "x (m)" : "height of lowest point (m)";
-  std::string svg = frame(a, "t (s)", mean ? std::string("mean of ") + what : std::string(what));
+  std::string svg = frame(a, "t (s)", mean ? "mean of " + what : what);
   std::size_t slot = 0;
   for (std::size_t p = 0; p < r.runs.size(); ++p) {
     const Trajectory& tr = r.runs[p];
@@ -133,6 +133,21 @@ std::string trajectorySvg(const SceneResult& r) {
     svg += legend(slot++, tr.profile, colour, dash);
   }
   return svg + "</svg>\n";
+}
+
+// The height of the lowest point, or x when there is no gravity.
+double heightOrX(const Scene& s, const HeightFrame& f, const BodyState& b) {
+  return s.gravity.norm() == 0.0 ? b.position.x() : f.height(b);
+}
+double angleOf(const Scene&, const HeightFrame&, const BodyState& b) { return b.angle; }
+}  // namespace
+
+std::string trajectorySvg(const SceneResult& r) {
+  return curvesSvg(r, heightOrX, r.file.scene.gravity.norm() == 0.0 ? "x (m)" : "height of lowest point (m)");
+}
+
+std::string angleSvg(const SceneResult& r) {
+  return r.file.scene.hasRigid2D() ? curvesSvg(r, angleOf, "angle theta (rad)") : std::string();
 }
 
 namespace {

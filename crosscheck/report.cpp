@@ -131,6 +131,7 @@ void writeReport(const std::vector<SceneResult>& results, const std::string& out
     for (const SceneResult& r : results) {
       const std::string& name = r.file.scene.name;
       writeFile(tmp / "plots" / (name + "_trajectory.svg"), trajectorySvg(r));
+      if (r.file.scene.hasRigid2D()) writeFile(tmp / "plots" / (name + "_angle.svg"), angleSvg(r));
       if (hasApexPlot(r)) {
         writeFile(tmp / "plots" / (name + "_apex.svg"), apexSvg(r));
         writeFile(tmp / "plots" / (name + "_apex_deviation.svg"), apexDeviationSvg(r));

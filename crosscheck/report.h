@@ -23,6 +23,7 @@ std::string formatNumber(double v);
 
 /// SVG plots (plots.cpp): heights against time for every profile, and apex heights with the tolerance band.
 std::string trajectorySvg(const SceneResult& r);
+std::string angleSvg(const SceneResult& r);  ///< theta(t) of every box and polygon; "" when the scene has none
 std::string apexSvg(const SceneResult& r);  ///< "" when the scene has no apex_heights check
 bool hasApexPlot(const SceneResult& r);     ///< whether apexSvg(r) is non-empty, without drawing it
 std::string apexDeviationSvg(const SceneResult& r);  ///< judged profiles only: measured - reference, band ± tolerance

@@ -135,6 +135,7 @@ std::string sceneSection(const SceneResult& r) {
                 sc.stepCount, formatNumber(sc.duration()).c_str(), sc.bodies.size(), sc.planes.size());
   s += buf;
   s += "![heights](plots/" + sc.name + "_trajectory.svg)\n";
+  if (sc.hasRigid2D()) s += "![angle theta(t)](plots/" + sc.name + "_angle.svg)\n";
   if (hasApexPlot(r)) {
     s += "![apex heights](plots/" + sc.name + "_apex.svg)\n";
     s += "![apex deviation from the reference, with the tolerance band](plots/" + sc.name + "_apex_deviation.svg)\n";

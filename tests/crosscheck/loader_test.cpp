@@ -69,7 +69,7 @@ std::string joined(const std::vector<std::string>& messages) {
 const std::string kFullScene = R"(name = "full"
 title = "Every key"
 note = "Round trip of every key the loader knows."
-dimension = 2
+dimension = 3
 gravity = [0.0, -9.5, 0.25]
 dt = 0.002
 duration = 3
@@ -136,7 +136,7 @@ TEST(Loader, ValidSceneRoundTripsEveryKey) {
   EXPECT_EQ(s.name, "full");
   EXPECT_EQ(s.title, "Every key");
   EXPECT_EQ(s.note, "Round trip of every key the loader knows.");
-  EXPECT_EQ(s.dimension, 2);
+  EXPECT_EQ(s.dimension, 3);
   EXPECT_EQ(s.gravity, Vec3(0.0, -9.5, 0.25));
   EXPECT_EQ(s.timeStep, 0.002);
   EXPECT_EQ(s.stepCount, 1500);
@@ -589,7 +589,7 @@ TEST(Loader, SweepAndOffsetKeysFollowTheMetric) {
   const std::vector<std::string> e = errorsOf(sceneWithCheck(
       "profiles = [\"core\"]\nreference = \"analytic\"\ntolerance = 0.01\noffset = 0.5\ndts = [0.01, 0.005]\n"));
   EXPECT_TRUE(
-      hasMessage(e, "t.toml:23:10: checks[0].offset: only allowed with metric 'trajectory', not 'apex_heights'"))
+      hasMessage(e, "t.toml:23:10: checks[0].offset: only allowed with metrics 'trajectory' and 'angle', not 'apex_heights'"))
       << joined(e);
   EXPECT_TRUE(hasMessageContaining(e, "t.toml:24:7: checks[0].dts: only allowed with metrics")) << joined(e);
   std::string sweep = sceneWithCheck(
@@ -676,6 +676,122 @@ TEST(Loader, EverySuiteSceneLoads) {
   }
 }
 #endif
+
+
+namespace {
+const std::string kRigidScene = R"(name = "rigid"
+title = "Boxes and polygons"
+note = "Every 2D rigid-body key."
+dimension = 2
+gravity = [0.0, -9.81, 0.0]
+dt = 0.01
+duration = 1
+sample_every = 1
+
+[[bodies]]
+name = "box"
+shape = "box"
+size = [2.0, 0.5]
+mass = 3
+position = [1.0, 2.0, 0.0]
+velocity = [0.5, -1.0, 0.0]
+angle = 0.25
+angular_velocity = -3.0
+
+[[bodies]]
+name = "tri"
+shape = "polygon"
+vertices = [[0.0, 0.0], [0.0, 3.0], [3.0, 0.0]]
+mass = 1
+position = [5.0, 2.0, 0.0]
+
+[[point_forces]]
+body = "box"
+force = [0.0, 2.0]
+point = [1.0, 0.25]
+frame = "body"
+until = 0.5
+
+[[point_forces]]
+body = "tri"
+force = [1.0, 0.0]
+
+[[checks]]
+metric = "rebound_velocity"
+body = "box"
+profiles = ["core"]
+reference = "analytic"
+quantities = ["vy", "omega"]
+until = 0.75
+tolerance = 1e-3
+why = "window and quantities"
+)";
+
+std::string rigidWith(const std::string& from, const std::string& to) {
+  std::string s = kRigidScene;
+  const std::size_t at = s.find(from);
+  if (at == std::string::npos) throw std::logic_error("no '" + from + "' in kRigidScene");
+  return s.replace(at, from.size(), to);
+}
+}  // namespace
+
+// Oracle: the keys as written, and the documented normalisation of a polygon (counter-clockwise, centroid at 0).
+TEST(Loader, RigidSceneRoundTripsEveryKey) {
+  const SceneFile f = parseSceneText(kRigidScene, "t.toml");
+  const Scene& s = f.scene;
+  ASSERT_EQ(s.bodies.size(), 2u);
+  const Body& box = s.bodies[0];
+  EXPECT_EQ(box.shape, Shape::Box);
+  EXPECT_EQ(box.size, Vec2(2.0, 0.5));
+  EXPECT_EQ(box.angle, 0.25);
+  EXPECT_EQ(box.angularVelocity, -3.0);
+  EXPECT_TRUE(box.vertices.empty());
+  EXPECT_EQ(outline(box).size(), 4u);
+  const Body& tri = s.bodies[1];
+  EXPECT_EQ(tri.shape, Shape::Polygon);
+  // Given clockwise (0,0), (0,3), (3,0): reversed to counter-clockwise, then shifted by the centroid (1, 1).
+  ASSERT_EQ(tri.vertices.size(), 3u);
+  EXPECT_EQ(tri.vertices[0], Vec2(2.0, -1.0));
+  EXPECT_EQ(tri.vertices[1], Vec2(-1.0, 2.0));
+  EXPECT_EQ(tri.vertices[2], Vec2(-1.0, -1.0));
+  ASSERT_EQ(s.pointForces.size(), 2u);
+  EXPECT_EQ(s.pointForces[0].body, "box");
+  EXPECT_EQ(s.pointForces[0].force, Vec2(0.0, 2.0));
+  EXPECT_EQ(s.pointForces[0].point, Vec2(1.0, 0.25));
+  EXPECT_EQ(s.pointForces[0].frame, ForceFrame::Body);
+  EXPECT_EQ(s.pointForces[0].until, 0.5);
+  EXPECT_EQ(s.pointForces[1].point, Vec2::Zero());  // defaults: at G, world axes, for the whole run
+  EXPECT_EQ(s.pointForces[1].frame, ForceFrame::World);
+  EXPECT_GT(s.pointForces[1].until, 1e299);
+  ASSERT_EQ(f.checks.size(), 1u);
+  EXPECT_EQ(f.checks[0].quantities, (std::vector<std::string>{"vy", "omega"}));
+  EXPECT_EQ(f.checks[0].until, 0.75);
+}
+
+// Oracle: the rules of the format for 2D rigid bodies, each reported at its key.
+TEST(Loader, RigidBodyMistakesAreReportedAtTheirKey) {
+  EXPECT_TRUE(hasMessage(errorsOf(rigidWith("dimension = 2", "dimension = 3")),
+                         "t.toml:12:9: bodies[0].shape: boxes and polygons are 2D rigid bodies (F17-F28): the scene "
+                         "needs dimension = 2"));
+  EXPECT_TRUE(hasMessage(errorsOf(rigidWith("position = [1.0, 2.0, 0.0]", "position = [1.0, 2.0, 0.5]")),
+                         "t.toml:15:12: bodies[0].position: has z = 0.5 in a 2D scene (dimension = 2): z must be 0"));
+  EXPECT_TRUE(hasMessage(errorsOf(rigidWith("size = [2.0, 0.5]", "size = [2.0, 0.0]")),
+                         "t.toml:13:8: bodies[0].size: both sides must be > 0, found [2, 0]"));
+  EXPECT_TRUE(hasMessageContaining(errorsOf(rigidWith("size = [2.0, 0.5]", "size = [2.0, 0.5]\nradius = 1.0")),
+                                   "bodies[0].radius: is for spheres; a box is given by its size"));
+  EXPECT_TRUE(hasMessageContaining(errorsOf(rigidWith("vertices = [[0.0, 0.0], [0.0, 3.0], [3.0, 0.0]]",
+                                                      "vertices = [[0.0, 0.0], [2.0, 0.0], [1.0, 0.2], [2.0, 2.0], [0.0, 2.0]]")),
+                                   "bodies[1].vertices: must outline a convex polygon"));
+  EXPECT_TRUE(hasMessageContaining(errorsOf(rigidWith("vertices = [[0.0, 0.0], [0.0, 3.0], [3.0, 0.0]]",
+                                                      "vertices = [[0.0, 0.0], [1.0, 0.0]]")),
+                                   "bodies[1].vertices: expected at least 3 points, found 2"));
+  EXPECT_TRUE(hasMessageContaining(errorsOf(rigidWith("frame = \"body\"", "frame = \"bodies\"")),
+                                   "point_forces[0].frame: unknown frame 'bodies'"));
+  const std::string sphere = rigidWith("shape = \"box\"\nsize = [2.0, 0.5]", "shape = \"sphere\"\nradius = 0.5");
+  EXPECT_TRUE(hasMessageContaining(errorsOf(sphere), "point_forces[0].body: 'box' is not a box or polygon"));
+  EXPECT_TRUE(hasMessageContaining(errorsOf(rigidWith("shape = \"box\"\nsize", "shape = \"sphere\"\nsize")),
+                                   "bodies[0].size: is for shape = \"box\" only; remove it"));
+}
 
 }  // namespace
 }  // namespace pba::crosscheck
