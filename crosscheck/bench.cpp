@@ -38,6 +38,11 @@ std::unique_ptr<Engine> benchEngine(const std::string& name, Scene& scene) {
 }
 
 double nsPerBodyStep(const std::string& name, Scene scene, int steps) {
+  if (scene.hasRigid2D() && name.rfind("core:", 0) != 0) {
+    std::string why;
+    std::unique_ptr<Engine> probe = makeEngine(name);
+    if (!probe || !probe->supports(scene, &why)) return NAN;
+  }
   std::unique_ptr<Engine> engine = benchEngine(name, scene);
   if (!engine) return NAN;
   engine->load(scene);
@@ -100,6 +105,38 @@ Scene benchScene(int n, bool settled) {
   return s;
 }
 
+Scene benchBoxScene(int n, bool settled) {
+  constexpr double kSide = 0.2;
+  Scene s;
+  s.name = settled ? "bench_boxes_settled" : "bench_boxes_active";
+  s.dimension = 2;
+  s.timeStep = 1.0 / 240.0;
+  s.stepCount = 1;
+  s.defaultMaterial.restitution = 0.3;
+  const int columns = std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n)))));
+  const double spacing = settled ? kSide : 1.5 * kSide, half = columns * spacing / 2.0;
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  s.planes = {{"floor", Vec3::Zero(), Vec3::UnitY()}, {"x0", Vec3(-half, 0, 0), Vec3::UnitX()},
+              {"x1", Vec3(half, 0, 0), -Vec3::UnitX()}};
+  for (int k = 0; k < n; ++k) {
+    const int i = k % columns, layer = k / columns;
+    Body b;
+    b.name = "b" + std::to_string(k);
+    b.shape = Shape::Box;
+    b.size = Vec2(kSide, kSide);
+    b.mass = 0.1;
+    b.position = Vec3(-half + (i + 0.5) * spacing, 0.5 * kSide + layer * spacing + (settled ? 0.0 : kSide), 0.0);
+    if (!settled) {  // agitated: tilted, moving and turning, so contacts come from the first steps
+      b.angle = 0.3 * unit(rng);
+      b.velocity = Vec3(unit(rng), unit(rng), 0.0);
+      b.angularVelocity = unit(rng);
+    }
+    s.bodies.push_back(b);
+  }
+  return s;
+}
+
 namespace {
 // Least-squares slope of log(total cost per step) against log N: 1 is linear, 2 is brute force.
 double exponent(const std::vector<int>& sizes, const std::vector<double>& nsPerBody) {
@@ -125,14 +162,16 @@ int runBench(const BenchOptions& o) {
   for (int n : o.sizes) {
     double none[2];
     long baseKb = 0;
-    inChild([&](double*) { const Scene a = benchScene(n, false), b = benchScene(n, true); (void)a, (void)b; }, none, &baseKb);
+    const bool boxes = o.scenario == "boxes";
+    auto scene = [&](bool settled) { return boxes ? benchBoxScene(n, settled) : benchScene(n, settled); };
+    inChild([&](double*) { const Scene a = scene(false), b = scene(true); (void)a, (void)b; }, none, &baseKb);
     for (const std::string& e : o.engines) {
       if (e == "core:brute" && n > o.bruteMax) continue;
       double r[2];
       long kb = 0;
       const bool ok = inChild([&](double* out) {
-        out[0] = nsPerBodyStep(e, benchScene(n, false), o.steps);
-        out[1] = nsPerBodyStep(e, benchScene(n, true), o.steps);
+        out[0] = nsPerBodyStep(e, scene(false), o.steps);
+        out[1] = nsPerBodyStep(e, scene(true), o.steps);
       }, r, &kb);
       Figures& f = fig[{e, n}];
       if (ok) f = {r[0], r[1], static_cast<double>(kb - baseKb) * 1024.0 / n};
@@ -140,32 +179,39 @@ int runBench(const BenchOptions& o) {
                    n, f.activeNs, f.settledNs, f.bytesPerBody);
     }
   }
-  std::string md = "| engine | N | active ns/body/step | settled ns/body/step | settled: Bullet / engine | peak memory B/body |\n"
-                   "|---|---|---|---|---|---|\n";
-  std::string csv = "engine,n,active_ns_per_body_step,settled_ns_per_body_step,bullet_ratio_settled,peak_bytes_per_body\n";
+  // The ratios are against the engine the issue names for the scenario: Bullet for spheres, Box2D for boxes.
+  const std::string baseline = o.scenario == "boxes" ? "box2d" : "bullet";
+  const std::string Baseline = o.scenario == "boxes" ? "Box2D" : "Bullet";
+  std::string md = "| engine | N | active ns/body/step | settled ns/body/step | active: " + Baseline +
+                   " / engine | settled: " + Baseline + " / engine | peak memory B/body |\n|---|---|---|---|---|---|---|\n";
+  std::string csv = "engine,n,active_ns_per_body_step,settled_ns_per_body_step," + baseline + "_ratio_active," +
+                    baseline + "_ratio_settled,peak_bytes_per_body\n";
   for (const std::string& e : o.engines) {
     for (int n : o.sizes) {
       if (!fig.count({e, n})) continue;
       const Figures& f = fig[{e, n}];
-      const double ratio = fig.count({"bullet", n}) ? fig[{"bullet", n}].settledNs / f.settledNs : NAN;
+      const bool base = fig.count({baseline, n}) > 0;
+      const double ratioActive = base ? fig[{baseline, n}].activeNs / f.activeNs : NAN;
+      const double ratio = base ? fig[{baseline, n}].settledNs / f.settledNs : NAN;
       md += "| " + e + " | " + std::to_string(n) + " | " + cell(f.activeNs, "%.0f") + " | " + cell(f.settledNs, "%.0f") +
-            " | " + cell(ratio, "%.1f") + " | " + cell(f.bytesPerBody, "%.0f") + " |\n";
+            " | " + cell(ratioActive, "%.1f") + " | " + cell(ratio, "%.1f") + " | " + cell(f.bytesPerBody, "%.0f") + " |\n";
       csv += e + "," + std::to_string(n) + "," + cell(f.activeNs, "%.1f") + "," + cell(f.settledNs, "%.1f") + "," +
-             cell(ratio, "%.2f") + "," + cell(f.bytesPerBody, "%.0f") + "\n";
+             cell(ratioActive, "%.2f") + "," + cell(ratio, "%.2f") + "," + cell(f.bytesPerBody, "%.0f") + "\n";
     }
   }
-  md += "\n| engine | fitted exponent of the cost per step against N (settled) |\n|---|---|\n";
+  md += "\n| engine | fitted exponent of the cost per step against N (active) | (settled) |\n|---|---|---|\n";
   for (const std::string& e : o.engines) {
     std::vector<int> ns;
-    std::vector<double> v;
+    std::vector<double> active, settled;
     for (int n : o.sizes)
-      if (fig.count({e, n})) ns.push_back(n), v.push_back(fig[{e, n}].settledNs);
-    md += "| " + e + " | " + cell(exponent(ns, v), "%.2f") + " |\n";
+      if (fig.count({e, n})) ns.push_back(n), active.push_back(fig[{e, n}].activeNs), settled.push_back(fig[{e, n}].settledNs);
+    md += "| " + e + " | " + cell(exponent(ns, active), "%.2f") + " | " + cell(exponent(ns, settled), "%.2f") + " |\n";
   }
   std::printf("%s", md.c_str());
   std::filesystem::create_directories(o.out);
-  std::ofstream(std::filesystem::path(o.out) / "bench.md") << md;
-  std::ofstream(std::filesystem::path(o.out) / "bench.csv") << csv;
+  const std::string stem = o.scenario == "boxes" ? "bench_boxes" : "bench";
+  std::ofstream(std::filesystem::path(o.out) / (stem + ".md")) << md;
+  std::ofstream(std::filesystem::path(o.out) / (stem + ".csv")) << csv;
   return 0;
 }
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// `crosscheck bench`: the cost of each engine on N spheres falling into a box (active) and on a settled pile.
+// `crosscheck bench`: the cost of each engine on N spheres falling into a box (active) and on a settled pile, or
+// on N 2D boxes falling into a container and stacked in it.
 #pragma once
 #include <string>
 #include <vector>
@@ -15,7 +16,13 @@ struct BenchOptions {
   int steps = 20;            ///< measured steps per phase
   int bruteMax = 10000;      ///< brute force is O(N²): not run above this N
   std::string out = "reports";
+  std::string scenario = "spheres";  ///< "spheres" (3D, vs Bullet) or "boxes" (2D rigid boxes, vs Box2D)
 };
+
+/// The 2D benchmark scene: N boxes 0.2 × 0.2 m (m = 0.1 kg) in a container (a floor and two walls), either
+/// falling from a loose lattice with random tilts and speeds (active) or standing in touching columns
+/// (settled), ε = 0.3, μ = 0, dt = 1/240 s.
+Scene benchBoxScene(int n, bool settled);
 
 /// The benchmark scene: N spheres (r = 0.05 m) in a box of planes, either falling from a loose lattice
 /// (active) or resting as a touching simple-cubic pile (settled), ε = 0.3, μ = 0, dt = 1/240 s.

@@ -88,12 +88,16 @@ int main(int argc, char** argv) {
   run->add_option("scenes", targets, "scene names or paths to .toml files");
   run->add_option("--engine", engines, "only these profiles (repeatable), plus the references their checks need");
   run->add_option("--out", out, "report folder")->capture_default_str();
-  CLI::App* bench = app.add_subcommand("bench", "cost per body per step of each engine on N spheres in a box");
+  CLI::App* bench = app.add_subcommand("bench", "cost per body per step of each engine on N spheres in a box, or N 2D boxes in a container");
   BenchOptions benchOptions;
   bench->add_option("--sizes", benchOptions.sizes, "numbers of spheres")->delimiter(',')->capture_default_str();
   bench->add_option("--engines", benchOptions.engines, "core:grid core:sap core:brute bullet ode")->delimiter(',');
   bench->add_option("--steps", benchOptions.steps, "measured steps per phase")->check(CLI::PositiveNumber);
-  bench->add_option("--out", benchOptions.out, "folder for bench.md and bench.csv")->capture_default_str();
+  bench->add_option("--out", benchOptions.out, "folder for bench.md and bench.csv (bench_boxes.* for boxes)")
+      ->capture_default_str();
+  bench->add_option("--scenario", benchOptions.scenario, "spheres (3D, against Bullet) or boxes (2D, against Box2D)")
+      ->check(CLI::IsMember({"spheres", "boxes"}))
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -141,7 +141,7 @@ void writeReport(const std::vector<SceneResult>& results, const std::string& out
       }
     }
     // The benchmark's files are written by `crosscheck bench`, not by the suite: carry them over.
-    for (const char* keep : {"bench.md", "bench.csv"}) {
+    for (const char* keep : {"bench.md", "bench.csv", "bench_boxes.md", "bench_boxes.csv"}) {
       if (fs::exists(target / keep)) fs::copy_file(target / keep, tmp / keep);
     }
     // Swap: the old report is moved aside, the new one renamed in, then the old one removed.
