@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/collision/polygon_contact.h"
 #include "core/response/rigid_impulse.h"
@@ -11,6 +12,13 @@
 namespace pba::crosscheck {
 namespace {
 Vec2 xy(const Vec3& v) { return Vec2(v.x(), v.y()); }
+constexpr double kLostContact = 1e-9;  // m: deeper than the bisection's round-off, a contact was missed
+std::string shortNumber(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
+}
+constexpr double kTouching = 1e-11;    // m: a vertex this close to a plane at a contact instant touches it
 
 }  // namespace
 
@@ -70,31 +78,40 @@ void RigidEventSimulation::gaps(const std::vector<rigid2d::RigidBody>& b, std::v
   out.clear();
   std::vector<std::vector<Vec2>> world(b.size());
   for (std::size_t i = 0; i < b.size(); ++i) rigid2d::worldVertices(b[i], outlines_[i], world[i]);
+  // One candidate per vertex and plane (a rocking body touches with one corner, then another), then per pair.
   for (std::size_t i = 0; i < b.size(); ++i)
-    for (const Plane& p : scene_.planes) {
-      double lowest = 1e300;
-      for (const Vec2& v : world[i]) lowest = std::min(lowest, (v - xy(p.point)).dot(xy(p.normal)));
-      out.push_back(lowest);
-    }
+    for (const Plane& p : scene_.planes)
+      for (const Vec2& v : world[i]) out.push_back((v - xy(p.point)).dot(xy(p.normal)));
   for (std::size_t i = 0; i < b.size(); ++i)
     for (std::size_t j = i + 1; j < b.size(); ++j) out.push_back(rigid2d::polygonSeparation(world[i], world[j]));
 }
 
 void RigidEventSimulation::apply(std::vector<rigid2d::RigidBody>& b, std::size_t c) const {
-  const std::size_t planes = scene_.planes.size();
   std::vector<Vec2> wi, wj;
-  if (c < b.size() * planes) {
-    const std::size_t i = c / planes;
-    const Plane& p = scene_.planes[c % planes];
-    rigid2d::worldVertices(b[i], outlines_[i], wi);
-    const Vec2 n = xy(p.normal);
-    const rigid2d::PlaneContact k = rigid2d::polygonPlaneContact(wi, xy(p.point), n);  // F22
-    if (k.hit)
-      rigid2d::applyPlaneImpulse(b[i], k.point, n, scene_.material(scene_.bodies[i].name, p.name).restitution,
-                                 FormulaVariant::Corrected);  // F23
-    return;
-  }
-  c -= b.size() * planes;
+  for (std::size_t i = 0; i < b.size(); ++i)
+    for (const Plane& p : scene_.planes) {
+      if (c >= outlines_[i].size()) {
+        c -= outlines_[i].size();
+        continue;
+      }
+      // F23 at the touching vertex that approaches fastest, repeated while one still approaches: at the exact
+      // instant only the vertices on the plane can touch (a corner of a rocking box, or two at once).
+      const Vec2 n = xy(p.normal);
+      const double e = scene_.material(scene_.bodies[i].name, p.name).restitution;
+      for (int pass = 0; pass < 32; ++pass) {
+        rigid2d::worldVertices(b[i], outlines_[i], wi);
+        std::size_t best = wi.size();
+        double fastest = 0.0;
+        for (std::size_t k = 0; k < wi.size(); ++k) {
+          if ((wi[k] - xy(p.point)).dot(n) > kTouching) continue;
+          const double un = rigid2d::pointVelocity(b[i], wi[k]).dot(n);
+          if (un < fastest) fastest = un, best = k;
+        }
+        if (best == wi.size()) break;
+        rigid2d::applyPlaneImpulse(b[i], wi[best], n, e, FormulaVariant::Corrected);  // F22, F23
+      }
+      return;
+    }
   for (std::size_t i = 0; i < b.size(); ++i)
     for (std::size_t j = i + 1; j < b.size(); ++j, --c) {
       if (c != 0) continue;
@@ -150,14 +167,25 @@ bool RigidEventSimulation::build(const Scene& scene, double horizon, std::string
       if (hi < tHit || hit == after.size()) hit = c, tHit = hi;
     }
     if (hit == after.size()) {
-      for (std::size_t c = 0; c < after.size(); ++c) armed[c] = after[c] > 0.0;
+      for (std::size_t c = 0; c < after.size(); ++c) {
+        // A disarmed candidate (touching after its impulse) that sinks deeper than round-off was missed: the
+        // bodies would pass through each other. Refuse rather than give a wrong reference.
+        if (after[c] < -kLostContact) {
+          if (why)
+            *why = "lost a contact at t = " + shortNumber(t1) + " s (a vertex sank " + shortNumber(-after[c]) +
+                   " m without an impact): the contacts come too close together to follow one by one, as when a body "
+                   "comes to rest by rocking; a check can look at an earlier window (`until`)";
+          return false;
+        }
+        armed[c] = after[c] > 0.0;
+      }
       t = t1;
       continue;
     }
     if (snapshots_.size() > kMaxEvents) {
       if (why)
-        *why = "more than " + std::to_string(kMaxEvents) + " contacts before t = " + std::to_string(tHit) +
-               " s: the bodies come to rest by rocking or bouncing, an endless sequence of ever smaller impacts; "
+        *why = "more than " + std::to_string(kMaxEvents) + " contacts before t = " + shortNumber(tHit) +
+               " s: the bodies come to rest by rocking or bouncing (an endless sequence of ever smaller impacts); "
                "a check can look at an earlier window (`until`)";
       return false;
     }
