@@ -32,15 +32,17 @@ inline bool hasParticle(const Scene& s) {
   return false;
 }
 
-/// Checks every adapter needs before building a world; on failure writes the reason to `why`.
-inline bool checkSceneShapes(const Scene& s, std::string* why) {
+/// Checks every adapter needs before building a world; on failure writes the reason to `why`. Boxes and polygons
+/// are refused unless `acceptRigid2D` (Bullet, which checks their outlines itself; ODE keeps refusing them).
+inline bool checkSceneShapes(const Scene& s, std::string* why, bool acceptRigid2D = false) {
   std::string reason;
   if (!(s.timeStep > 0.0)) reason = "timeStep must be > 0";
   for (const Body& b : s.bodies) {
     if (!reason.empty()) break;
     if (!(b.mass > 0.0)) reason = "body '" + b.name + "' needs mass > 0";
-    else if (isRigid2D(b)) reason = "'" + b.name + "' is a 2D box or polygon; this adapter runs particles and spheres";
-    else if (!isParticle(b) && !(b.radius > 0.0)) reason = "sphere '" + b.name + "' needs radius > 0";
+    else if (isRigid2D(b)) {
+      if (!acceptRigid2D) reason = "'" + b.name + "' is a 2D box or polygon; this adapter runs particles and spheres";
+    } else if (!isParticle(b) && !(b.radius > 0.0)) reason = "sphere '" + b.name + "' needs radius > 0";
   }
   for (const Plane& p : s.planes)
     if (reason.empty() && !(p.normal.norm() > 0.0)) reason = "plane '" + p.name + "' has a zero normal";

@@ -107,7 +107,9 @@ std::string checkSection(const SceneResult& r, std::size_t i) {
                   (c.mode == CheckMode::Differ ? "must DIFFER from " : "against ") +
                   (c.reference.empty() ? "`" + c.expected + "`" : "`" + c.reference + "`" +
                    (c.expected.empty() ? "" : " (expected `" + c.expected + "`)")) +
-                  (c.offset.empty() ? "" : ", expected offset `" + c.offset + "` m along g") +
+                  (c.offset.empty() ? "" : c.metric == "angle" ? ", expected offset `" + c.offset + "` rad"
+                                                               : ", expected offset `" + c.offset + "` m along g") +
+                  (c.until > 0.0 ? ", on the runs up to t = " + formatNumber(c.until) + " s" : "") +
                   "**, tolerance `" + c.tolerance + "`. Why: " + md(c.why) + "\n\n";
   s += "| profile | quantity | measured | reference | deviation | tolerance | unit | verdict |\n|---|---|---|---|---|---|---|---|\n";
   std::set<std::string> notes, infos;
