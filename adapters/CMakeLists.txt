@@ -1,6 +1,6 @@
 # Each adapter depends on pba_api only. A missing package skips the adapter; the report says "not built".
 if(BULLET64_FOUND)
-  add_library(pba_bullet STATIC bullet/bullet_engine.cpp bullet/product_rule.cpp)
+  add_library(pba_bullet STATIC bullet/bullet_engine.cpp bullet/product_rule.cpp bullet/rigid2d.cpp)
   target_link_libraries(pba_bullet PUBLIC pba_api PRIVATE PkgConfig::BULLET64)
   target_compile_definitions(pba_bullet PUBLIC PBA_HAVE_BULLET=1)
 endif()

@@ -223,33 +223,32 @@ std::optional<std::vector<T>> readElements(const toml::array& a, const std::stri
 }
 }  // namespace
 
-std::optional<Vec3> readVec3(const toml::node& node, const std::string& key, Problems& problems) {
+namespace {
+// Exactly `n` finite numbers from `node` (an array), or nothing with the problem reported.
+std::optional<std::vector<double>> readNumbers(const toml::node& node, const std::string& key, std::size_t n,
+                                               Problems& problems) {
   const toml::array* a = node.as_array();
+  const std::string count = std::to_string(n);
   if (!a) {
-    problems.add(posOf(node.source()), key, "expected an array of 3 numbers, found " + typeName(node));
+    problems.add(posOf(node.source()), key, "expected an array of " + count + " numbers, found " + typeName(node));
     return std::nullopt;
   }
-  if (a->size() != 3) {
-    problems.add(posOf(node.source()), key, "expected 3 numbers, found " + std::to_string(a->size()));
+  if (a->size() != n) {
+    problems.add(posOf(node.source()), key, "expected " + count + " numbers, found " + std::to_string(a->size()));
     return std::nullopt;
   }
-  const std::optional<std::vector<double>> v = readElements<double>(
+  return readElements<double>(
       *a, key, [&](const toml::node& e, const std::string& k) { return readNumber(e, k, problems); });
+}
+}  // namespace
+
+std::optional<Vec3> readVec3(const toml::node& node, const std::string& key, Problems& problems) {
+  const std::optional<std::vector<double>> v = readNumbers(node, key, 3, problems);
   return v ? std::optional<Vec3>(Vec3((*v)[0], (*v)[1], (*v)[2])) : std::nullopt;
 }
 
 std::optional<Vec2> readVec2(const toml::node& node, const std::string& key, Problems& problems) {
-  const toml::array* a = node.as_array();
-  if (!a) {
-    problems.add(posOf(node.source()), key, "expected an array of 2 numbers, found " + typeName(node));
-    return std::nullopt;
-  }
-  if (a->size() != 2) {
-    problems.add(posOf(node.source()), key, "expected 2 numbers, found " + std::to_string(a->size()));
-    return std::nullopt;
-  }
-  const std::optional<std::vector<double>> v = readElements<double>(
-      *a, key, [&](const toml::node& e, const std::string& k) { return readNumber(e, k, problems); });
+  const std::optional<std::vector<double>> v = readNumbers(node, key, 2, problems);
   return v ? std::optional<Vec2>(Vec2((*v)[0], (*v)[1])) : std::nullopt;
 }
 

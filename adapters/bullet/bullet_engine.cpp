@@ -1,18 +1,22 @@
 // SPDX-License-Identifier: MIT
-// Bullet adapter: spheres and particles among static planes, spheres and triangles, with gravity (F6),
-// damping (F7) and ε, μ per pair (F11) through Bullet's product rule.
+// Bullet adapter: spheres and particles among static planes, spheres and triangles, or 2D boxes and polygons
+// (F17–F23) as planar prisms, with gravity (F6), damping (F7), point forces (F18) and ε, μ per pair (F11)
+// through Bullet's product rule.
 #include "adapters/bullet/bullet_engine.h"
 
 #include <btBulletDynamicsCommon.h>
 
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "adapters/bullet/bullet_settings.h"
 #include "adapters/bullet/convert.h"
 #include "adapters/bullet/product_rule.h"
+#include "adapters/bullet/rigid2d.h"
 
 namespace pba::adapters {
 namespace {
@@ -29,30 +33,15 @@ constexpr int kStaticForParticlesBit = 1 << 3;
 constexpr int kSphereMask = kSphereBit | kParticleBit | kStaticForSpheresBit;
 constexpr int kParticleMask = kSphereBit | kStaticForParticlesBit;
 
-constexpr const char* kTextbookSettings =
-    "stepSimulation(dt,1,dt), asserted to return 1; btDiscreteDynamicsWorld + btDbvtBroadphase + "
-    "btCollisionDispatcher(btDefaultCollisionConfiguration) + btSequentialImpulseConstraintSolver (10 iterations); "
-    "btSphereShape, btStaticPlaneShape(n, n.p); static sphere = mass-0 btRigidBody with btSphereShape; triangle = "
-    "mass-0 btRigidBody with a btBvhTriangleMeshShape over a one-triangle btTriangleMesh (a,b,c; Bullet's "
-    "sphere-triangle test is two-sided); particle = 1 mm sphere against planes and triangles moved back 1 mm and "
-    "static spheres shrunk 1 mm (contact at its centre; it meets a dynamic sphere at r + 1 mm); "
-    "contactProcessingThreshold=0 on every object (no speculative contacts); splitImpulse=on, "
-    "splitImpulsePenetrationThreshold=0; restitutionVelocityThreshold=0; restitution and friction: one value per "
-    "object, solved so that each touching pair's product (Bullet's rule) is the scene's value (sqrt(e) per body "
-    "when every pair has e), scenes with no such values refused; deactivation disabled; F7 as "
-    "applyCentralForce(-k v) before each step; no motion states, state from getWorldTransform; btScalar=double";
-constexpr const char* kDefaultsSettings =
-    "stepSimulation(dt,1,dt), asserted to return 1; same world, solver and shapes as 'bullet'; "
-    "contactProcessingThreshold=BT_LARGE_FLOAT (default: speculative contacts); splitImpulse=on, "
-    "splitImpulsePenetrationThreshold=-0.04 (default: Baumgarte 0.2 below 4 cm); restitutionVelocityThreshold=0.2 "
-    "m/s (default); restitution: one value per object as in 'bullet' (product rule); friction 0.5 per object "
-    "(default, scene mu ignored); sleeping on (default: 2 s below 0.8 m/s); F7 as setDamping(1-exp(-k/m), 0) "
-    "(Bullet's v *= (1-d)^dt, i.e. exp(-k dt/m) per step); no motion states, state from getWorldTransform; "
-    "btScalar=double";
-
 /// Per-object restitution and friction (ObjectIds order) for the product rule.
 struct ObjectMaterials {
   std::vector<double> e, mu;
+};
+
+/// A point force of the scene (F18), with its body's index.
+struct BodyForce {
+  std::size_t body;
+  PointForce force;
 };
 
 class BulletEngine final : public Engine {
@@ -64,7 +53,7 @@ class BulletEngine final : public Engine {
 
   std::string name() const override { return textbook() ? "bullet" : "bullet-defaults"; }
   bool supports(const Scene& scene, std::string* whyNot) const override {
-    return checkSceneShapes(scene, whyNot) && factor(scene, nullptr, whyNot);
+    return checkSceneShapes(scene, whyNot, true) && checkPlanar(scene, whyNot) && factor(scene, nullptr, whyNot);
   }
   void load(const Scene& scene) override;
   void step() override;
@@ -73,9 +62,13 @@ class BulletEngine final : public Engine {
 
  private:
   bool textbook() const { return profile_ == EngineProfile::Textbook; }
+  /// m: collision margin of the prisms (the textbook's measured choice, or Bullet's default).
+  double margin() const;
+  /// Boxes and polygons: the checks of rigid2DProblem (always true for scenes of spheres and particles).
+  bool checkPlanar(const Scene& scene, std::string* why) const;
   bool factor(const Scene& scene, ObjectMaterials* out, std::string* why) const;
   void clear();
-  void createWorld(const Vec3& gravity);
+  void createWorld(const Vec3& gravity, bool planar);
   void addStatics(const Scene& scene, const ObjectMaterials& m);
   void addStatic(btCollisionShape* shape, const Vec3& origin, double e, double mu, bool forParticles);
   btCollisionShape* triangleShape(const Triangle& t, double back);
@@ -83,7 +76,11 @@ class BulletEngine final : public Engine {
 
   EngineProfile profile_;
   double dt_ = 0.0;                 ///< s
+  std::int64_t steps_ = 0;          ///< steps taken since load; the next one starts at steps_ · dt
   std::vector<double> k_;           ///< F7 coefficient per body for applyCentralForce, N·s/m (Textbook)
+  std::vector<BodyForce> forces_;   ///< F18
+  std::vector<bool> planar_;        ///< per body: a box or polygon (angle tracked, z zeroed)
+  std::vector<UnwrappedAngle> angles_;  ///< per body (spheres keep 0)
   // Members are destroyed bottom-up, but clear() does it explicitly: the world (with its pairs) goes first.
   std::unique_ptr<btDefaultCollisionConfiguration> config_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
@@ -95,6 +92,16 @@ class BulletEngine final : public Engine {
   std::vector<std::unique_ptr<btRigidBody>> statics_;
   std::vector<std::unique_ptr<btRigidBody>> bodies_;  ///< scene order
 };
+
+double BulletEngine::margin() const { return textbook() ? kTextbookMargin : CONVEX_DISTANCE_MARGIN; }
+
+bool BulletEngine::checkPlanar(const Scene& scene, std::string* why) const {
+  std::string reason;
+  if (scene.hasRigid2D()) reason = rigid2DProblem(scene, margin());
+  else if (!scene.pointForces.empty()) reason = "point forces act on boxes and polygons only (F18)";
+  if (why && !reason.empty()) *why = reason;
+  return reason.empty();
+}
 
 bool BulletEngine::factor(const Scene& scene, ObjectMaterials* out, std::string* why) const {
   const MaterialIndex index(scene);
@@ -138,21 +145,37 @@ void BulletEngine::clear() {
   dispatcher_.reset();
   config_.reset();
   k_.clear();
+  forces_.clear();
+  planar_.clear();
+  angles_.clear();
+  steps_ = 0;
 }
 
 void BulletEngine::load(const Scene& scene) {
   std::string why;
   ObjectMaterials m;
-  if (!checkSceneShapes(scene, &why) || !factor(scene, &m, &why)) throw std::invalid_argument(name() + ": " + why);
+  if (!checkSceneShapes(scene, &why, true) || !checkPlanar(scene, &why) || !factor(scene, &m, &why))
+    throw std::invalid_argument(name() + ": " + why);
   clear();
   dt_ = scene.timeStep;
-  createWorld(scene.gravity);
+  createWorld(scene.gravity, scene.hasRigid2D());
   addStatics(scene, m);
   for (std::size_t i = 0; i < scene.bodies.size(); ++i)
     addBody(scene.bodies[i], m.e[i], textbook() ? m.mu[i] : 0.0, scene.dampingOf(i));
+  for (const PointForce& f : scene.pointForces)
+    for (std::size_t i = 0; i < scene.bodies.size(); ++i)
+      if (scene.bodies[i].name == f.body) forces_.push_back({i, f});
 }
-void BulletEngine::createWorld(const Vec3& gravity) {
+
+void BulletEngine::createWorld(const Vec3& gravity, bool planar) {
   config_ = std::make_unique<btDefaultCollisionConfiguration>();
+  if (textbook() && planar) {
+    // Convex–plane and hull pairs add one contact per step by default, so a box landing flat would take its
+    // whole impulse at one corner; perturbed queries collect a face's corners in the same step (the header's
+    // multipoint option, btDefaultCollisionConfiguration.h:104-108). Box pairs already get a full manifold.
+    config_->setPlaneConvexMultipointIterations(3, 3);
+    config_->setConvexConvexMultipointIterations(3, 3);
+  }
   dispatcher_ = std::make_unique<btCollisionDispatcher>(config_.get());
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   solver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
@@ -216,18 +239,35 @@ void BulletEngine::addStatic(btCollisionShape* shape, const Vec3& origin, double
 }
 
 void BulletEngine::addBody(const Body& b, double restitution, double friction, double k) {
-  shapes_.push_back(std::make_unique<btSphereShape>(collisionRadius(b)));
+  const bool planar = isRigid2D(b);
   btVector3 inertia(0.0, 0.0, 0.0);
-  shapes_.back()->calculateLocalInertia(b.mass, inertia);
+  if (planar) {
+    // F19: the planar I_G about z, computed here; btConvexHullShape::calculateLocalInertia would use its AABB.
+    shapes_.push_back(makePrism(b, margin()));
+    inertia = prismInertia(b);
+  } else {
+    shapes_.push_back(std::make_unique<btSphereShape>(collisionRadius(b)));
+    shapes_.back()->calculateLocalInertia(b.mass, inertia);
+  }
   btRigidBody::btRigidBodyConstructionInfo info(b.mass, nullptr, shapes_.back().get(), inertia);
   info.m_startWorldTransform.setIdentity();
   info.m_startWorldTransform.setOrigin(toBt(b.position));
+  if (planar) info.m_startWorldTransform.setRotation(btQuaternion(btVector3(0.0, 0.0, 1.0), b.angle));
   info.m_restitution = restitution;
   if (textbook()) info.m_friction = friction;
   bodies_.push_back(std::make_unique<btRigidBody>(info));
   btRigidBody& body = *bodies_.back();
   body.setLinearVelocity(toBt(b.velocity));
   body.setAngularVelocity(btVector3(0.0, 0.0, b.angularVelocity));
+  if (planar) {
+    // F17 in the plane: G moves in xy and the body turns about z only.
+    body.setLinearFactor(btVector3(1.0, 1.0, 0.0));
+    body.setAngularFactor(btVector3(0.0, 0.0, 1.0));
+    // F20 about a principal axis has no gyroscopic term; Bullet's implicit one only adds round-off to ω.
+    if (textbook()) body.setFlags(body.getFlags() & ~BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
+  }
+  planar_.push_back(planar);
+  angles_.emplace_back(planar ? b.angle : 0.0, body.getWorldTransform());
   world_->addRigidBody(&body, isParticle(b) ? kParticleBit : kSphereBit,
                        isParticle(b) ? kParticleMask : kSphereMask);
   if (textbook()) {
@@ -246,19 +286,31 @@ void BulletEngine::step() {
   // F7 (Textbook): F = -k v from the velocity at the start of the step; Bullet clears forces after each call.
   for (std::size_t i = 0; i < bodies_.size(); ++i)
     if (k_[i] != 0.0) bodies_[i]->applyCentralForce(-k_[i] * bodies_[i]->getLinearVelocity());
-  // Exactly one internal step of dt: no accumulator, no interpolation (notes §7.1).
+  const double t = static_cast<double>(steps_) * dt_;  // time at the start of this step
+  for (const BodyForce& f : forces_)
+    if (f.force.until > t) applyPointForce(*bodies_[f.body], f.force);  // F18
+  // Exactly one internal step of dt: no accumulator, no interpolation (notes §7.1); it clears the forces.
   if (world_->stepSimulation(dt_, 1, dt_) != 1)
     throw std::runtime_error(name() + ": stepSimulation(dt,1,dt) did not take exactly one substep");
+  ++steps_;
+  for (std::size_t i = 0; i < bodies_.size(); ++i)
+    if (planar_[i]) angles_[i].update(bodies_[i]->getWorldTransform());
 }
 
 std::vector<BodyState> BulletEngine::state() const {
   std::vector<BodyState> out;
   out.reserve(bodies_.size());
-  for (const auto& b : bodies_) {
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    const btRigidBody& b = *bodies_[i];
     BodyState s;
-    s.position = fromBt(b->getWorldTransform().getOrigin());  // never the (interpolated) motion state
-    s.velocity = fromBt(b->getLinearVelocity());
-    s.angularVelocity = b->getAngularVelocity().z();
+    s.position = fromBt(b.getWorldTransform().getOrigin());  // never the (interpolated) motion state
+    s.velocity = fromBt(b.getLinearVelocity());
+    s.angularVelocity = b.getAngularVelocity().z();
+    if (planar_[i]) {  // the plane z = 0, which the linear factor keeps anyway
+      s.position.z() = 0.0;
+      s.velocity.z() = 0.0;
+      s.angle = angles_[i].angle();
+    }
     out.push_back(s);
   }
   return out;
