@@ -14,6 +14,7 @@
 #include "crosscheck/profiles.h"
 #include "crosscheck/report.h"
 #include "crosscheck/suite.h"
+#include "crosscheck/verify.h"
 
 namespace fs = std::filesystem;
 using namespace pba::crosscheck;
@@ -98,6 +99,13 @@ int main(int argc, char** argv) {
   bench->add_option("--scenario", benchOptions.scenario, "spheres (3D, against Bullet) or boxes (2D, against Box2D)")
       ->check(CLI::IsMember({"spheres", "boxes"}))
       ->capture_default_str();
+  CLI::App* verify = app.add_subcommand("verify", "grade a trajectory CSV written by your own solver against a scene's checks");
+  VerifyOptions verifyOptions;
+  verify->add_option("--scene", verifyOptions.scene, "scene name or path to a .toml file")->required();
+  verify->add_option("--trajectory", verifyOptions.trajectory, "CSV with columns t,body,x,y (optional z,vx,vy,vz,angle,omega)")
+      ->required();
+  verify->add_option("--as", verifyOptions.as, "the scheme your solver implements: core (F4, explicit) or core-symplectic")
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
@@ -110,6 +118,10 @@ int main(int argc, char** argv) {
   try {
     if (*list) return listCommand(scenesDir);
     if (*bench) return runBench(benchOptions);
+    if (*verify) {
+      verifyOptions.scenesDir = scenesDir;
+      return runVerify(verifyOptions, std::cout);
+    }
     return runCommand(targets, engines, out, scenesDir);
   } catch (const InputError& e) {
     for (const std::string& m : e.messages()) std::cerr << m << "\n";

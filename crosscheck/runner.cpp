@@ -63,9 +63,29 @@ Scene RunCache::windowed(double dt) const {
   return s;
 }
 
+void RunCache::inject(const std::string& profile, Trajectory tr) {
+  injected_[profile] = std::move(tr);
+  for (auto it = runs_.begin(); it != runs_.end();) it = std::get<0>(it->first) == profile ? runs_.erase(it) : std::next(it);
+}
+
 const Trajectory& RunCache::get(const std::string& profile, double dt) {
-  const int passes = profile.rfind("core", 0) == 0 ? passes_ : 0;
+  const auto injected = injected_.find(profile);
+  const int passes = profile.rfind("core", 0) == 0 && injected == injected_.end() ? passes_ : 0;
   Scene s = windowed(dt);
+  if (injected != injected_.end()) {
+    const auto key = std::make_tuple(profile, dt, 0, s.stepCount);
+    auto it = runs_.find(key);
+    if (it != runs_.end()) return it->second;
+    Trajectory tr = injected->second;
+    if (dt != scene_.timeStep) {
+      tr.states.clear();
+      tr.status = RunStatus::NotApplicable;
+      tr.message = "a trajectory read from a file has one time step; this check runs the scene at other time steps";
+    } else {
+      tr.states.resize(std::min(tr.states.size(), (static_cast<std::size_t>(s.stepCount) + 1) * tr.bodyCount));
+    }
+    return runs_.emplace(key, std::move(tr)).first->second;
+  }
   const auto key = std::make_tuple(profile, dt, passes, s.stepCount);
   auto it = runs_.find(key);
   if (it != runs_.end()) return it->second;

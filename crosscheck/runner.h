@@ -38,12 +38,16 @@ class RunCache {
   void setWindow(double until) { until_ = until; }
   /// The scene as later get() calls run it at `dt` (duration cut to the window).
   Scene windowed(double dt) const;
+  /// Uses `tr` (a whole run at the scene's dt, e.g. read from a file) as the run of `profile`: get() returns it,
+  /// cut to the window; at another dt it is "n/a" (a file has one time step).
+  void inject(const std::string& profile, Trajectory tr);
 
  private:
   Scene scene_;
   int passes_ = 0;
   double until_ = 0.0;
   std::map<std::tuple<std::string, double, int, int>, Trajectory> runs_;
+  std::map<std::string, Trajectory> injected_;
 };
 
 struct SceneResult {

@@ -22,7 +22,8 @@ file(GLOB PBA_CROSSCHECK_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cro
 add_executable(crosscheck_tests ${PBA_CROSSCHECK_TESTS})
 target_link_libraries(crosscheck_tests PRIVATE pba_crosscheck GTest::gtest_main)
 target_compile_definitions(crosscheck_tests PRIVATE PBA_SCENES_DIR="${PBA_SCENES_DIR}"
-                                                     PBA_CROSSCHECK_EXE="$<TARGET_FILE:crosscheck>")
+                                                     PBA_CROSSCHECK_EXE="$<TARGET_FILE:crosscheck>"
+                                                     PBA_BOUNCE_SOLVER_EXE="$<TARGET_FILE:bounce_solver>")
 gtest_discover_tests(crosscheck_tests DISCOVERY_TIMEOUT 60)
 
 # The suite: every scene x profile is a ctest case (label `suite`). A profile the scene cannot express
