@@ -9,6 +9,7 @@
 #include "crosscheck/catalog.h"
 #include "crosscheck/expr.h"
 #include "crosscheck/profiles.h"
+#include "crosscheck/errata.h"
 #include "crosscheck/report.h"
 
 namespace pba::crosscheck {
@@ -152,7 +153,7 @@ std::string sceneSection(const SceneResult& r) {
 }  // namespace
 
 std::string summaryMarkdown(const std::vector<SceneResult>& results) {
-  std::string s = header(results) + matrix(results);
+  std::string s = header(results) + matrix(results) + errataMarkdown(results);
   for (const SceneResult& r : results) s += sceneSection(r);
   return s;
 }

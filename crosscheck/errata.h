@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: MIT
+// The errata report: one row per formula that FORMULAS.md corrects, with the scene that shows the difference and
+// the difference measured there (core-printed against the reference, and the corrected core beside it).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "crosscheck/runner.h"
+
+namespace pba::crosscheck {
+
+/// One correction of FORMULAS.md and where the suite measures it.
+struct Erratum {
+  std::string id;          ///< "F23"
+  std::string what;        ///< "polygon vs plane: angular update"
+  std::string printed;     ///< the form as printed
+  std::string corrected;   ///< the corrected form
+  std::string scene;       ///< the scene whose `differ` check pins it
+  std::string metric;      ///< the metric of that check
+  std::string quantity;    ///< the item shown (e.g. "omega")
+};
+
+const std::vector<Erratum>& errata();
+
+/// The markdown section: a table with, per erratum, the printed and corrected forms, the scene, the printed
+/// form's measured value against its reference and the corrected core's value (or why it was not measured).
+std::string errataMarkdown(const std::vector<SceneResult>& results);
+
+}  // namespace pba::crosscheck
