@@ -7,7 +7,9 @@ add_library(pba_core STATIC
   engine/core_engine.cpp
   engine/rigid_world.cpp
   integrators/euler.cpp
+  integrators/runge_kutta.cpp
   forces/forces.cpp
+  forces/force_field.cpp
   collision/point_plane.cpp
   collision/sphere_sphere.cpp
   response/sphere_sphere.cpp

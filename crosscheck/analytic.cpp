@@ -96,6 +96,7 @@ AnalyticEngine::RigidMode AnalyticEngine::rigidMode(const Scene& scene, std::str
 
 bool AnalyticEngine::supports(const Scene& scene, std::string* whyNot) const {
   std::string why;
+  if (scene.hasPairForces()) return ForceOracle::fits(scene, whyNot);  // F8, F9
   if (scene.hasRigid2D()) {
     if (rigidMode(scene, &why) != RigidMode::None) return true;
     if (whyNot) *whyNot = why;
@@ -124,6 +125,11 @@ void AnalyticEngine::load(const Scene& scene) {
   if (!supports(scene, &why)) throw std::invalid_argument(why);
   scene_ = scene;
   stepIndex_ = 0;
+  pairForces_ = scene.hasPairForces();
+  if (pairForces_) {
+    forceOracle_.load(scene);
+    return;
+  }
   const RigidMode rigid = scene.hasRigid2D() ? rigidMode(scene, &why) : RigidMode::None;
   rigidEvents_ = rigid == RigidMode::Events;
   if (rigidEvents_) {
@@ -151,6 +157,7 @@ void AnalyticEngine::load(const Scene& scene) {
 
 std::vector<BodyState> AnalyticEngine::state() const {
   const double t = static_cast<double>(stepIndex_) * scene_.timeStep;
+  if (pairForces_) return forceOracle_.at(t);
   if (rigidEvents_) return rigidSim_.at(t);
   if (events_) return eventSim_.at(t);
   std::vector<BodyState> out(scene_.bodies.size());
@@ -183,7 +190,9 @@ std::string AnalyticEngine::settings() const {
          "along the unit normal at contact (F11, F14), simultaneous contacts resolved one pair at a time; boxes and "
          "polygons: G by F2, theta = theta0 + omega0 t + alpha t^2 / 2 under a constant couple (F18, F20), a flat "
          "drop as a point, otherwise flights between exact contact instants (bisection to 1e-15 s) with F23 or F27 "
-         "(corrected) at the F22/F26 contact point, at most 200 contacts";
+         "(corrected) at the F22/F26 contact point, at most 200 contacts; one body on a spring to an anchor (F8, "
+         "with F7 underdamped): x_eq + exp(-zeta omega t) (y0 cos omega_d t + (v0 + zeta omega y0)/omega_d sin "
+         "omega_d t); two bodies on a circular F9 orbit: the separation turns at Omega = sqrt(G (m1 + m2) / r^3)";
 }
 
 }  // namespace pba::crosscheck

@@ -5,6 +5,7 @@
 
 #include "core/api/engine.h"
 #include "crosscheck/analytic_events.h"
+#include "crosscheck/analytic_oscillator.h"
 #include "crosscheck/analytic_rigid.h"
 
 namespace pba::crosscheck {
@@ -48,6 +49,8 @@ class AnalyticEngine final : public Engine {
   EventSimulation eventSim_;
   bool rigidEvents_ = false;
   RigidEventSimulation rigidSim_;
+  bool pairForces_ = false;  // springs or attractions: the oscillator or the circular orbit
+  ForceOracle forceOracle_;
   std::vector<Track> tracks_;
   long long stepIndex_ = 0;
 };

@@ -5,16 +5,18 @@
 
 namespace pba::crosscheck {
 const std::vector<std::string>& profileNames() {
+  // The Runge-Kutta profiles come last: a profile's place sets its column and its plot style in every report, so
+  // appending them left the earlier reports as they were.
   static const std::vector<std::string> names = {"analytic", "core", "core-symplectic", "core-printed", "bullet",
                                                  "bullet-defaults", "ode", "ode-defaults", "box2d",
-                                                 "box2d-defaults"};
+                                                 "box2d-defaults", "core-midpoint", "core-rk4"};
   return names;
 }
 const std::vector<std::string>& metricNames() {
   static const std::vector<std::string> names = {
-      "apex_heights", "impact_times", "rest_height", "time_to_rest", "trajectory", "energy_drift",
+      "apex_heights", "impact_times", "rest_height", "max_depth", "time_to_rest", "trajectory", "energy_drift",
       "convergence_order", "error_sign", "final_velocity", "final_direction", "rebound_velocity",
-      "angle", "rest_tilt", "displacement",
+      "angle", "rest_tilt", "displacement", "period", "amplitude_growth", "stability_limit",
       // over all bodies (no `body` key):
       "total_momentum_change", "total_energy_change", "max_penetration", "mean_height", "max_speed",
       "kinetic_energy", "mass_center_drift"};

@@ -4,13 +4,17 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "crosscheck/analytic_rigid.h"
 #include "crosscheck/expr.h"
 #include "crosscheck/catalog.h"
 #include "crosscheck/metrics.h"
+#include "crosscheck/metrics_oscillator.h"
 #include "crosscheck/metrics_scene.h"
+#include "crosscheck/profiles.h"
 #include "crosscheck/runner.h"
 
 namespace pba::crosscheck {
@@ -38,6 +42,14 @@ std::map<std::string, double> sceneVars(const Scene& s, std::size_t body, double
     v["alpha"] = alpha;
     v["omega0"] = s.bodies[body].angularVelocity;
   }
+  v["pi"] = M_PI;
+  if (s.hasPairForces()) {  // F8, F9: the body's oscillator or orbit, when it has one
+    if (const std::optional<Oscillator> o = Oscillator::of(s, body, nullptr)) {
+      v["omega"] = o->omega;
+      v["zeta"] = o->zeta;
+      v["amplitude"] = o->amplitude;
+    }
+  }
   return v;
 }
 
@@ -49,10 +61,16 @@ const char* statusVerdict(RunStatus st) {
   }
 }
 
-// Final displacement error along ĝ of `profile` against `reference` at each dt of the sweep.
+// Final displacement error of `profile` against `reference` at each dt of the sweep: along ĝ, or without gravity
+// (no direction to project on) the length of the position error. error_sign needs the direction.
 std::vector<double> sweepErrors(const CheckSpec& c, RunCache& runs, const std::string& profile, std::size_t body,
                                 std::string* failure) {
-  const Vec3 down = runs.scene().gravity.normalized();
+  const bool alongG = runs.scene().gravity.norm() > 0.0;
+  if (!alongG && c.metric == "error_sign") {
+    *failure = "error_sign is taken along g, and the scene has none";
+    return {};
+  }
+  const Vec3 down = alongG ? Vec3(runs.scene().gravity.normalized()) : Vec3::Zero();
   std::vector<double> out;
   for (double dt : c.dts) {
     const Trajectory& m = runs.get(profile, dt);
@@ -62,19 +80,48 @@ std::vector<double> sweepErrors(const CheckSpec& c, RunCache& runs, const std::s
       return {};
     }
     const std::size_t last = m.sampleCount() - 1;
-    out.push_back((m.at(last, body).position - r.at(last, body).position).dot(down));
+    const Vec3 error = m.at(last, body).position - r.at(last, body).position;
+    out.push_back(alongG ? error.dot(down) : error.norm());
   }
   return out;
 }
 
-std::string sweepNote(const CheckSpec& c, const std::vector<double>& err) {
-  std::string s = "final error along g:";
+std::string sweepNote(const CheckSpec& c, const std::vector<double>& err, bool alongG) {
+  std::string s = alongG ? "final error along g:" : "final position error |x - x_ref| (no gravity):";
   char buf[80];
   for (std::size_t i = 0; i < err.size(); ++i) {
     std::snprintf(buf, sizeof buf, " dt=%.6g: %+.6e m;", c.dts[i], err[i]);
     s += buf;
   }
   return s;
+}
+}  // namespace
+
+namespace {
+// One step of `profile` from a scene's initial state (the stability limit's probe); nullopt if it cannot.
+std::optional<BodyState> stepOnce(const std::string& profile, const Scene& scene) {
+  std::unique_ptr<Engine> engine = makeEngine(profile);
+  if (!engine || !engine->supports(scene, nullptr)) return std::nullopt;
+  try {
+    engine->load(scene);
+    engine->step();
+    return engine->state().at(0);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+// F8, F9: period, amplitude growth and stability limit of the body's oscillator or orbit.
+std::vector<Item> measureOscillator(const CheckSpec& c, const Scene& s, const Trajectory& tr,
+                                    const std::string& profile, std::size_t body, std::string* failure) {
+  std::string why;
+  const std::optional<Oscillator> o = Oscillator::of(s, body, &why);
+  if (!o) return *failure = c.metric + ": " + why, std::vector<Item>{};
+  if (c.metric == "period") return period(tr, *o);
+  if (c.metric == "amplitude_growth") return amplitudeGrowth(tr, *o);
+  if (profile == "analytic") return *failure = "stability_limit: a closed form has no step map", std::vector<Item>{};
+  const OneStep step = [&profile](const Scene& scene) { return stepOnce(profile, scene); };
+  return stabilityLimit(s, *o, step, failure);
 }
 }  // namespace
 
@@ -88,6 +135,7 @@ std::vector<Item> measure(const CheckSpec& c, RunCache& runs, const std::string&
   if (c.metric == "apex_heights") return apexHeights(tr, f, body);
   if (c.metric == "impact_times") return impactTimes(tr, f, body);
   if (c.metric == "rest_height") return restHeight(tr, f, body);
+  if (c.metric == "max_depth") return maxDepth(tr, f, body);
   if (c.metric == "time_to_rest") return timeToRest(tr, body, restSpeed(s, body, s.timeStep));
   if (c.metric == "energy_drift") return energyDrift(tr, s, body);
   if (c.metric == "final_velocity") return finalVelocity(tr, body, isRigid2D(s.bodies[body]));
@@ -102,6 +150,8 @@ std::vector<Item> measure(const CheckSpec& c, RunCache& runs, const std::string&
   if (c.metric == "mean_height") return meanHeight(tr, s);
   if (c.metric == "max_speed") return maxSpeed(tr);
   if (c.metric == "kinetic_energy") return kineticEnergy(tr, s);
+  if (c.metric == "period" || c.metric == "amplitude_growth" || c.metric == "stability_limit")
+    return measureOscillator(c, s, tr, profile, body, failure);
   if (c.metric == "trajectory" || c.metric == "angle") {
     const Trajectory& ref = runs.get(c.reference);
     if (!ref.ok()) return *failure = "reference " + c.reference + ": " + ref.message, std::vector<Item>{};
@@ -120,7 +170,7 @@ std::vector<Item> measure(const CheckSpec& c, RunCache& runs, const std::string&
   }
   const std::vector<double> err = sweepErrors(c, runs, profile, body, failure);
   if (err.empty()) return {};
-  *note = sweepNote(c, err);
+  *note = sweepNote(c, err, s.gravity.norm() > 0.0);
   if (c.metric == "convergence_order") {
     std::vector<double> mag;
     for (double e : err) mag.push_back(std::fabs(e));

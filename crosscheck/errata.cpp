@@ -9,9 +9,9 @@ namespace pba::crosscheck {
 const std::vector<Erratum>& errata() {
   static const std::vector<Erratum> list = {
       {"F8", "spring force", "F(1->2) = -k (x2 - x1 - l_rest)", "F on 2 = -k (|x2 - x1| - l_rest) u, u = (x2 - x1)/|x2 - x1|",
-       "spring_oscillator", "period", ""},
+       "spring_oscillator", "trajectory", "max_deviation", "core-rk4"},
       {"F9", "gravitational attraction", "F = -G m1 m2 (x2 - x1) / |x2 - x1| (a 1/r law)",
-       "F on 2 = -G m1 m2 (x2 - x1) / |x2 - x1|^3 (Newton's 1/r^2)", "orbit", "period", ""},
+       "F on 2 = -G m1 m2 (x2 - x1) / |x2 - x1|^3 (Newton's 1/r^2)", "orbit", "period", "", "core-rk4"},
       {"F15", "sphere position correction", "p += (1+e) m2/(m1+m2) D N/(N.N)", "p += (1+e) m2/(m1+m2) D n, n = N/|N|",
        "head_on_small", "trajectory", "max_deviation"},
       {"F23", "polygon vs plane: angular update", "omega += PG x jN", "omega += (GP x jN) / I_G", "box_drop_tilted",
@@ -59,12 +59,12 @@ std::string errataMarkdown(const std::vector<SceneResult>& results) {
       "\n## Errata: the printed formulas against the corrected ones\n\n"
       "Where `FORMULAS.md` corrects the course, `core-printed` runs the formula as printed and a `differ` check pins "
       "the difference as a fact; the corrected form runs in `core`.\n\n"
-      "| id | what | as printed | corrected | scene | printed form (core-printed) | corrected form (core) |\n"
+      "| id | what | as printed | corrected | scene | printed form (core-printed) | corrected form (core; core-rk4 for the spring and the orbit, whose explicit-Euler errors are its own) |\n"
       "|---|---|---|---|---|---|---|\n";
   for (const Erratum& e : errata()) {
     s += "| " + e.id + " | " + md(e.what) + " | `" + md(e.printed) + "` | `" + md(e.corrected) + "` | [" + e.scene +
          "](#" + e.scene + ") | " + md(describe(find(results, e, "core-printed", true))) + " | " +
-         md(describe(find(results, e, "core", false))) + " |\n";
+         md(describe(find(results, e, e.corrected_engine, false))) + " |\n";
   }
   return s;
 }

@@ -18,6 +18,7 @@ struct Erratum {
   std::string scene;       ///< the scene whose `differ` check pins it
   std::string metric;      ///< the metric of that check
   std::string quantity;    ///< the item shown (e.g. "omega")
+  std::string corrected_engine = "core";  ///< the profile shown with the corrected form
 };
 
 const std::vector<Erratum>& errata();

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Tolerance expressions: numbers, named quantities, + - * / ^, parentheses, sqrt() abs() log() min() max().
+// Tolerance expressions: numbers, named quantities, + - * / ^, parentheses, sqrt abs log exp sin cos atan asin min max.
 #pragma once
 #include <map>
 #include <memory>
@@ -13,7 +13,8 @@ struct Quantity {
   const char* name;
   const char* meaning;
 };
-/// dt, g, t, v_impact, h0, k, duration, e, m, v_rest, expected: see the README table.
+/// dt, g, t, v_impact, h0, k, duration, e, m, v_rest, expected, alpha, omega0, omega, zeta, amplitude, pi: see the
+/// README table.
 const std::vector<Quantity>& knownQuantities();
 
 /// A parsed expression. Parse errors throw std::invalid_argument with the column (1-based) in the text.

@@ -15,6 +15,7 @@
 #include "core/rigid2d/polygon.h"
 #include "crosscheck/catalog.h"
 #include "crosscheck/loader_fields.h"
+#include "crosscheck/loader_forces.h"
 
 namespace pba::crosscheck {
 
@@ -31,7 +32,7 @@ using detail::TableReader;
 const std::vector<std::string> kTopKeys = {"name",         "title",          "note",      "dimension", "gravity",
                                            "dt",           "duration",       "sample_every", "core",   "default_material", "bodies",
                                            "planes",       "static_spheres", "triangles", "materials", "damping",
-                                           "point_forces", "checks"};
+                                           "point_forces", "springs",        "attractions", "checks"};
 const std::vector<std::string> kBodyKeys = {"name",     "shape",    "radius", "size",            "vertices", "mass",
                                             "position", "velocity", "angle",  "angular_velocity"};
 const std::vector<std::string> kPointForceKeys = {"body", "force", "point", "frame", "until"};
@@ -353,7 +354,7 @@ void readScene(const toml::table& root, const std::optional<std::string>& stem, 
   readTiming(top, out.scene);
   readCore(root, p, out.scene);
   readDefaultMaterial(root, p, out.scene);
-  // Objects first: materials, damping and checks refer to them by name.
+  // Objects first: materials, damping, springs, attractions and checks refer to them by name.
   ObjectNames names;
   Scene& s = out.scene;
   forEachTable(root, "bodies", p, [&](const TableReader& r) { readBody(r, s, names); });
@@ -364,6 +365,8 @@ void readScene(const toml::table& root, const std::optional<std::string>& stem, 
   forEachTable(root, "materials", p, [&](const TableReader& r) { readMaterial(r, s, names, seen); });
   forEachTable(root, "damping", p, [&](const TableReader& r) { readDamping(r, s, names); });
   forEachTable(root, "point_forces", p, [&](const TableReader& r) { readPointForce(r, s, names); });
+  forEachTable(root, "springs", p, [&](const TableReader& r) { detail::readSpring(r, s, names); });
+  forEachTable(root, "attractions", p, [&](const TableReader& r) { detail::readAttraction(r, s, names); });
   forEachTable(root, "checks", p, [&](const TableReader& r) { out.checks.push_back(detail::readCheck(r, names)); });
 }
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "crosscheck/metrics_oscillator.h"
+
 namespace pba::crosscheck {
 
 HeightFrame HeightFrame::of(const Scene& scene, std::size_t body) {
@@ -81,6 +83,15 @@ std::vector<Item> impactTimes(const Trajectory& tr, const HeightFrame& f, std::s
   return out;
 }
 
+std::vector<Item> maxDepth(const Trajectory& tr, const HeightFrame& f, std::size_t body) {
+  double deepest = 0.0, when = 0.0;
+  for (std::size_t i = 0; i < tr.sampleCount(); ++i) {
+    const double d = -f.height(tr.at(i, body));
+    if (d > deepest) deepest = d, when = tr.time(i);
+  }
+  return {item("max_depth", deepest, "m", when, 1)};
+}
+
 std::vector<Item> restHeight(const Trajectory& tr, const HeightFrame& f, std::size_t body) {
   const std::size_t last = tr.sampleCount() - 1;
   return {item("rest_height", f.height(tr.at(last, body)), "m", tr.time(last), 1)};
@@ -148,11 +159,17 @@ std::vector<Item> angleDeviation(const Trajectory& tr, const Trajectory& ref, st
 
 std::vector<Item> energyDrift(const Trajectory& tr, const Scene& scene, std::size_t body) {
   const double m = scene.bodies.at(body).mass;
-  auto energy = [&](const BodyState& s) { return 0.5 * m * s.velocity.squaredNorm() - m * scene.gravity.dot(s.position); };
+  // ½ m v² - m g·x, plus ½ k (‖d‖ - l)² of the springs from an anchor to this body (F8, metrics_oscillator.h).
+  auto energy = [&](std::size_t k) {
+    const BodyState& s = tr.at(k, body);
+    double e = 0.5 * m * s.velocity.squaredNorm() - m * scene.gravity.dot(s.position);
+    if (!scene.springs.empty()) e += forcePotential(scene, tr, k, body);
+    return e;
+  };
   const std::size_t last = tr.sampleCount() - 1;
   double vMax = 0.0;
   for (std::size_t i = 0; i < tr.sampleCount(); ++i) vMax = std::max(vMax, tr.at(i, body).velocity.norm());
-  Item it = item("energy_change", energy(tr.at(last, body)) - energy(tr.at(0, body)), "J", tr.time(last), 1);
+  Item it = item("energy_change", energy(last) - energy(0), "J", tr.time(last), 1);
   it.vars["m"] = m;
   it.vars["v_impact"] = vMax;
   return {it};

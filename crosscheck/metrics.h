@@ -37,6 +37,9 @@ std::vector<Item> apexHeights(const Trajectory& tr, const HeightFrame& f, std::s
 std::vector<Item> impactTimes(const Trajectory& tr, const HeightFrame& f, std::size_t body);
 /// Rest height: the lowest point's height at the last sample, m.
 std::vector<Item> restHeight(const Trajectory& tr, const HeightFrame& f, std::size_t body);
+/// Deepest the body's lowest point is seen behind the plane at any sample, m (0 if never): after F12 a
+/// point is back on the free side at every sample; an engine that corrects over later steps is not.
+std::vector<Item> maxDepth(const Trajectory& tr, const HeightFrame& f, std::size_t body);
 /// Speed below which a body counts as at rest, m/s: (2 e / (1 - e) + 2) g dt, e its restitution on the plane.
 /// No per-step scheme reaches v = 0 on a plane: core (F4 + F11 + F12) ends in micro-bounces whose launch speed is
 /// the fixed point of u = e (u + 2 g dt), i.e. 2 e g dt / (1 - e), plus one step of gravity when sampled;
@@ -54,7 +57,7 @@ std::vector<Item> restTilt(const Trajectory& tr, const Scene& scene, std::size_t
 /// Angle deviation from a reference run, minus an expected signed offset per sample: max |Δθ| and its time, rad.
 std::vector<Item> angleDeviation(const Trajectory& tr, const Trajectory& ref, std::size_t body,
                                  const std::vector<double>& offset);
-/// Mechanical energy change E(end) - E(0), E = ½ m v² - m g·x, J.
+/// Mechanical energy change E(end) - E(0), E = ½ m v² - m g·x (+ ½ k (‖d‖ - l)² of springs from an anchor), J.
 std::vector<Item> energyDrift(const Trajectory& tr, const Scene& scene, std::size_t body);
 /// Least-squares slope of log(error) against log(dt).
 double fitOrder(const std::vector<double>& dts, const std::vector<double>& errors);

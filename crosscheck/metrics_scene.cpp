@@ -9,6 +9,7 @@
 #include "core/collision/polygon_contact.h"
 #include "core/rigid2d/rigid_body.h"
 #include "crosscheck/analytic_rigid.h"
+#include "crosscheck/metrics_oscillator.h"
 
 namespace pba::crosscheck {
 namespace {
@@ -110,6 +111,7 @@ std::vector<Item> totalEnergyChange(const Trajectory& tr, const Scene& scene) {
       const double m = scene.bodies[i].mass;
       e += kinetic(scene.bodies[i], tr.at(k, i)) - m * scene.gravity.dot(tr.at(k, i).position);
     }
+    if (scene.hasPairForces()) e += forcePotential(scene, tr, k, std::nullopt);  // F8, F9 (corrected)
     return e;
   };
   const double e0 = energy(0);

@@ -23,7 +23,7 @@ std::vector<Item> finalDirection(const Trajectory& tr, std::size_t body);
 std::vector<Item> reboundVelocity(const Trajectory& tr, const Vec3& gravity, std::size_t body, bool rigid);
 /// |Σ m v(end) − Σ m v(0)|, kg·m/s.
 std::vector<Item> totalMomentumChange(const Trajectory& tr, const Scene& scene);
-/// (E(end) − E(0)) / |E(0)| over all bodies, E = Σ ½ m v² − m g·x.
+/// (E(end) − E(0)) / |E(0)| over all bodies, E = Σ ½ m v² − m g·x plus the F8 and F9 potentials (corrected forms).
 std::vector<Item> totalEnergyChange(const Trajectory& tr, const Scene& scene);
 /// Deepest overlap at the last sample against planes, static spheres and other bodies, m (0 if none).
 std::vector<Item> maxPenetration(const Trajectory& tr, const Scene& scene);

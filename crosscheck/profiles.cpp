@@ -21,12 +21,20 @@ namespace pba::crosscheck {
 
 const ProfileInfo& profileInfo(const std::string& name) {
   static const std::vector<ProfileInfo> infos = {
-      {"analytic", false, "closed forms: F2, linear drag, event-exact bounce sequence"},
+      {"analytic", false,
+       "closed forms: F2, linear drag, event-exact bounce sequence, harmonic oscillator (F8, F7), circular orbit (F9)"},
       {"core", false, "the course as taught: explicit Euler F4, corrected formulas"},
       {"core-symplectic", false, "core with semi-implicit Euler, the integrator of Bullet, ODE and Box2D"},
       {"core-printed", false,
        "core (explicit Euler) with the formulas exactly as printed where FORMULAS.md lists a correction: F14 "
-       "applied even to separating spheres, F15 along N/(N.N), which moves them by D/|N| instead of D"},
+       "applied even to separating spheres, F15 along N/(N.N), which moves them by D/|N| instead of D; F8 with "
+       "l_rest taken from every component of x2 - x1; F9 as -G m1 m2 (x2 - x1)/|x2 - x1| (constant magnitude)"},
+      {"core-midpoint", false,
+       "core with the explicit midpoint method (RK2, second order): the slope at t + dt/2, from a half Euler step, "
+       "moves the whole step; particles and spheres"},
+      {"core-rk4", false,
+       "core with the classic Runge-Kutta 4 (fourth order): four slopes weighted 1, 2, 2, 1; particles and "
+       "spheres"},
       {"bullet", false,
        "Bullet 3.24 (double) set up as the textbook scene: one dt per step, no speculative contacts, split "
        "impulse always on, restitution threshold 0, no sleeping, friction 0"},

@@ -29,7 +29,7 @@ gtest_discover_tests(crosscheck_tests DISCOVERY_TIMEOUT 60)
 # The suite: every scene x profile is a ctest case (label `suite`). A profile the scene cannot express
 # exits 0 with "skipped"; a failed check exits 1.
 file(GLOB PBA_SCENE_FILES CONFIGURE_DEPENDS ${PBA_SCENES_DIR}/*.toml)
-set(PBA_PROFILES analytic core core-symplectic core-printed bullet bullet-defaults ode ode-defaults box2d box2d-defaults)
+set(PBA_PROFILES analytic core core-symplectic core-printed bullet bullet-defaults ode ode-defaults box2d box2d-defaults core-midpoint core-rk4)
 foreach(scene_file ${PBA_SCENE_FILES})
   get_filename_component(scene ${scene_file} NAME_WE)
   foreach(profile ${PBA_PROFILES})

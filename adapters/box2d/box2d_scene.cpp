@@ -97,6 +97,9 @@ std::string sceneProblem(const Scene& s) {
     return "Box2D is a 2D engine and the scene has dimension " + std::to_string(s.dimension);
   if (!(s.timeStep > 0.0)) return "timeStep must be > 0";
   if (!(s.gravity.z() == 0.0) || !s.gravity.allFinite()) return "gravity must be finite and in the xy plane (z = 0)";
+  if (s.hasPairForces())
+    return "springs (F8) and attractions (F9) are not set up for Box2D: its b2DistanceJoint is a soft constraint, "
+           "not F8, and it has no attraction; the scenes with them are 3D scenes of particles and spheres";
   std::unordered_set<std::string> names;
   for (const Body& b : s.bodies) {
     names.insert(b.name);

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Bullet adapter: spheres and particles among static planes, spheres and triangles, or 2D boxes and polygons
-// (F17–F23) as planar prisms, with gravity (F6), damping (F7), point forces (F18) and ε, μ per pair (F11)
-// through Bullet's product rule.
+// (F17–F23) as planar prisms, with gravity (F6), damping (F7), springs (F8), attraction (F9), point forces (F18)
+// and ε, μ per pair (F11) through Bullet's product rule.
 #include "adapters/bullet/bullet_engine.h"
 
 #include <btBulletDynamicsCommon.h>
@@ -17,6 +17,7 @@
 #include "adapters/bullet/convert.h"
 #include "adapters/bullet/product_rule.h"
 #include "adapters/bullet/rigid2d.h"
+#include "adapters/pair_forces.h"
 
 namespace pba::adapters {
 namespace {
@@ -79,6 +80,7 @@ class BulletEngine final : public Engine {
   std::int64_t steps_ = 0;          ///< steps taken since load; the next one starts at steps_ · dt
   std::vector<double> k_;           ///< F7 coefficient per body for applyCentralForce, N·s/m (Textbook)
   std::vector<BodyForce> forces_;   ///< F18
+  std::unique_ptr<PairForces> pairForces_;  ///< F8, F9 (both profiles: Bullet has no such force of its own)
   std::vector<bool> planar_;        ///< per body: a box or polygon (angle tracked, z zeroed)
   std::vector<UnwrappedAngle> angles_;  ///< per body (spheres keep 0)
   // Members are destroyed bottom-up, but clear() does it explicitly: the world (with its pairs) goes first.
@@ -97,7 +99,9 @@ double BulletEngine::margin() const { return textbook() ? kTextbookMargin : CONV
 
 bool BulletEngine::checkPlanar(const Scene& scene, std::string* why) const {
   std::string reason;
-  if (scene.hasRigid2D()) reason = rigid2DProblem(scene, margin());
+  if (scene.hasRigid2D() && scene.hasPairForces())
+    reason = "springs (F8) and attractions (F9) act on particles and spheres";
+  else if (scene.hasRigid2D()) reason = rigid2DProblem(scene, margin());
   else if (!scene.pointForces.empty()) reason = "point forces act on boxes and polygons only (F18)";
   if (why && !reason.empty()) *why = reason;
   return reason.empty();
@@ -146,6 +150,7 @@ void BulletEngine::clear() {
   config_.reset();
   k_.clear();
   forces_.clear();
+  pairForces_.reset();
   planar_.clear();
   angles_.clear();
   steps_ = 0;
@@ -165,6 +170,7 @@ void BulletEngine::load(const Scene& scene) {
   for (const PointForce& f : scene.pointForces)
     for (std::size_t i = 0; i < scene.bodies.size(); ++i)
       if (scene.bodies[i].name == f.body) forces_.push_back({i, f});
+  if (scene.hasPairForces()) pairForces_ = std::make_unique<PairForces>(scene);
 }
 
 void BulletEngine::createWorld(const Vec3& gravity, bool planar) {
@@ -286,6 +292,12 @@ void BulletEngine::step() {
   // F7 (Textbook): F = -k v from the velocity at the start of the step; Bullet clears forces after each call.
   for (std::size_t i = 0; i < bodies_.size(); ++i)
     if (k_[i] != 0.0) bodies_[i]->applyCentralForce(-k_[i] * bodies_[i]->getLinearVelocity());
+  if (pairForces_) {  // F8, F9 from the positions at the start of the step, like F7
+    std::vector<Vec3> x;
+    for (const auto& b : bodies_) x.push_back(fromBt(b->getWorldTransform().getOrigin()));
+    const std::vector<Vec3> f = pairForces_->at(x);
+    for (std::size_t i = 0; i < bodies_.size(); ++i) bodies_[i]->applyCentralForce(toBt(f[i]));
+  }
   const double t = static_cast<double>(steps_) * dt_;  // time at the start of this step
   for (const BodyForce& f : forces_)
     if (f.force.until > t) applyPointForce(*bodies_[f.body], f.force);  // F18

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// ODE adapter: spheres and particles among static planes, spheres and triangles, with gravity (F6), damping (F7)
-// and ε, μ per pair (F11).
+// ODE adapter: spheres and particles among static planes, spheres and triangles, with gravity (F6), damping (F7),
+// springs (F8), attraction (F9) and ε, μ per pair (F11).
 #include "adapters/ode/ode_engine.h"
 
 #include <ode/ode.h>
@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "adapters/ode/ode_collision.h"
+#include "adapters/pair_forces.h"
 
 namespace pba::adapters {
 namespace {
@@ -40,7 +41,8 @@ constexpr const char* kTextbookSettings =
     "r + 1 mm); dCollide up to 4 contacts for every pair but particle-particle; contact surface zeroed, then "
     "mode=dContactBounce|dContactApprox1 (mu as a Coulomb coefficient, not ODE's default force limit), mu=scene "
     "mu, bounce=scene e (any pair: set per contact), bounce_vel=0; contact joints emptied after each step; F7 as "
-    "dBodyAddForce(-k v) before each step; dReal=double; stepper rule: dWorldStep(w,dt) (Dantzig LCP, cubic in "
+    "dBodyAddForce(-k v) before each step; F8 springs and F9 attraction (corrected) as dBodyAddForce from the "
+    "positions at the start of each step; dReal=double; stepper rule: dWorldStep(w,dt) (Dantzig LCP, cubic in "
     "the contacts) for at most 20 dynamic bodies, dWorldQuickStep(w,dt) (20 iterations, SOR 1.3) above";
 constexpr const char* kDefaultsSettings =
     "dWorldQuickStep(w,dt) (20 iterations, SOR 1.3: defaults); spaces, shapes and particle as 'ode'; world at "
@@ -48,7 +50,7 @@ constexpr const char* kDefaultsSettings =
     "contact defaults, so the surface is demo_boxstack's (not its world tweaks): mode=dContactBounce|"
     "dContactSoftCFM, mu=dInfinity (scene mu ignored), bounce=scene e, bounce_vel=0.1 m/s, soft_cfm=0.01; F7 as "
     "dBodySetLinearDamping(k*dt/m) (ODE damps per step, after the position update, only while |v| > 0.01 m/s, "
-    "the default threshold); dReal=double";
+    "the default threshold); F8 and F9 as in 'ode' (ODE has neither); dReal=double";
 
 /// ODE's messages (e.g. "LCP internal error" when dWorldStep meets a degenerate row of touching contacts): the
 /// first of each number is printed, the repeats counted silently, so a run's log stays readable.
@@ -103,6 +105,7 @@ class OdeEngine final : public Engine {
   bool loaded_ = false;
   std::vector<double> k_;              ///< F7 coefficient per body for dBodyAddForce, N·s/m (Textbook)
   std::vector<dBodyID> bodies_;        ///< scene order; owned by world_
+  std::unique_ptr<PairForces> pairForces_;  ///< F8, F9 (both profiles)
   // Destroyed bottom-up: contact joints, then the geometry with its space, then the world with its bodies.
   std::unique_ptr<dxWorld, WorldDeleter> world_;
   std::unique_ptr<OdeCollision> collision_;
@@ -123,6 +126,7 @@ void OdeEngine::clear() {
   world_.reset();
   bodies_.clear();
   k_.clear();
+  pairForces_.reset();
   loaded_ = false;
 }
 
@@ -136,6 +140,7 @@ void OdeEngine::load(const Scene& scene) {
   createWorld(scene.gravity);
   collision_ = std::make_unique<OdeCollision>(scene, textbook());
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) addBody(scene.bodies[i], i, scene.dampingOf(i));
+  if (scene.hasPairForces()) pairForces_ = std::make_unique<PairForces>(scene);
   loaded_ = true;
 }
 
@@ -176,6 +181,12 @@ void OdeEngine::step() {
     if (k_[i] == 0.0) continue;
     const dReal* v = dBodyGetLinearVel(bodies_[i]);
     dBodyAddForce(bodies_[i], -k_[i] * v[0], -k_[i] * v[1], -k_[i] * v[2]);
+  }
+  if (pairForces_) {  // F8, F9 from the positions at the start of the step, like F7
+    std::vector<Vec3> x;
+    for (dBodyID b : bodies_) x.push_back(Vec3(dBodyGetPosition(b)[0], dBodyGetPosition(b)[1], dBodyGetPosition(b)[2]));
+    const std::vector<Vec3> f = pairForces_->at(x);
+    for (std::size_t i = 0; i < bodies_.size(); ++i) dBodyAddForce(bodies_[i], f[i].x(), f[i].y(), f[i].z());
   }
   collision_->collide(world_.get(), group_.get());
   const int ok = quickStep_ ? dWorldQuickStep(world_.get(), dt_) : dWorldStep(world_.get(), dt_);

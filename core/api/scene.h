@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "core/api/math.h"
+#include "core/api/scene_forces.h"
 
 namespace pba {
 
@@ -58,35 +59,25 @@ struct Material {
   double friction = 0.0;            ///< μ ≥ 0 (core is frictionless in this issue)
 };
 
-/// F7: linear damping force F = -k v on one body.
-struct LinearDamping {
-  std::string body;
-  double k = 0.0;                   ///< N·s/m (kg/s), ≥ 0
-};
-
 /// Whether a body is a 2D rigid body (box or polygon).
 inline bool isRigid2D(const Body& b) { return b.shape == Shape::Box || b.shape == Shape::Polygon; }
 /// Outline of a box or polygon in its body frame, counter-clockwise, centroid at the origin (empty otherwise).
 /// A box l × h gives (-l/2,-h/2), (l/2,-h/2), (l/2,h/2), (-l/2,h/2).
 std::vector<Vec2> outline(const Body& b);
 
-/// In which frame a point force's direction is given.
-enum class ForceFrame { World, Body };
-
-/// A force applied at a material point of a 2D rigid body (F18: it also gives a moment about G).
-struct PointForce {
-  std::string body;
-  Vec2 force = Vec2::Zero();        ///< N; world axes, or body axes (turning with the body) if frame == Body
-  Vec2 point = Vec2::Zero();        ///< m, in the body frame, relative to G (a point of the body)
-  ForceFrame frame = ForceFrame::World;
-  double until = 1e300;             ///< s: applied during the steps that start before this time
-};
-
-/// Integrators that core offers (F4 is the course's).
-enum class Integrator { ExplicitEuler, SymplecticEuler };
+/// Integrators that core offers (F4 is the course's; the course names Runge-Kutta without a formula).
+/// Midpoint (RK2) and RK4 evaluate the forces F6–F9 at intermediate states (particles and spheres only).
+enum class Integrator { ExplicitEuler, SymplecticEuler, Midpoint, RungeKutta4 };
 
 /// Which form of a formula FORMULAS.md lists twice: the corrected one (default) or as printed.
 enum class FormulaVariant { Corrected, Printed };
+
+/// A classic mistake core can reproduce so that `crosscheck verify` can name it (set by code, never by a scene).
+enum class Mistake {
+  None,
+  NoPositionCorrection,      ///< skip the position corrections F12 and F15 (velocities are still reflected)
+  WholeVelocityRestitution,  ///< F11 on the whole velocity, v_new = -ε v, instead of v_T - ε v_N
+};
 
 /// Broad phases of F29, behind one interface (core/broadphase).
 enum class BroadPhaseKind { BruteForce, SweepAndPrune, Grid };
@@ -97,6 +88,8 @@ struct SolverSettings {
   int collisionPasses = 1;                            ///< F16: sweeps over the contact pairs per step, ≥ 1
   FormulaVariant formulas = FormulaVariant::Corrected;  ///< F14 approach test and F15 normal; `core-printed`
   BroadPhaseKind broadPhase = BroadPhaseKind::Grid;   ///< F29; every kind returns the brute-force pair set
+  /// Reproduces a classic mistake so `crosscheck verify` can name it (particles and spheres; hint models only).
+  Mistake mistake = Mistake::None;
 };
 
 /// A whole scene: physics only; the checks live in the harness (crosscheck/scene_file.h).
@@ -116,6 +109,8 @@ struct Scene {
   std::vector<Material> materials;
   std::vector<LinearDamping> dampings;
   std::vector<PointForce> pointForces;
+  std::vector<Spring> springs;      ///< F8
+  std::vector<Attraction> attractions;  ///< F9
   Material defaultMaterial;         ///< used for pairs without a [[materials]] entry: ε = 1, μ = 0
   SolverSettings core;              ///< the scene's choices for core (passes, broad phase); profiles set the rest
 
@@ -125,6 +120,8 @@ struct Scene {
   double dampingOf(std::size_t i) const;
   /// Whether any body is a box or polygon (the scene is then a 2D rigid-body scene).
   bool hasRigid2D() const;
+  /// Whether the scene has forces between bodies or to anchors (F8, F9).
+  bool hasPairForces() const { return !springs.empty() || !attractions.empty(); }
   /// Duration in s.
   double duration() const { return timeStep * stepCount; }
 };

@@ -6,18 +6,24 @@
 
 #include "core/collision/point_plane.h"
 #include "core/collision/sphere_sphere.h"
-#include "core/forces/forces.h"
 #include "core/response/point_plane.h"
 #include "core/response/sphere_sphere.h"
 
 namespace pba {
 
-CoreEngine::CoreEngine(std::string profileName, Integrator integrator, FormulaVariant formulas)
-    : name_(std::move(profileName)), integrator_(integrator), formulas_(formulas) {}
+CoreEngine::CoreEngine(std::string profileName, Integrator integrator, FormulaVariant formulas, Mistake mistake)
+    : name_(std::move(profileName)), integrator_(integrator), formulas_(formulas), mistake_(mistake) {}
 
 bool CoreEngine::supports(const Scene& scene, std::string* whyNot) const {
   if (!scene.hasRigid2D()) return true;  // particles and spheres
-  const std::string why = RigidWorld::unsupported(scene);
+  std::string why = RigidWorld::unsupported(scene);
+  const bool euler = integrator_ == Integrator::ExplicitEuler || integrator_ == Integrator::SymplecticEuler;
+  if (why.empty() && !euler)
+    why = "boxes and polygons integrate F20/F21 with explicit or semi-implicit Euler only; midpoint and RK4 are "
+          "for particles and spheres";
+  if (why.empty() && mistake_ != Mistake::None)
+    why = "the mistake models (F11 on the whole velocity, no F12/F15 correction) are for particles and spheres";
+  if (why.empty() && scene.hasPairForces()) why = "springs (F8) and attractions (F9) act on particles and spheres";
   if (whyNot && !why.empty()) *whyNot = why;
   return why.empty();
 }
@@ -27,6 +33,7 @@ void CoreEngine::load(const Scene& scene) {
   settings_ = scene.core;
   settings_.integrator = integrator_;
   settings_.formulas = formulas_;
+  settings_.mistake = mistake_;
   PBA_ASSERT(settings_.collisionPasses >= 1);
   rigid_.reset();
   if (scene.hasRigid2D()) {
@@ -37,14 +44,12 @@ void CoreEngine::load(const Scene& scene) {
   const std::size_t n = scene.bodies.size();
   bodies_.clear();
   radius_.clear();
-  damping_.clear();
   staticRestitution_.clear();
   for (std::size_t i = 0; i < n; ++i) {
     const Body& b = scene.bodies[i];
     PBA_ASSERT(b.mass > 0.0);
     bodies_.push_back({b.position, b.velocity, 1.0 / b.mass});
     radius_.push_back(b.radius);
-    damping_.push_back(scene.dampingOf(i));
     for (const Plane& p : scene.planes) staticRestitution_.push_back(scene.material(b.name, p.name).restitution);
     for (const StaticSphere& s : scene.staticSpheres) staticRestitution_.push_back(scene.material(b.name, s.name).restitution);
     for (const Triangle& t : scene.triangles) staticRestitution_.push_back(scene.material(b.name, t.name).restitution);
@@ -60,6 +65,7 @@ void CoreEngine::load(const Scene& scene) {
   }
   triangleNormals_.clear();
   for (const Triangle& t : scene.triangles) triangleNormals_.push_back(t.normal());
+  forceField_.load(scene, formulas_);
   broadPhase_ = makeBroadPhase(settings_.broadPhase);
   previousPositions_.resize(n);
 }
@@ -75,13 +81,18 @@ void CoreEngine::step() {
 
 void CoreEngine::integrate() {
   const double dt = scene_.timeStep;
+  // Springs couple the bodies, so every scheme evaluates the forces on a whole state of the system.
+  const ForceFunction forces = [this](const std::vector<PointMass>& y, std::vector<Vec3>& f) {
+    forceField_.evaluate(y, f);
+  };
+  if (integrator_ == Integrator::Midpoint) return stepMidpoint(bodies_, forces, dt, scratch_);
+  if (integrator_ == Integrator::RungeKutta4) return stepRungeKutta4(bodies_, forces, dt, scratch_);
+  forceField_.evaluate(bodies_, forces_);  // F6–F9 at the start of the step, for every body
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
-    PointMass& p = bodies_[i];
-    const Vec3 force = weightForce(1.0 / p.invMass, scene_.gravity) + dampingForce(damping_[i], p.velocity);
     if (integrator_ == Integrator::ExplicitEuler) {
-      stepExplicitEuler(p, force, dt);
+      stepExplicitEuler(bodies_[i], forces_[i], dt);
     } else {
-      stepSymplecticEuler(p, force, dt);
+      stepSymplecticEuler(bodies_[i], forces_[i], dt);
     }
   }
 }
@@ -117,7 +128,7 @@ void CoreEngine::resolveBodyPairs() {
     SphereState s1{a.position, a.velocity, a.invMass}, s2{b.position, b.velocity, b.invMass};
     const double e = pairRestitution(pr.first, pr.second);
     applyPairImpulse(s1, s2, e, formulas_);          // F14
-    correctPairPositions(s1, s2, D, e, formulas_);   // F15
+    if (mistake_ != Mistake::NoPositionCorrection) correctPairPositions(s1, s2, D, e, formulas_);  // F15
     a.position = s1.position, a.velocity = s1.velocity;
     b.position = s2.position, b.velocity = s2.velocity;
   }
@@ -126,7 +137,11 @@ void CoreEngine::resolveBodyPairs() {
 void CoreEngine::respondStatic(std::size_t i, const Vec3& normal, double s, double restitution) {
   PointMass& p = bodies_[i];
   // F11 only while approaching: a body already leaving keeps its velocity.
-  if (p.velocity.dot(normal) < 0.0) p.velocity = reflectVelocity(p.velocity, normal, restitution);
+  if (p.velocity.dot(normal) < 0.0) {
+    p.velocity = mistake_ == Mistake::WholeVelocityRestitution ? reflectWholeVelocity(p.velocity, restitution)
+                                                               : reflectVelocity(p.velocity, normal, restitution);
+  }
+  if (mistake_ == Mistake::NoPositionCorrection) return;
   p.position = correctPosition(p.position, normal, s, restitution);  // F12
 }
 
@@ -168,16 +183,29 @@ std::vector<BodyState> CoreEngine::state() const {
   return out;
 }
 
+namespace {
+const char* integratorText(Integrator i) {
+  switch (i) {
+    case Integrator::ExplicitEuler: return "explicit Euler (F4: x += v_old dt)";
+    case Integrator::SymplecticEuler: return "semi-implicit Euler (x += v_new dt)";
+    case Integrator::Midpoint: return "explicit midpoint (RK2: slope at t + dt/2 from a half Euler step)";
+    default: return "classic Runge-Kutta 4 (slopes at t, t + dt/2 twice, t + dt; weights 1 2 2 1)";
+  }
+}
+}  // namespace
+
 std::string CoreEngine::settings() const {
   static const char* kBroad[] = {"brute force", "sweep and prune on x", "uniform grid"};
-  std::string s = integrator_ == Integrator::ExplicitEuler ? "explicit Euler (F4: x += v_old dt)"
-                                                           : "semi-implicit Euler (x += v_new dt)";
+  std::string s = integratorText(integrator_);
+  if (mistake_ == Mistake::NoPositionCorrection) s += "; MISTAKE reproduced: no position correction (F12, F15 skipped)";
+  if (mistake_ == Mistake::WholeVelocityRestitution) s += "; MISTAKE reproduced: F11 on the whole velocity (-e v)";
   s += formulas_ == FormulaVariant::Corrected
-           ? "; corrected formulas (F14 only while approaching, F15 along the unit normal, F23/F27 omega += (GP x jN)/I, "
-             "F28 the lighter body moves more)"
-           : "; formulas as printed (F14 always, F15 along N/(N.N), F23/F27 omega += PG x jN, F28 the heavier body "
-             "moves more)";
-  s += "; F6 weight, F7 -k v; planes and static spheres: F10 (behind at t+dt), F11 (approaching only), F12; "
+           ? "; corrected formulas (F8 along the unit direction, F9 1/r^2, F14 only while approaching, F15 along the "
+             "unit normal, F23/F27 omega += (GP x jN)/I, F28 the lighter body moves more)"
+           : "; formulas as printed (F8 -k (x2 - x1 - l) with l taken from every component, F9 -G m1 m2 (x2 - x1) / "
+             "|x2 - x1|, F14 always, F15 along N/(N.N), F23/F27 omega += PG x jN, F28 the heavier body moves more)";
+  s += "; F6 weight, F7 -k v, F8 springs, F9 attraction, evaluated on the whole state at each stage; planes and "
+       "static spheres: F10 (behind at t+dt), F11 (approaching only), F12; "
        "triangles: plane crossing then inside test; pairs: F13, F14, F15, " +
        std::to_string(settings_.collisionPasses) + " pass(es) per step (F16); broad phase: " +
        kBroad[static_cast<int>(settings_.broadPhase)] +
@@ -188,11 +216,25 @@ std::string CoreEngine::settings() const {
 }
 
 std::unique_ptr<Engine> makeCoreEngine(const std::string& profile) {
-  if (profile == "core") return std::make_unique<CoreEngine>(profile, Integrator::ExplicitEuler, FormulaVariant::Corrected);
-  if (profile == "core-symplectic")
-    return std::make_unique<CoreEngine>(profile, Integrator::SymplecticEuler, FormulaVariant::Corrected);
-  if (profile == "core-printed") return std::make_unique<CoreEngine>(profile, Integrator::ExplicitEuler, FormulaVariant::Printed);
-  return nullptr;
+  // The hint models of `crosscheck verify` are "<core or core-symplectic>+<mistake>".
+  const std::size_t plus = profile.find('+');
+  const std::string base = profile.substr(0, plus);
+  Mistake mistake = Mistake::None;
+  if (plus != std::string::npos) {
+    const std::string what = profile.substr(plus + 1);
+    if (base != "core" && base != "core-symplectic") return nullptr;
+    if (what == "no-correction") mistake = Mistake::NoPositionCorrection;
+    else if (what == "whole-restitution") mistake = Mistake::WholeVelocityRestitution;
+    else return nullptr;
+  }
+  Integrator integrator = Integrator::ExplicitEuler;
+  FormulaVariant formulas = FormulaVariant::Corrected;
+  if (base == "core-symplectic") integrator = Integrator::SymplecticEuler;
+  else if (base == "core-midpoint") integrator = Integrator::Midpoint;
+  else if (base == "core-rk4") integrator = Integrator::RungeKutta4;
+  else if (base == "core-printed") formulas = FormulaVariant::Printed;
+  else if (base != "core") return nullptr;
+  return std::make_unique<CoreEngine>(profile, integrator, formulas, mistake);
 }
 
 }  // namespace pba

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// CoreEngine: the course's simulation loop (F5) for particles and spheres, static colliders and pairs.
+// CoreEngine: the course's simulation loop (F5) for particles and spheres, static colliders and pairs, with the
+// forces F6–F9 evaluated on the whole state by every integrator (F4, semi-implicit Euler, midpoint, RK4).
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -10,15 +11,18 @@
 #include "core/api/engine.h"
 #include "core/broadphase/broadphase.h"
 #include "core/engine/rigid_world.h"
+#include "core/forces/force_field.h"
 #include "core/integrators/euler.h"
+#include "core/integrators/runge_kutta.h"
 
 namespace pba {
 
 class CoreEngine final : public Engine {
  public:
-  /// `profileName` is what name() reports; `integrator` and `formulas` come from the profile, the rest of
-  /// the solver settings (passes, broad phase) from the scene.
-  CoreEngine(std::string profileName, Integrator integrator, FormulaVariant formulas);
+  /// `profileName` is what name() reports; `integrator`, `formulas` and `mistake` come from the profile, the
+  /// rest of the solver settings (passes, broad phase) from the scene.
+  CoreEngine(std::string profileName, Integrator integrator, FormulaVariant formulas,
+             Mistake mistake = Mistake::None);
 
   std::string name() const override { return name_; }
   bool supports(const Scene& scene, std::string* whyNot) const override;
@@ -28,7 +32,7 @@ class CoreEngine final : public Engine {
   std::string settings() const override;
 
  private:
-  void integrate();                 // F6, F7 accumulated, then F4 (or semi-implicit)
+  void integrate();                 // F6–F9 evaluated on the state, then F4, semi-implicit, midpoint or RK4
   void resolveCollisions();         // F16: settings_.collisionPasses sweeps of the two below
   void resolveBodyPairs();          // F29 broad phase, F13 test, F14 impulse, F15 correction
   void resolveStaticContacts();     // F10–F12 against planes, static spheres, triangles
@@ -38,10 +42,14 @@ class CoreEngine final : public Engine {
   std::string name_;
   Integrator integrator_;
   FormulaVariant formulas_;
+  Mistake mistake_;
   SolverSettings settings_;
   Scene scene_;
   std::vector<PointMass> bodies_;
-  std::vector<double> radius_, damping_;
+  std::vector<double> radius_;
+  ForceField forceField_;                      // F6–F9 on a whole state
+  std::vector<Vec3> forces_;                   // per step, the forces at the start of the step (Euler schemes)
+  RungeKuttaScratch scratch_;                  // stages of the midpoint and RK4 steps
   std::vector<Vec3> previousPositions_;        // positions at t, for the triangle crossing test (F10)
   std::vector<Vec3> triangleNormals_;          // unit normals of scene_.triangles, from load()
   std::vector<double> staticRestitution_;      // [body * statics + k]: planes, then spheres, then triangles
@@ -52,7 +60,9 @@ class CoreEngine final : public Engine {
   std::unique_ptr<RigidWorld> rigid_;          // set when the scene has boxes or polygons (F17–F28)
 };
 
-/// The core profiles: "core" (F4), "core-symplectic", "core-printed" (F4 with the printed formulas).
+/// The core profiles: "core" (F4), "core-symplectic", "core-midpoint", "core-rk4", "core-printed" (F4 with the
+/// printed formulas); and the hint models of `crosscheck verify`, not report columns: "core+no-correction",
+/// "core+whole-restitution" and the same after "core-symplectic" (SolverSettings::mistake). nullptr otherwise.
 std::unique_ptr<Engine> makeCoreEngine(const std::string& profile);
 
 }  // namespace pba

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// F11 and F12.
+// F11 and F12 (and the whole-velocity mistake of F11, for `crosscheck verify`).
 #include "core/response/point_plane.h"
 
 namespace pba {
@@ -9,6 +9,11 @@ Vec3 reflectVelocity(const Vec3& v, const Vec3& normal, double restitution) {
   const Vec3 vN = v.dot(normal) * normal;
   const Vec3 vT = v - vN;
   return vT - restitution * vN;
+}
+
+Vec3 reflectWholeVelocity(const Vec3& v, double restitution) {
+  // Not F11: the sliding part should be kept (vT), and only vN reversed. This reverses and scales all of v.
+  return -restitution * v;
 }
 
 Vec3 correctPosition(const Vec3& x, const Vec3& normal, double s, double restitution) {

@@ -352,10 +352,10 @@ TEST(Loader, IntegratorInCoreTableNamesTheProfiles) {
   const std::vector<std::string> e =
       errorsOf(staticSceneWith("collision_passes = 4", "integrator = \"symplectic\"\nformulas = \"printed\""));
   EXPECT_EQ(e, (std::vector<std::string>{
-                   "t.toml:8:14: core.integrator: set by the profile (core, core-symplectic, core-printed), not by "
-                   "the scene; remove it",
-                   "t.toml:9:12: core.formulas: set by the profile (core, core-symplectic, core-printed), not by the "
-                   "scene; remove it"}));
+                   "t.toml:8:14: core.integrator: set by the profile (core, core-symplectic, core-printed, "
+                   "core-midpoint, core-rk4), not by the scene; remove it",
+                   "t.toml:9:12: core.formulas: set by the profile (core, core-symplectic, core-printed, "
+                   "core-midpoint, core-rk4), not by the scene; remove it"}));
 }
 
 // Oracle: 'collision_pases' is one edit from 'collision_passes'; 'sweep' shares the prefix with 'sweep_and_prune'.

@@ -135,6 +135,13 @@ TEST(Verify, TheNewVelocityBugIsCaughtAndNamed) {
   EXPECT_NE(r.out.find("hint: your positions move with the NEW velocity"), std::string::npos) << r.out;
 }
 
+TEST(Verify, TheMissingCorrectionBugIsCaughtAndNamed) {
+  const Result r = verify(freshDir("nocorr"), "no-correction");
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("fail  max_depth"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("hint: no position correction after the impulse"), std::string::npos) << r.out;
+}
+
 TEST(Verify, AMalformedTrajectoryIsBadInput) {
   const fs::path d = freshDir("bad");
   std::ofstream(d / "mine.csv") << "t,body,x,y\n0,ball,0,10.5\n0.001,ball,0,10,49\n";
