@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The CLI contract (DESIGN.md "Command line"): exit codes, the closing line, and bad input leaving the report alone.
 #include <gtest/gtest.h>
+
+#include "shell.h"
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -12,30 +14,13 @@
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using pba::testing::freshDir;
+using pba::testing::Result;
+using pba::testing::slurp;
 
 // Runs the built `crosscheck` with arguments in `dir`, capturing stdout, stderr and the exit code.
 Result run(const fs::path& dir, const std::string& args) {
-  const std::string cmd = "cd '" + dir.string() + "' && '" PBA_CROSSCHECK_EXE "' " + args + " >out.txt 2>err.txt";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out.txt"), slurp(dir / "err.txt")};
-}
-
-fs::path freshDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("pba_cli_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return pba::testing::shell(dir, "'" PBA_CROSSCHECK_EXE "' " + args);
 }
 
 // Oracle: DESIGN.md: bad input exits 4 naming file:line:col and the key, and writes nothing.

@@ -13,6 +13,7 @@
 
 #include "crosscheck/loader.h"
 #include "crosscheck/trajectory_csv.h"
+#include "shell.h"
 
 namespace fs = std::filesystem;
 
@@ -91,66 +92,46 @@ TEST(TrajectoryCsv, EveryBadLineIsReportedWhereItIs) {
 }
 
 // --- the command, on the example solver -------------------------------------------------------------------
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-Result sh(const fs::path& dir, const std::string& cmd) {
-  const int status = std::system(("cd '" + dir.string() + "' && " + cmd + " >out.txt 2>err.txt").c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out.txt"), slurp(dir / "err.txt")};
-}
-
-fs::path freshDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("pba_verify_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using pba::testing::freshDir;
+using pba::testing::Result;
+using pba::testing::shell;
 
 Result verify(const fs::path& dir, const std::string& bug) {
   const std::string solver = std::string("'") + PBA_BOUNCE_SOLVER_EXE + "'" + (bug.empty() ? "" : " --bug " + bug);
   EXPECT_EQ(std::system(("cd '" + dir.string() + "' && " + solver + " > mine.csv").c_str()), 0);
-  return sh(dir, std::string("'") + PBA_CROSSCHECK_EXE + "' --scenes '" PBA_SCENES_DIR "' verify --scene bounce_e08 --trajectory mine.csv");
+  return shell(dir, std::string("'") + PBA_CROSSCHECK_EXE + "' --scenes '" PBA_SCENES_DIR "' verify --scene bounce_e08 --trajectory mine.csv");
 }
 
 TEST(Verify, TheCorrectExampleSolverPasses) {
-  const Result r = verify(freshDir("good"), "");
+  const Result r = verify(freshDir("verify_good"), "");
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("0 failed"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("hint:"), std::string::npos) << r.out;
 }
 
 TEST(Verify, TheNewVelocityBugIsCaughtAndNamed) {
-  const Result r = verify(freshDir("newv"), "new-velocity");
+  const Result r = verify(freshDir("verify_newv"), "new-velocity");
   EXPECT_EQ(r.code, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("fail  max_deviation"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("hint: your positions move with the NEW velocity"), std::string::npos) << r.out;
 }
 
 TEST(Verify, TheMissingCorrectionBugIsCaughtAndNamed) {
-  const Result r = verify(freshDir("nocorr"), "no-correction");
+  const Result r = verify(freshDir("verify_nocorr"), "no-correction");
   EXPECT_EQ(r.code, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("fail  max_depth"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("hint: no position correction after the impulse"), std::string::npos) << r.out;
 }
 
 TEST(Verify, AMalformedTrajectoryIsBadInput) {
-  const fs::path d = freshDir("bad");
+  const fs::path d = freshDir("verify_bad");
   std::ofstream(d / "mine.csv") << "t,body,x,y\n0,ball,0,10.5\n0.001,ball,0,10,49\n";
-  const Result r = sh(d, std::string("'") + PBA_CROSSCHECK_EXE + "' --scenes '" PBA_SCENES_DIR
+  const Result r = shell(d, std::string("'") + PBA_CROSSCHECK_EXE + "' --scenes '" PBA_SCENES_DIR
                          "' verify --scene bounce_e08 --trajectory mine.csv");
   EXPECT_EQ(r.code, 4) << r.out << r.err;
   EXPECT_NE(r.err.find("mine.csv:3:1: (row): expected 4 fields (as in the header), found 5"), std::string::npos) << r.err;
   EXPECT_EQ(r.out.find("check"), std::string::npos) << r.out;  // nothing graded
-  const Result wrong = sh(d, std::string("'") + PBA_CROSSCHECK_EXE + "' verify --scene bounce_e08 --trajectory mine.csv --as bullet");
+  const Result wrong = shell(d, std::string("'") + PBA_CROSSCHECK_EXE + "' verify --scene bounce_e08 --trajectory mine.csv --as bullet");
   EXPECT_EQ(wrong.code, 4) << wrong.out << wrong.err;
 }
 
