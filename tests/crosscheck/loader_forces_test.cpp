@@ -2,6 +2,8 @@
 // The [[springs]] and [[attractions]] tables: round trip, and every mistake reported at file:line:col with its key.
 #include <gtest/gtest.h>
 
+#include "loader_messages.h"
+
 #include <string>
 #include <vector>
 
@@ -30,14 +32,7 @@ const std::string kTwoBodies =
     "position = [1.0, 0.0, 0.0]\n"
     "[[planes]]\nname = \"ground\"\npoint = [0.0, -1.0, 0.0]\nnormal = [0.0, 1.0, 0.0]\n";
 
-std::vector<std::string> errorsOf(const std::string& text) {
-  try {
-    parseSceneText(text, "t.toml");
-  } catch (const InputError& e) {
-    return e.messages();
-  }
-  return {};
-}
+using pba::testing::errorsOf;
 
 // Oracle: the keys as written; a one-body spring keeps its anchor and has no second body.
 TEST(LoaderForces, SpringsAndAttractionsRoundTrip) {

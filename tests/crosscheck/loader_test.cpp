@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "loader_messages.h"
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -41,24 +43,9 @@ const std::string kGround =
     "point = [0.0, 0.0, 0.0]\n"
     "normal = [0.0, 1.0, 0.0]\n";
 
-// The messages of the InputError that parsing `text` throws (empty if it loads).
-std::vector<std::string> errorsOf(const std::string& text) {
-  try {
-    parseSceneText(text, "t.toml");
-  } catch (const InputError& e) {
-    return e.messages();
-  }
-  return {};
-}
-
-bool hasMessage(const std::vector<std::string>& messages, const std::string& exact) {
-  return std::find(messages.begin(), messages.end(), exact) != messages.end();
-}
-
-bool hasMessageContaining(const std::vector<std::string>& messages, const std::string& part) {
-  return std::any_of(messages.begin(), messages.end(),
-                     [&](const std::string& m) { return m.find(part) != std::string::npos; });
-}
+using pba::testing::errorsOf;
+using pba::testing::hasMessage;
+using pba::testing::hasMessageContaining;
 
 std::string joined(const std::vector<std::string>& messages) {
   std::string out;
