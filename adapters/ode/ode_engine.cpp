@@ -145,6 +145,10 @@ void OdeEngine::load(const Scene& scene) {
 }
 
 void OdeEngine::createWorld(const Vec3& gravity) {
+  // dWorldQuickStep shuffles its constraints with ODE's one global random generator (quickstep.cpp,
+  // RANDOMLY_REORDER_CONSTRAINTS), so a run would depend on every ODE run before it in the process. Seeded here,
+  // each run is the same whatever ran before it (and in whichever worker process of `crosscheck run -j N`).
+  dRandSetSeed(0);
   world_.reset(dWorldCreate());
   group_.reset(dJointGroupCreate(0));
   dWorldSetGravity(world_.get(), gravity.x(), gravity.y(), gravity.z());  // F6

@@ -219,3 +219,27 @@ TEST(OdeEngine, SettingsReportThisScenesStepper) {
 }
 
 }  // namespace
+
+namespace {
+// The states of a box of 200 spheres after 150 steps, once they touch (QuickStep, which shuffles its constraints).
+std::vector<pba::BodyState> settleStates() {
+  const Scene s = boxScene(200, 0.5);
+  auto engine = makeOdeEngine(EngineProfile::Textbook);
+  engine->load(s);
+  for (int n = 0; n < 150; ++n) engine->step();
+  return engine->state();
+}
+}  // namespace
+
+// Oracle: a run does not depend on the ODE runs before it in the process. QuickStep reorders its constraints with
+// ODE's one global random generator; the adapter seeds it on load. Before that seeding, the second run differed
+// (measured: this test failed without it, and the ODE rows of box_settle changed with the scenes run before it).
+TEST(OdeEngine, RunDoesNotDependOnEarlierRuns) {
+  const std::vector<pba::BodyState> first = settleStates();
+  const std::vector<pba::BodyState> second = settleStates();
+  ASSERT_EQ(first.size(), second.size());
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    EXPECT_EQ(first[i].position, second[i].position) << "body " << i;
+    EXPECT_EQ(first[i].velocity, second[i].velocity) << "body " << i;
+  }
+}
