@@ -54,6 +54,10 @@ std::string describe(const Row* row) {
 }
 }  // namespace
 
+std::string erratumMeasured(const std::vector<SceneResult>& results, const Erratum& e, bool printed) {
+  return describe(printed ? find(results, e, "core-printed", true) : find(results, e, e.corrected_engine, false));
+}
+
 std::string errataMarkdown(const std::vector<SceneResult>& results) {
   std::string s =
       "\n## Errata: the printed formulas against the corrected ones\n\n"
@@ -63,8 +67,8 @@ std::string errataMarkdown(const std::vector<SceneResult>& results) {
       "|---|---|---|---|---|---|---|\n";
   for (const Erratum& e : errata()) {
     s += "| " + e.id + " | " + md(e.what) + " | `" + md(e.printed) + "` | `" + md(e.corrected) + "` | [" + e.scene +
-         "](#" + e.scene + ") | " + md(describe(find(results, e, "core-printed", true))) + " | " +
-         md(describe(find(results, e, e.corrected_engine, false))) + " |\n";
+         "](#" + e.scene + ") | " + md(erratumMeasured(results, e, true)) + " | " +
+         md(erratumMeasured(results, e, false)) + " |\n";
   }
   return s;
 }

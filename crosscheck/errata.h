@@ -23,6 +23,10 @@ struct Erratum {
 
 const std::vector<Erratum>& errata();
 
+/// What the suite measured for an erratum: the printed form's row (core-printed, its differ check) or the corrected
+/// form's (its corrected_engine): "measured unit against reference (check), deviation d: verdict", or why not.
+std::string erratumMeasured(const std::vector<SceneResult>& results, const Erratum& e, bool printed);
+
 /// The markdown section: a table with, per erratum, the printed and corrected forms, the scene, the printed
 /// form's measured value against its reference and the corrected core's value (or why it was not measured).
 std::string errataMarkdown(const std::vector<SceneResult>& results);

@@ -74,7 +74,40 @@ std::size_t styleIndex(const std::string& profile) {
   const std::vector<std::string>& names = profileNames();
   return static_cast<std::size_t>(std::find(names.begin(), names.end(), profile) - names.begin());
 }
+
+// Ramer–Douglas–Peucker on pixel coordinates: keeps the points that a polyline within `eps` px of every dropped
+// one needs. Rest phases and straight flights shrink to their ends; the drawing moves by at most eps.
+void simplify(const std::vector<std::pair<double, double>>& p, std::size_t a, std::size_t b, double eps,
+              std::vector<bool>& keep) {
+  if (b <= a + 1) return;
+  const double dx = p[b].first - p[a].first, dy = p[b].second - p[a].second, len = std::hypot(dx, dy);
+  double worst = -1.0;
+  std::size_t at = a;
+  for (std::size_t i = a + 1; i < b; ++i) {
+    const double ex = p[i].first - p[a].first, ey = p[i].second - p[a].second;
+    const double d = len > 0.0 ? std::fabs(dx * ey - dy * ex) / len : std::hypot(ex, ey);
+    if (d > worst) worst = d, at = i;
+  }
+  if (worst <= eps) return;
+  keep[at] = true;
+  simplify(p, a, at, eps, keep);
+  simplify(p, at, b, eps, keep);
+}
+
+std::string polylinePoints(const std::vector<std::pair<double, double>>& p) {
+  constexpr double kEps = 0.2;  // px: below what a 1.2 px stroke shows
+  std::vector<bool> keep(p.size(), false);
+  if (!p.empty()) keep.front() = keep.back() = true;
+  if (p.size() > 2) simplify(p, 0, p.size() - 1, kEps, keep);
+  std::string s;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (keep[i]) s += num(p[i].first) + "," + num(p[i].second) + " ";
+  return s;
+}
 }  // namespace
+
+const char* profileColour(const std::string& profile) { return kColours[styleIndex(profile) % 8]; }
+const char* profileDash(const std::string& profile) { return kDashes[styleIndex(profile) % 4]; }
 
 namespace {
 constexpr std::size_t kMaxPlottedBodies = 8;  // above this, one curve per profile: the mean height
@@ -122,13 +155,14 @@ std::string curvesSvg(const SceneResult& r, Extract value, const std::string& wh
   for (std::size_t p = 0; p < r.runs.size(); ++p) {
     const Trajectory& tr = r.runs[p];
     if (!tr.ok()) continue;
-    const char* colour = kColours[styleIndex(tr.profile) % 8];
-    const char* dash = kDashes[styleIndex(tr.profile) % 4];
+    const char* colour = profileColour(tr.profile);
+    const char* dash = profileDash(tr.profile);
     const std::size_t stride = std::max<std::size_t>(1, tr.sampleCount() / kPointsPerCurve);
     for (const std::vector<double>& c : curves[p]) {
       svg += "<polyline fill=\"none\" stroke=\"" + std::string(colour) + "\" stroke-width=\"1.2\" stroke-dasharray=\"" + dash + "\" points=\"";
-      for (std::size_t k = 0; k < c.size(); ++k) svg += num(a.px(tr.time(k * stride))) + "," + num(a.py(c[k])) + " ";
-      svg += "\"/>\n";
+      std::vector<std::pair<double, double>> points;
+      for (std::size_t k = 0; k < c.size(); ++k) points.emplace_back(a.px(tr.time(k * stride)), a.py(c[k]));
+      svg += polylinePoints(points) + "\"/>\n";
     }
     svg += legend(slot++, tr.profile, colour, dash);
   }
@@ -203,7 +237,7 @@ std::string apexPanel(const std::vector<const Row*>& rows, const std::string& yL
   std::vector<std::string> engines = enginesOf(rows);
   std::size_t slot = 1;
   for (std::size_t e = 0; e < engines.size(); ++e) {
-    const char* colour = kColours[styleIndex(engines[e]) % 8];
+    const char* colour = profileColour(engines[e]);
     bool shown = false;
     for (const Row* row : rows) {
       if (row->engine != engines[e] || std::isnan(row->measured) || (judgedOnly && row->verdict == "info")) continue;

@@ -128,6 +128,7 @@ void writeReport(const std::vector<SceneResult>& results, const std::string& out
     writeFile(tmp / "checks.csv", checksCsv(results));
     writeFile(tmp / "results.json", resultsJson(results).dump(1) + "\n");
     writeFile(tmp / "summary.md", summaryMarkdown(results));
+    writeFile(tmp / "index.html", indexHtml(results));
     for (const SceneResult& r : results) {
       const std::string& name = r.file.scene.name;
       writeFile(tmp / "plots" / (name + "_trajectory.svg"), trajectorySvg(r));

@@ -20,30 +20,13 @@ std::string md(const std::string& s) {  // keep table cells on one line and pipe
   return o;
 }
 
-// Matrix cell: worst verdict of the profile's checks in the scene, and its worst |deviation| / tolerance.
+// Matrix cell in markdown: the failing verdicts in bold ("**FAIL** 1/3 (2.10)", "**diverged**").
 std::string cell(const SceneResult& r, const std::string& profile) {
-  for (const Trajectory& tr : r.runs) {
-    if (tr.profile == profile && tr.status == RunStatus::NotApplicable) return "n/a";
-    if (tr.profile == profile && tr.status == RunStatus::NotBuilt) return "not built";
-    if (tr.profile == profile && tr.status == RunStatus::Diverged) return "**diverged**";
-    if (tr.profile == profile && tr.status == RunStatus::Error) return "**error**";
-  }
-  int pass = 0, fail = 0, info = 0;
-  double worstJudged = 0.0, worstInfo = 0.0;  // judged rows speak for the profile; info rows only if alone
-  for (const Row& w : r.rows) {
-    if (w.engine != profile) continue;
-    pass += w.verdict == "pass", fail += (w.verdict == "fail"), info += w.verdict == "info";
-    if (!(w.tolerance > 0) || std::isnan(w.deviation) || w.check.find("differs") != std::string::npos) continue;
-    double& worst = w.verdict == "info" ? worstInfo : worstJudged;
-    worst = std::max(worst, std::fabs(w.deviation) / w.tolerance);
-  }
-  const double worst = pass + fail ? worstJudged : worstInfo;
-  if (pass + fail + info == 0) return "ran";
-  char ratio[32];
-  std::snprintf(ratio, sizeof ratio, " (%.2f)", worst);
-  if (fail) return "**FAIL** " + std::to_string(fail) + "/" + std::to_string(pass + fail) + ratio;
-  if (info && !pass) return std::string("info") + ratio;
-  return "pass " + std::to_string(pass) + ratio;
+  const MatrixCell c = matrixCell(r, profile);
+  const std::string label = c.label();
+  if (c.verdict == "fail") return "**FAIL**" + label.substr(4);
+  if (c.verdict == "diverged" || c.verdict == "error") return "**" + label + "**";
+  return label;
 }
 
 std::string header(const std::vector<SceneResult>& results) {
@@ -66,23 +49,63 @@ std::string header(const std::vector<SceneResult>& results) {
 }
 
 std::string matrix(const std::vector<SceneResult>& results) {
-  std::set<std::string> shown;
-  for (const SceneResult& r : results) shown.insert(r.profiles.begin(), r.profiles.end());
+  const std::vector<std::string> shown = shownProfiles(results);
   std::string s = "\n## Scene × profile\n\nEach cell: the worst verdict of the profile's checks in that scene and, in "
                   "brackets, its worst |deviation| / tolerance (1.00 = at the edge of the tolerance).\n\n| scene |";
   std::string rule = "|---|";
-  for (const std::string& p : profileNames())
-    if (shown.count(p)) s += " " + p + " |", rule += "---|";
+  for (const std::string& p : shown) s += " " + p + " |", rule += "---|";
   s += "\n" + rule + "\n";
   for (const SceneResult& r : results) {
     s += "| [" + r.file.scene.name + "](#" + r.file.scene.name + ") |";
-    for (const std::string& p : profileNames())
-      if (shown.count(p)) s += " " + cell(r, p) + " |";
+    for (const std::string& p : shown) s += " " + cell(r, p) + " |";
     s += "\n";
   }
   return s;
 }
 }  // namespace
+
+MatrixCell matrixCell(const SceneResult& r, const std::string& profile) {
+  MatrixCell c;
+  for (const Trajectory& tr : r.runs) {
+    if (tr.profile != profile) continue;
+    if (tr.status == RunStatus::NotApplicable) c.verdict = "n/a";
+    if (tr.status == RunStatus::NotBuilt) c.verdict = "not built";
+    if (tr.status == RunStatus::Diverged) c.verdict = "diverged";
+    if (tr.status == RunStatus::Error) c.verdict = "error";
+    if (!c.verdict.empty()) return c;
+  }
+  int fail = 0, info = 0;
+  double worstJudged = 0.0, worstInfo = 0.0;  // judged rows speak for the profile; info rows only if alone
+  for (const Row& w : r.rows) {
+    if (w.engine != profile) continue;
+    c.passed += w.verdict == "pass", fail += w.verdict == "fail", info += w.verdict == "info";
+    if (!(w.tolerance > 0) || std::isnan(w.deviation) || w.check.find("differs") != std::string::npos) continue;
+    double& worst = w.verdict == "info" ? worstInfo : worstJudged;
+    worst = std::max(worst, std::fabs(w.deviation) / w.tolerance);
+  }
+  c.judged = c.passed + fail;
+  c.worst = c.judged ? worstJudged : worstInfo;
+  c.verdict = c.judged + info == 0 ? "ran" : fail ? "fail" : info && !c.passed ? "info" : "pass";
+  return c;
+}
+
+std::string MatrixCell::label() const {
+  char ratio[32];
+  std::snprintf(ratio, sizeof ratio, " (%.2f)", worst);
+  if (verdict == "fail") return "FAIL " + std::to_string(judged - passed) + "/" + std::to_string(judged) + ratio;
+  if (verdict == "info") return std::string("info") + ratio;
+  if (verdict == "pass") return "pass " + std::to_string(passed) + ratio;
+  return verdict;
+}
+
+std::vector<std::string> shownProfiles(const std::vector<SceneResult>& results) {
+  std::set<std::string> shown;
+  for (const SceneResult& r : results) shown.insert(r.profiles.begin(), r.profiles.end());
+  std::vector<std::string> ordered;
+  for (const std::string& p : profileNames())
+    if (shown.count(p)) ordered.push_back(p);
+  return ordered;
+}
 
 namespace {
 // " Largest departure: apex_1 -4.31 m (-67.3 %)." for the informational rows of a profile in a check.
