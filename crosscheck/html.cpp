@@ -122,7 +122,7 @@ Replay buildReplay(const SceneResult& r) {
   if (w < h / aspect) v.x0 -= (h / aspect - w) / 2, v.x1 += (h / aspect - w) / 2, w = h / aspect;
   rp.width = static_cast<int>(canvasWidth(rp.runs.size()));
   rp.height = static_cast<int>(std::lround(rp.width * h / w));
-  const double q = std::max(w, h) / kQuanta;
+  const double q = num(std::max(w, h) / kQuanta).get<double>();  // as the page reads it
 
   Json& d = rp.data;
   d["scene"] = sc.name;
