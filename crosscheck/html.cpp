@@ -195,7 +195,8 @@ std::string headerHtml(const std::vector<SceneResult>& results) {
        " skipped</code> (counted per check and profile; <em>info</em> rows are reported, not judged).</p>\n"
        "<p>How to read it: the matrix gives each scene's verdict per engine profile; a scene's section then says what it "
        "teaches, replays every profile side by side, plots the trajectories, and lists every check with the reason for "
-       "its tolerance.</p>\n</header>\n";
+       "its tolerance. After the scenes: <a href=\"#errata\">the errata</a> (the course's printed formulas against the "
+       "corrected ones, measured) and <a href=\"#profiles\">the profiles and their settings</a>.</p>\n</header>\n";
   return s;
 }
 
@@ -371,7 +372,7 @@ std::string indexHtml(const std::vector<SceneResult>& results) {
   std::string s = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<meta name=\"viewport\" "
                   "content=\"width=device-width, initial-scale=1\">\n<title>Crosscheck report</title>\n<style>\n";
   s += kReportCss;
-  s += "</style></head>\n<body>\n" + headerHtml(results) + matrixHtml(results) + profilesHtml(results) + errataHtml(results) + sections;
+  s += "</style></head>\n<body>\n" + headerHtml(results) + matrixHtml(results) + sections + errataHtml(results) + profilesHtml(results);
   s += "<script type=\"application/json\" id=\"replay-data\">" + scriptJson(replays) + "</script>\n<script>\n";
   s += kReportJs;
   return s + "</script>\n</body></html>\n";

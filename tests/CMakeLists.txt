@@ -47,3 +47,6 @@ add_test(NAME suite.deterministic
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(suite.deterministic PROPERTIES LABELS suite)
 endif()
+
+# The offline HTML report in a real browser (label browser; tests/browser).
+add_subdirectory(browser)
