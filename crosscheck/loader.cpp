@@ -32,7 +32,7 @@ using detail::TableReader;
 const std::vector<std::string> kTopKeys = {"name",         "title",          "note",      "dimension", "gravity",
                                            "dt",           "duration",       "sample_every", "core",   "default_material", "bodies",
                                            "planes",       "static_spheres", "triangles", "materials", "damping",
-                                           "point_forces", "springs",        "attractions", "checks"};
+                                           "point_forces", "springs",        "attractions", "checks", "allow_initial_overlap"};
 const std::vector<std::string> kBodyKeys = {"name",     "shape",    "radius", "size",            "vertices", "mass",
                                             "position", "velocity", "angle",  "angular_velocity"};
 const std::vector<std::string> kPointForceKeys = {"body", "force", "point", "frame", "until"};
@@ -357,8 +357,15 @@ void readScene(const toml::table& root, const std::optional<std::string>& stem, 
   // Objects first: materials, damping, springs, attractions and checks refer to them by name.
   ObjectNames names;
   Scene& s = out.scene;
-  forEachTable(root, "bodies", p, [&](const TableReader& r) { readBody(r, s, names); });
-  forEachTable(root, "planes", p, [&](const TableReader& r) { readPlane(r, s, names); });
+  detail::StartPositions at;
+  forEachTable(root, "bodies", p, [&](const TableReader& r) {
+    readBody(r, s, names);
+    at.bodies.push_back(r.posOfField("position"));
+  });
+  forEachTable(root, "planes", p, [&](const TableReader& r) {
+    readPlane(r, s, names);
+    at.planes.push_back(r.posOfField("point"));
+  });
   forEachTable(root, "static_spheres", p, [&](const TableReader& r) { readStaticSphere(r, s, names); });
   forEachTable(root, "triangles", p, [&](const TableReader& r) { readTriangle(r, s, names); });
   std::map<PairKey, std::string> seen;
@@ -368,6 +375,10 @@ void readScene(const toml::table& root, const std::optional<std::string>& stem, 
   forEachTable(root, "springs", p, [&](const TableReader& r) { detail::readSpring(r, s, names); });
   forEachTable(root, "attractions", p, [&](const TableReader& r) { detail::readAttraction(r, s, names); });
   forEachTable(root, "checks", p, [&](const TableReader& r) { out.checks.push_back(detail::readCheck(r, names)); });
+  // The scene as a whole, once its objects are read (only when they all read: otherwise the numbers are partial).
+  if (!p.empty()) return;
+  detail::checkStart(s, at, top.boolean("allow_initial_overlap", false).value_or(false), p);
+  detail::checkRunSize(s, top.posOfField("duration"), p);
 }
 
 SceneFile parseScene(const std::string& text, const std::string& path, const std::optional<std::string>& stem) {
@@ -386,7 +397,18 @@ SceneFile parseScene(const std::string& text, const std::string& path, const std
   return out;
 }
 
+// Bytes a scene file may have: the largest of the suite (500 spheres) is 60 kB; 16 MiB holds 10^5 bodies, whose
+// runs would already reach the run-size limit (checkRunSize) at a few hundred steps.
+constexpr std::uintmax_t kMaxSceneBytes = 16u << 20;
+
 bool readWholeFile(const std::string& path, std::string& text, std::string& reason) {
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxSceneBytes) {
+    reason = "the file is " + std::to_string(size) + " bytes; scene files are limited to 16 MiB (" +
+             std::to_string(kMaxSceneBytes) + " bytes), nothing was parsed";
+    return false;
+  }
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) {
     reason = std::strerror(errno);

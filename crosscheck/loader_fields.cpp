@@ -177,6 +177,14 @@ std::optional<double> TableReader::number(std::string_view key, bool required, c
   return v;
 }
 
+std::optional<bool> TableReader::boolean(std::string_view key, bool required) const {
+  const toml::node* n = find(key, required);
+  if (!n) return std::nullopt;
+  if (const auto* b = n->as_boolean()) return b->get();
+  report(key, "expected true or false, found " + typeName(*n));
+  return std::nullopt;
+}
+
 std::optional<long long> readInteger(const toml::node& node, const std::string& key, long long lo, long long hi,
                                      Problems& problems) {
   const auto* i = node.as_integer();

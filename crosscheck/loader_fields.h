@@ -84,6 +84,7 @@ class TableReader {
   const toml::node* find(std::string_view key, bool required) const;
   std::optional<std::string> string(std::string_view key, bool required, bool nonEmpty = false) const;
   std::optional<double> number(std::string_view key, bool required, const Range& range = {}) const;
+  std::optional<bool> boolean(std::string_view key, bool required) const;
   /// An integer in [lo, hi]; a float is a type error.
   std::optional<long long> integer(std::string_view key, bool required, long long lo,
                                    long long hi = std::numeric_limits<int>::max()) const;
@@ -174,5 +175,17 @@ void forEachTable(const toml::table& root, const std::string& key, Problems& pro
 
 /// One [[checks]] table (loader_checks.cpp); `names` gives the bodies a check may be taken on.
 CheckSpec readCheck(const TableReader& r, const ObjectNames& names);
+
+/// Where each body's `position` and each plane's `point` was given (for the whole-scene checks' messages).
+struct StartPositions {
+  std::vector<SourcePos> bodies, planes;
+};
+/// Bytes of states one run may keep (every body at every step, for the checks): every profile of a scene is held
+/// at once, twelve of them at this size are 3 GB, within a 2-core CI machine's 24 GiB at -j 2.
+constexpr double kMaxTrajectoryBytes = 2.5e8;
+/// Bodies that overlap one another, a plane or a static sphere at t = 0 (loader_start.cpp), unless allowed.
+void checkStart(const Scene& s, const StartPositions& at, bool allowOverlap, Problems& problems);
+/// A run too large to keep in memory: refused with what it would need.
+void checkRunSize(const Scene& s, SourcePos durationAt, Problems& problems);
 
 }  // namespace pba::crosscheck::detail

@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -241,6 +242,19 @@ Trajectory parseTrajectoryCsv(const std::string& text, const std::string& path, 
 }
 
 Trajectory readTrajectoryCsv(const std::string& path, const Scene& scene, const std::string& profile) {
+  // At most one row per body and step, each under 512 bytes (eleven numbers of 17 digits and their commas take
+  // about 230): a larger file cannot be a trajectory of this scene, and is refused before it is read.
+  const double rows = (static_cast<double>(scene.stepCount) + 1.0) * static_cast<double>(scene.bodies.size());
+  const double limit = rows * 512.0 + 4096.0;
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && static_cast<double>(size) > limit) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%.0f", limit);
+    throw InputError({path + ":1:1: (file): is " + std::to_string(size) + " bytes, more than a trajectory of '" +
+                      scene.name + "' can be (" + std::to_string(scene.stepCount + 1) + " steps x " +
+                      std::to_string(scene.bodies.size()) + " bodies x 512 bytes a row = " + b + " bytes); nothing was read"});
+  }
   std::ifstream f(path, std::ios::binary);
   if (!f) throw InputError({path + ":1:1: (file): cannot open it"});
   std::ostringstream text;
