@@ -17,6 +17,7 @@ const std::vector<std::string>& metricNames() {
       "apex_heights", "impact_times", "rest_height", "max_depth", "time_to_rest", "trajectory", "energy_drift",
       "convergence_order", "error_sign", "final_velocity", "final_direction", "rebound_velocity",
       "angle", "rest_tilt", "displacement", "period", "amplitude_growth", "stability_limit",
+      "divergence_step",
       // over all bodies (no `body` key):
       "total_momentum_change", "total_energy_change", "max_penetration", "mean_height", "max_speed",
       "kinetic_energy", "mass_center_drift"};

@@ -132,6 +132,11 @@ std::vector<Item> measure(const CheckSpec& c, RunCache& runs, const std::string&
   const Scene& s = runs.scene();
   const Trajectory& tr = runs.get(profile);
   const HeightFrame f = HeightFrame::of(s, body);
+  if (c.metric == "divergence_step") {  // the step k at which the run diverged; a run that did not fails the check
+    if (tr.status == RunStatus::Diverged) return {Item{"step", static_cast<double>(tr.sampleCount()), "step", {}}};
+    *note = "did not diverge in " + std::to_string(runs.scene().stepCount) + " steps";
+    return {Item{"step", kNaN, "step", {}}};
+  }
   if (c.metric == "apex_heights") return apexHeights(tr, f, body);
   if (c.metric == "impact_times") return impactTimes(tr, f, body);
   if (c.metric == "rest_height") return restHeight(tr, f, body);
@@ -235,8 +240,9 @@ std::vector<Row> rowsAt(const SceneFile& file, std::size_t index, RunCache& runs
   const std::size_t body = bodyIndex(s, c.body);
   Row base = baseRow(file, c, index, profile);
   const Trajectory& tr = runs.get(profile);
-  if (!tr.ok()) return base.verdict = statusVerdict(tr.status), base.note = tr.message, std::vector<Row>{base};
-  std::string note, failure;
+  const bool divergenceExpected = c.metric == "divergence_step" && tr.status == RunStatus::Diverged;
+  if (!tr.ok() && !divergenceExpected) return base.verdict = statusVerdict(tr.status), base.note = tr.message, std::vector<Row>{base};
+  std::string note = divergenceExpected ? tr.message : std::string(), failure;
   const std::vector<Item> meas = select(c, measure(c, runs, profile, body, &note, &failure));
   const std::vector<Item> ref = failure.empty() ? select(c, referenceItems(c, runs, body, meas, &failure)) : meas;
   if (!failure.empty()) return base.verdict = "n/a", base.note = failure, std::vector<Row>{base};

@@ -25,7 +25,8 @@ struct MatrixCell {
   int passed = 0;         ///< judged rows that passed
   int judged = 0;         ///< rows judged (pass or fail)
   double worst = 0.0;     ///< of the judged rows, or of the info rows when none is judged
-  std::string label() const;  ///< "pass 3 (0.42)", "FAIL 1/3 (2.10)", "info (5.00)", or the verdict alone
+  bool diverged = false;  ///< the run diverged (as its divergence_step check predicts, unless verdict is "diverged")
+  std::string label() const;  ///< "pass 3 (0.42)", "FAIL 1/3 (2.10)", "info (5.00)", or the verdict alone; ", diverged" added when a judged run diverged
 };
 MatrixCell matrixCell(const SceneResult& r, const std::string& profile);
 /// The profiles shown in any scene of the report, in catalog order (the matrix's columns).

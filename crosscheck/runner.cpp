@@ -8,11 +8,35 @@
 
 #include "crosscheck/catalog.h"
 #include "crosscheck/profiles.h"
+#include "crosscheck/report.h"
 
 namespace pba::crosscheck {
 namespace {
 bool finite(const BodyState& s) {
   return s.position.allFinite() && s.velocity.allFinite() && std::isfinite(s.angle) && std::isfinite(s.angularVelocity);
+}
+// A state past these bounds has exploded: no scene of the course goes that far (1e12 m is 7 astronomical units),
+// and an engine fed such numbers may overflow its broad phase or assert before it ever reaches a non-finite value.
+bool bounded(const BodyState& s) {
+  return s.position.lpNorm<Eigen::Infinity>() <= kExplosionBound && s.velocity.lpNorm<Eigen::Infinity>() <= kExplosionBound &&
+         std::fabs(s.angularVelocity) <= kExplosionBound;
+}
+
+std::string vec(const Vec3& v) { return "(" + formatNumber(v.x()) + ", " + formatNumber(v.y()) + ", " + formatNumber(v.z()) + ")"; }
+
+// "diverged at step k (t = …): body 'b' became non-finite; its last finite state (step k - 1): x = …, v = …".
+std::string divergence(const Scene& scene, int k, const std::vector<BodyState>& now, const Trajectory& tr) {
+  std::size_t b = 0;
+  while (b + 1 < now.size() && finite(now[b]) && bounded(now[b])) ++b;
+  std::string s = "diverged at step " + std::to_string(k) + " (t = " + formatNumber(k * scene.timeStep) + " s): body '" +
+                  scene.bodies[b].name + "' " +
+                  (finite(now[b]) ? "left the bounds (a coordinate of x or v beyond 1e12)" : "became non-finite");
+  if (tr.sampleCount() == 0) return s + " at its first state";
+  const BodyState& last = tr.at(tr.sampleCount() - 1, b);
+  s += "; its last finite state (step " + std::to_string(k - 1) + "): x = " + vec(last.position) + " m, v = " +
+       vec(last.velocity) + " m/s";
+  if (isRigid2D(scene.bodies[b])) s += ", theta = " + formatNumber(last.angle) + " rad, omega = " + formatNumber(last.angularVelocity) + " rad/s";
+  return s;
 }
 }  // namespace
 
@@ -38,9 +62,9 @@ Trajectory runProfile(const Scene& scene, const std::string& profile) {
     for (int k = 0; k <= scene.stepCount; ++k) {
       if (k > 0) engine->step();
       const std::vector<BodyState> s = engine->state();
-      if (!std::all_of(s.begin(), s.end(), finite)) {
-        tr.status = RunStatus::Diverged;
-        tr.message = "diverged at step " + std::to_string(k) + " (t = " + std::to_string(k * scene.timeStep) + " s)";
+      if (!std::all_of(s.begin(), s.end(), [](const BodyState& b) { return finite(b) && bounded(b); })) {
+        tr.status = RunStatus::Diverged;  // the states kept are steps 0 .. k-1: sampleCount() is k
+        tr.message = divergence(scene, k, s, tr);
         return tr;
       }
       tr.states.insert(tr.states.end(), s.begin(), s.end());

@@ -22,7 +22,12 @@ struct Row {
   std::size_t checkIndex = 0;
 };
 
-/// Runs a profile for scene.stepCount steps; every state is kept. Never throws.
+/// m, m/s, rad/s: a state with a coordinate of x or v (or omega) beyond this has exploded (diverged).
+constexpr double kExplosionBound = 1e12;
+
+/// Runs a profile for scene.stepCount steps; every state is kept. Never throws. A state that becomes non-finite or
+/// explodes (kExplosionBound) stops the run: status Diverged, the states up to the step before (sampleCount() is
+/// the step k that diverged), and the message "diverged at step k (t = …): …" with the last finite state.
 Trajectory runProfile(const Scene& scene, const std::string& profile);
 
 /// Runs on demand and remembers them: (profile, dt) → trajectory.

@@ -70,8 +70,16 @@ MatrixCell matrixCell(const SceneResult& r, const std::string& profile) {
     if (tr.profile != profile) continue;
     if (tr.status == RunStatus::NotApplicable) c.verdict = "n/a";
     if (tr.status == RunStatus::NotBuilt) c.verdict = "not built";
-    if (tr.status == RunStatus::Diverged) c.verdict = "diverged";
     if (tr.status == RunStatus::Error) c.verdict = "error";
+    if (tr.status == RunStatus::Diverged) {
+      // A divergence the scene predicts (divergence_step) is judged like any check; any other one is the verdict.
+      c.diverged = true;
+      const bool unexpected = std::any_of(r.rows.begin(), r.rows.end(), [&](const Row& w) {
+        return w.engine == profile && w.verdict == "diverged";
+      });
+      if (unexpected || std::none_of(r.rows.begin(), r.rows.end(), [&](const Row& w) { return w.engine == profile; }))
+        c.verdict = "diverged";
+    }
     if (!c.verdict.empty()) return c;
   }
   int fail = 0, info = 0;
@@ -92,10 +100,11 @@ MatrixCell matrixCell(const SceneResult& r, const std::string& profile) {
 std::string MatrixCell::label() const {
   char ratio[32];
   std::snprintf(ratio, sizeof ratio, " (%.2f)", worst);
-  if (verdict == "fail") return "FAIL " + std::to_string(judged - passed) + "/" + std::to_string(judged) + ratio;
-  if (verdict == "info") return std::string("info") + ratio;
-  if (verdict == "pass") return "pass " + std::to_string(passed) + ratio;
-  return verdict;
+  if (verdict == "fail") return "FAIL " + std::to_string(judged - passed) + "/" + std::to_string(judged) + ratio + (diverged ? ", diverged" : "");
+  if (verdict == "info") return std::string("info") + ratio + (diverged ? ", diverged" : "");
+  const std::string tail = diverged && verdict != "diverged" ? ", diverged" : "";
+  if (verdict == "pass") return "pass " + std::to_string(passed) + ratio + tail;
+  return verdict + tail;
 }
 
 std::vector<std::string> shownProfiles(const std::vector<SceneResult>& results) {

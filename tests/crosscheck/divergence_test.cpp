@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: MIT
+// Divergence: a run whose state explodes is stopped and reported with the step and its last finite state; the
+// scene's other profiles still run; divergence_step judges a predicted divergence and fails a missing one.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <string>
+
+#include "crosscheck/runner.h"
+#include "crosscheck/suite.h"
+
+namespace {
+using namespace pba::crosscheck;
+
+SceneFile diverging() { return loadSuite({"spring_diverge"}, PBA_SCENES_DIR).front(); }
+
+const Trajectory& runOf(const SceneResult& r, const std::string& profile) {
+  return *std::find_if(r.runs.begin(), r.runs.end(), [&](const Trajectory& t) { return t.profile == profile; });
+}
+
+// Oracle: F4 on x'' = -omega^2 x multiplies (x, v/omega) by 1 + i omega dt: x_k - i v_k/omega = A0 (1 + 2.5 i)^k.
+TEST(Divergence, ExplicitEulerStopsAtTheStepItExplodesWithItsLastFiniteState) {
+  const Trajectory tr = runProfile(diverging().scene, "core");
+  ASSERT_EQ(tr.status, RunStatus::Diverged);
+  ASSERT_EQ(tr.sampleCount(), 27u) << tr.message;  // steps 0..26 kept; step 27 crossed 1e12
+  std::complex<double> z = 0.1;
+  for (int k = 0; k < 26; ++k) z *= std::complex<double>(1.0, 2.5);
+  EXPECT_NEAR(tr.at(26, 0).position.x(), z.real(), 1e-9 * std::abs(z));
+  EXPECT_NEAR(tr.at(26, 0).velocity.x(), -100.0 * z.imag(), 1e-7 * std::abs(z));
+  EXPECT_EQ(tr.message.rfind("diverged at step 27 (t = 0.675 s): body 'bob' left the bounds", 0), 0u) << tr.message;
+  EXPECT_NE(tr.message.find("its last finite state (step 26): x = (1.3642804e+10, 0, 0) m, v = (6.9024323e+11, 0, 0) m/s"),
+            std::string::npos)
+      << tr.message;
+}
+
+TEST(Divergence, TheOtherProfilesOfTheSceneStillRunAndAreJudged) {
+  const SceneResult r = runScene(diverging(), {"core", "core-rk4", "analytic"});
+  EXPECT_EQ(runOf(r, "core").status, RunStatus::Diverged);
+  EXPECT_TRUE(runOf(r, "core-rk4").ok());
+  EXPECT_EQ(runOf(r, "core-rk4").sampleCount(), 81u);
+  EXPECT_TRUE(runOf(r, "analytic").ok());
+  for (const Row& w : r.rows) EXPECT_EQ(w.verdict, "pass") << w.engine << " " << w.check << " " << w.note;
+  EXPECT_EQ(r.rows.size(), 2u);
+}
+
+TEST(Divergence, ADivergenceThatDoesNotHappenFailsTheCheck) {
+  SceneFile f = diverging();
+  f.scene.timeStep = 0.005;  // omega dt = 0.5: semi-implicit Euler is stable below 2
+  f.scene.stepCount = 400;
+  const SceneResult r = runScene(f, {"core-symplectic"});
+  ASSERT_EQ(r.rows.size(), 1u);
+  EXPECT_EQ(r.rows[0].verdict, "fail");
+  EXPECT_TRUE(std::isnan(r.rows[0].measured));
+  EXPECT_EQ(r.rows[0].note, "did not diverge in 400 steps");
+}
+
+TEST(Divergence, ADivergenceNoCheckExpectsIsTheVerdict) {
+  SceneFile f = loadSuite({"spring_oscillator"}, PBA_SCENES_DIR).front();
+  f.scene.timeStep = 0.5;  // omega dt = 5 for k = 100, m = 1
+  f.scene.stepCount = 200;
+  const SceneResult r = runScene(f, {"core"});
+  ASSERT_FALSE(r.rows.empty());
+  for (const Row& w : r.rows) {
+    EXPECT_EQ(w.verdict, "diverged") << w.check;
+    EXPECT_EQ(w.note.rfind("diverged at step ", 0), 0u);
+  }
+}
+}  // namespace
