@@ -1,16 +1,24 @@
 // SPDX-License-Identifier: MIT
 // The `crosscheck` command line (DESIGN.md "Command line"): list, run. Exit codes 0 1 2 3 4.
+// `run -j N` runs each scene in a worker process of its own, N at a time (parallel.h); --in-process runs them here.
+// `run` exits with the first that applies: 4 bad input (nothing run or written); 2 interrupted (SIGINT; the report
+// is not written); 3 internal error (a scene's worker crashed: its rows are check "internal", verdict error, and the
+// report is written; or an exception, and no report); 1 a check failed; 0.
 #include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <thread>
+
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 
 #include "crosscheck/bench.h"
 #include "crosscheck/catalog.h"
 #include "crosscheck/loader.h"
+#include "crosscheck/parallel.h"
 #include "crosscheck/profiles.h"
 #include "crosscheck/report.h"
 #include "crosscheck/suite.h"
@@ -51,29 +59,47 @@ void printFailures(const SceneResult& r) {
   }
 }
 
+// Whether the report can be written in `out`, checked before anything runs (bad input: nothing is created). The
+// nearest existing folder on the way must be one, and writable; an existing `out` must be a folder.
+void checkOutputFolder(const std::string& out) {
+  const fs::path target = fs::absolute(out).lexically_normal();
+  fs::path p = target.has_filename() ? target : target.parent_path();
+  std::error_code ec;
+  while (!fs::exists(p, ec) && p.has_parent_path() && p != p.parent_path()) p = p.parent_path();
+  std::string why;
+  if (!fs::is_directory(p, ec)) why = "'" + p.string() + "' is not a folder";
+  else if (::access(p.c_str(), W_OK) != 0) why = "no permission to write in '" + p.string() + "'";
+  if (!why.empty()) throw InputError({"(command line):1:1: --out: cannot write the report in '" + out + "': " + why});
+}
+
 int runCommand(const std::vector<std::string>& targets, const std::vector<std::string>& engines, const std::string& out,
-               const std::string& scenesDir) {
+               const std::string& scenesDir, RunOptions opt) {
+  checkOutputFolder(out);
   for (const std::string& e : engines) {
     const auto& names = profileNames();
     if (std::find(names.begin(), names.end(), e) == names.end())
       throw InputError({"(command line):1:1: --engine: unknown profile '" + e + "'; run `crosscheck list`"});
   }
   const std::vector<SceneFile> files = loadSuite(targets, scenesDir);  // all input errors before any run
-  std::vector<SceneResult> results;
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    if (gInterrupted) break;
-    results.push_back(runScene(files[i], engines));
-    std::fprintf(stderr, "[%zu/%zu] %s\n", i + 1, files.size(), files[i].scene.name.c_str());
-    printFailures(results.back());
-  }
-  if (gInterrupted) {
+  Progress progress(stderr, ::isatty(2) != 0);
+  opt.interrupted = &gInterrupted;
+  opt.onFinished = [&](const CaseDone& d) { progress.update(d, files[d.index].scene.name); };
+  opt.onInOrder = [](std::size_t, const SceneResult& r) { printFailures(r); };  // stdout the same for any -j
+  RunOutcome outcome;
+  const std::vector<SceneResult> results = runCases(files, engines, opt, &outcome);
+  progress.finish();
+  if (outcome.interrupted || gInterrupted) {
     std::cout << "crosscheck: interrupted; the previous report in " << out << " was left as it was\n";
     return 2;
   }
   writeReport(results, out);
   const Tally t = tally(results);
+  if (outcome.internalErrors) {
+    std::cerr << "crosscheck: internal error: the worker of " << outcome.internalErrors
+              << " scene(s) failed; their rows are the check \"internal\"\n";
+  }
   std::cout << "crosscheck: " << t.passed << " passed, " << t.failed << " failed, " << t.skipped << " skipped\n";
-  return t.failed ? 1 : 0;
+  return outcome.internalErrors ? 3 : t.failed ? 1 : 0;
 }
 }  // namespace
 
@@ -89,6 +115,18 @@ int main(int argc, char** argv) {
   run->add_option("scenes", targets, "scene names or paths to .toml files");
   run->add_option("--engine", engines, "only these profiles (repeatable), plus the references their checks need");
   run->add_option("--out", out, "report folder")->capture_default_str();
+  RunOptions runOptions;
+  runOptions.jobs = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  run->add_option("-j,--jobs", runOptions.jobs, "cases run at once, each in its own worker process")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            return v.find_first_not_of("0123456789") == std::string::npos && v.find_first_not_of('0') != std::string::npos
+                       ? std::string()
+                       : "must be at least 1, found " + v;
+          },
+          "N >= 1"))
+      ->capture_default_str();
+  run->add_flag("--in-process", runOptions.inProcess, "run the cases in this process, one after the other (for gdb)");
   CLI::App* bench = app.add_subcommand("bench", "cost per body per step of each engine on N spheres in a box, or N 2D boxes in a container");
   BenchOptions benchOptions;
   bench->add_option("--sizes", benchOptions.sizes, "numbers of spheres")->delimiter(',')->capture_default_str();
@@ -111,7 +149,12 @@ int main(int argc, char** argv) {
   } catch (const CLI::Success& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "(command line):1:1: " << e.what() << "\n";
+    const std::vector<std::string> rest = app.remaining();
+    if (app.get_subcommands().empty() && !rest.empty() && rest.front().rfind("-", 0) != 0)
+      std::cerr << "(command line):1:1: unknown command '" << rest.front() << "'; the commands are list, run, bench and verify\n";
+    else
+      std::cerr << "(command line):1:1: " << e.what() << "\n";
+    std::cerr << "crosscheck: bad input, nothing was run or written\n";
     return 4;
   }
   std::signal(SIGINT, onSigint);
@@ -122,7 +165,7 @@ int main(int argc, char** argv) {
       verifyOptions.scenesDir = scenesDir;
       return runVerify(verifyOptions, std::cout);
     }
-    return runCommand(targets, engines, out, scenesDir);
+    return runCommand(targets, engines, out, scenesDir, runOptions);
   } catch (const InputError& e) {
     for (const std::string& m : e.messages()) std::cerr << m << "\n";
     std::cerr << "crosscheck: bad input, nothing was run or written\n";

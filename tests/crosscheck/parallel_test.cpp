@@ -1,0 +1,318 @@
+// SPDX-License-Identifier: MIT
+// `crosscheck run -j N`: the result codec is bit-exact, the report and stdout do not depend on N, a crashing
+// worker is one scene's internal error (exit 3), progress is one line per case, and Ctrl-C leaves nothing behind.
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <tuple>
+#include <vector>
+
+#include "crosscheck/parallel.h"
+#include "crosscheck/result_codec.h"
+#include "crosscheck/suite.h"
+#include "shell.h"
+
+extern char** environ;
+
+namespace fs = std::filesystem;
+
+namespace pba::crosscheck {
+namespace {
+using pba::testing::freshDir;
+using pba::testing::Result;
+using pba::testing::slurp;
+
+Result run(const fs::path& dir, const std::string& args, const std::string& env = "") {
+  return pba::testing::shell(dir, env + " '" PBA_CROSSCHECK_EXE "' --scenes '" PBA_SCENES_DIR "' " + args);
+}
+
+bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+void expectSameBits(const BodyState& a, const BodyState& b) {
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_TRUE(sameBits(a.position[i], b.position[i]));
+    EXPECT_TRUE(sameBits(a.velocity[i], b.velocity[i]));
+  }
+  EXPECT_TRUE(sameBits(a.angle, b.angle));
+  EXPECT_TRUE(sameBits(a.angularVelocity, b.angularVelocity));
+}
+
+void expectSame(const SceneResult& a, const SceneResult& b) {
+  EXPECT_EQ(a.profiles, b.profiles);
+  ASSERT_EQ(a.runs.size(), b.runs.size());
+  for (std::size_t i = 0; i < a.runs.size(); ++i) {
+    const Trajectory &x = a.runs[i], &y = b.runs[i];
+    EXPECT_EQ(x.profile, y.profile);
+    EXPECT_EQ(x.status, y.status);
+    EXPECT_EQ(x.message, y.message);
+    EXPECT_EQ(x.settings, y.settings);
+    EXPECT_TRUE(sameBits(x.dt, y.dt));
+    EXPECT_EQ(x.bodyCount, y.bodyCount);
+    ASSERT_EQ(x.states.size(), y.states.size());
+    for (std::size_t k = 0; k < x.states.size(); ++k) expectSameBits(x.states[k], y.states[k]);
+  }
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  for (std::size_t i = 0; i < a.rows.size(); ++i) {
+    const Row &x = a.rows[i], &y = b.rows[i];
+    EXPECT_EQ(std::tie(x.scene, x.engine, x.check, x.quantity, x.unit, x.verdict, x.note, x.checkIndex),
+              std::tie(y.scene, y.engine, y.check, y.quantity, y.unit, y.verdict, y.note, y.checkIndex));
+    EXPECT_TRUE(sameBits(x.measured, y.measured) && sameBits(x.reference, y.reference) &&
+                sameBits(x.deviation, y.deviation) && sameBits(x.tolerance, y.tolerance))
+        << x.scene << " " << x.engine << " " << x.check << " " << x.quantity;
+  }
+}
+
+// Every file under `a` and `b`, by relative path, with its bytes.
+std::map<std::string, std::string> tree(const fs::path& root) {
+  std::map<std::string, std::string> files;
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(root))
+    if (e.is_regular_file()) files[fs::relative(e.path(), root).string()] = slurp(e.path());
+  return files;
+}
+
+std::vector<std::string> lines(const std::string& s) {
+  std::vector<std::string> out;
+  std::istringstream in(s);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+// A scene whose only check fails (F4 is not exact): failures on stdout for the order test.
+void writeFailingScene(const fs::path& p, const std::string& name, double duration) {
+  std::ofstream(p) << "name = \"" << name << "\"\ntitle = \"t\"\nnote = \"n\"\ndt = 0.001\nduration = " << duration << "\n"
+                   << "[[bodies]]\nname = \"b\"\nshape = \"particle\"\nmass = 1.0\nposition = [0, 10, 0]\n"
+                   << "[[checks]]\nmetric = \"trajectory\"\nbody = \"b\"\nprofiles = [\"core\", \"core-symplectic\"]\n"
+                   << "reference = \"analytic\"\ntolerance = \"1e-6\"\nwhy = \"must fail\"\n";
+}
+
+// Oracle: the codec's contract: decode(encode(r)) is r, every double bit for bit (NaNs of unmeasured rows too).
+TEST(Codec, RoundTripOfARealResultIsBitExact) {
+  const std::vector<SceneFile> files = loadSuite({"bounce_e08"}, PBA_SCENES_DIR);
+  ASSERT_EQ(files.size(), 1u);
+  SceneResult r = runScene(files[0], {});
+  ASSERT_FALSE(r.runs.empty());
+  ASSERT_FALSE(r.rows.empty());
+  static const char odd[] = "odd \0 bytes, \xff and \"quotes\"";
+  r.rows.front().note = std::string(odd, sizeof odd - 1);  // strings are bytes, not text
+  r.rows.front().measured = -std::numeric_limits<double>::quiet_NaN();
+  r.rows.front().reference = -0.0;
+  const std::string bytes = encodeResult(r);
+  EXPECT_EQ(bytes.substr(0, 4), "PBAR");
+  const SceneResult d = decodeResult(bytes, files[0]);
+  EXPECT_EQ(d.file.scene.name, "bounce_e08");
+  expectSame(r, d);
+  EXPECT_EQ(encodeResult(d), bytes);
+
+  // The streamed encoding is the same bytes, in pieces no longer than asked for.
+  std::string streamed;
+  std::size_t longest = 0;
+  encodeResult(r, [&](const char* p, std::size_t n) { streamed.append(p, n), longest = std::max(longest, n); }, 4096);
+  EXPECT_EQ(streamed, bytes);
+  EXPECT_LE(longest, 4096u);
+
+  // Decoding from a source that gives a few bytes at a time (a pipe) is the same result.
+  std::size_t at = 0;
+  const SceneResult piped = decodeResult(ByteSource([&](char* to, std::size_t n) {
+                                           const std::size_t k = std::min({n, bytes.size() - at, std::size_t{7}});
+                                           std::memcpy(to, bytes.data() + at, k);
+                                           at += k;
+                                           return k;
+                                         }),
+                                         files[0]);
+  expectSame(r, piped);
+}
+
+// Oracle: bytes cut anywhere, or followed by more, or with another magic, are refused with std::runtime_error.
+TEST(Codec, TruncatedOrBadBytesThrow) {
+  const std::vector<SceneFile> files = loadSuite({"free_fall"}, PBA_SCENES_DIR);
+  const std::string bytes = encodeResult(runScene(files[0], {"core"}));
+  for (std::size_t n : {std::size_t{0}, std::size_t{3}, std::size_t{8}, std::size_t{15}, std::size_t{16}, bytes.size() / 2,
+                        bytes.size() - 1})
+    EXPECT_THROW(decodeResult(bytes.substr(0, n), files[0]), std::runtime_error) << n;
+  EXPECT_THROW(decodeResult(bytes + "x", files[0]), std::runtime_error);
+  std::string other = bytes;
+  other[0] = 'X';
+  EXPECT_THROW(decodeResult(other, files[0]), std::runtime_error);
+  std::string version = bytes;
+  version[4] = 9;
+  EXPECT_THROW(decodeResult(version, files[0]), std::runtime_error);
+  // The header's length is right but a count inside is not: refused, without a huge allocation.
+  std::string count = bytes;
+  for (int i = 0; i < 8; ++i) count[kResultHeaderBytes + static_cast<std::size_t>(i)] = '\xff';
+  EXPECT_THROW(decodeResult(count, files[0]), std::runtime_error);
+}
+
+// Oracle: the task: output identical for any -j (every report file, stdout with its failures in suite order), and
+// --in-process (the debugging path) writes the same. A slow failing scene first: with -j 2 the fast failing one
+// after it finishes before it, and its failures must still be printed after the slow one's.
+TEST(Parallel, ReportAndStdoutDoNotDependOnJobs) {
+  const fs::path d = freshDir("parallel_same");
+  writeFailingScene(d / "wrong_slow.toml", "wrong_slow", 60.0);
+  writeFailingScene(d / "wrong_fast.toml", "wrong_fast", 0.1);
+  const std::string scenes = "wrong_slow.toml wrong_fast.toml free_fall head_on box_drop_flat spring_oscillator torque bounce_e08";
+  const Result one = run(d, "run " + scenes + " --out r1 -j 1");
+  const Result two = run(d, "run " + scenes + " --out r2 -j 2");
+  const Result in = run(d, "run " + scenes + " --out r0 --in-process");
+  EXPECT_EQ(one.code, 1) << one.out << one.err;
+  EXPECT_EQ(two.code, 1) << two.out << two.err;
+  EXPECT_EQ(in.code, 1) << in.out << in.err;
+  EXPECT_EQ(one.out, two.out);
+  EXPECT_EQ(one.out, in.out);
+  EXPECT_LT(one.out.find("fail: wrong_slow "), one.out.find("fail: wrong_fast ")) << one.out;
+  const auto files = tree(d / "r1");
+  EXPECT_GT(files.size(), 10u);
+  EXPECT_TRUE(files == tree(d / "r2"));
+  EXPECT_TRUE(files == tree(d / "r0"));
+}
+
+// Oracle: the task: not on a terminal, one "[k/N] <scene> (1.23 s)" line per case, k = 1..N, every scene once.
+TEST(Parallel, ProgressIsOneLinePerCaseWhenNotATerminal) {
+  const fs::path d = freshDir("parallel_progress");
+  const std::vector<std::string> scenes = {"free_fall", "bounce_e08", "head_on", "torque"};
+  const Result r = run(d, "run free_fall bounce_e08 head_on torque --engine core --out rep -j 2");
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  const std::regex line(R"(\[(\d+)/4\] (\w+) \(\d+\.\d\d s\))");
+  std::set<std::string> seen;
+  std::size_t k = 0;
+  for (const std::string& l : lines(r.err)) {
+    std::smatch m;
+    if (l.rfind("[", 0) != 0) continue;
+    ASSERT_TRUE(std::regex_match(l, m, line)) << l;
+    EXPECT_EQ(std::stoul(m[1]), ++k);
+    seen.insert(m[2]);
+  }
+  EXPECT_EQ(k, 4u) << r.err;
+  EXPECT_EQ(seen, std::set<std::string>(scenes.begin(), scenes.end()));
+}
+
+// Oracle: the task: on a terminal, one line rewritten in place, ended by a newline.
+TEST(Parallel, ProgressOnATerminalIsOneUpdatedLine) {
+  std::FILE* f = std::tmpfile();
+  ASSERT_NE(f, nullptr);
+  Progress p(f, true);
+  p.update({1, 1, 3, 2, 0.5, false}, "free_fall");
+  p.update({0, 2, 3, 1, 0.7, false}, "bounce_e08");
+  p.finish();
+  std::rewind(f);
+  char buf[256] = {};
+  const std::size_t n = std::fread(buf, 1, sizeof buf - 1, f);
+  std::fclose(f);
+  EXPECT_EQ(std::string(buf, n), "\r\033[K[1/3] free_fall (2 running)\r\033[K[2/3] bounce_e08 (1 running)\n");
+}
+
+// Oracle: the task: a worker killed by a signal is that scene's internal error; the rest runs, the report is
+// written, and the run exits 3 (above a failure, below an interruption).
+void expectCrashIsolated(const std::string& how, const std::string& signalText) {
+  const fs::path d = freshDir("parallel_crash_" + how);
+  const Result r = run(d, "run free_fall bounce_e08 --out rep -j 2", "CROSSCHECK_TEST_CRASH=free_fall:" + how);
+  EXPECT_EQ(r.code, 3) << r.out << r.err;
+  const std::string note = "internal error: the worker running this scene was killed by signal " + signalText;
+  EXPECT_NE(r.out.find("error: free_fall core internal"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(note), std::string::npos) << r.out;
+  const std::string json = slurp(d / "rep" / "results.json");
+  EXPECT_NE(json.find("\"check\": \"internal\""), std::string::npos);
+  EXPECT_NE(json.find(note), std::string::npos) << json.substr(0, 2000);
+  const std::string csv = slurp(d / "rep" / "checks.csv");
+  int internal = 0, passes = 0;
+  for (const std::string& l : lines(csv)) {
+    if (l.rfind("free_fall,", 0) == 0) {
+      EXPECT_NE(l.find(",internal,"), std::string::npos) << l;
+      EXPECT_EQ(l.substr(l.size() - 6), ",error") << l;
+      ++internal;
+    }
+    if (l.rfind("bounce_e08,", 0) == 0) {
+      EXPECT_EQ(l.find(",error"), std::string::npos) << l;
+      EXPECT_EQ(l.find(",fail"), std::string::npos) << l;
+      passes += l.substr(l.size() - 5) == ",pass";
+    }
+  }
+  EXPECT_GT(internal, 0) << csv;
+  EXPECT_GT(passes, 5) << csv;
+  EXPECT_TRUE(fs::exists(d / "rep" / "trajectories" / "bounce_e08" / "core.csv"));
+  EXPECT_FALSE(fs::exists(d / "rep" / "trajectories" / "free_fall"));
+}
+
+TEST(Parallel, SegfaultingWorkerIsAnInternalErrorOfItsScene) { expectCrashIsolated("segv", "11 (Segmentation fault)"); }
+TEST(Parallel, AbortingWorkerIsAnInternalErrorOfItsScene) { expectCrashIsolated("abort", "6 (Aborted)"); }
+
+// Oracle: DESIGN.md exit code 4 for bad command lines: -j must be at least 1.
+TEST(Parallel, JobsBelowOneIsBadInput) {
+  const fs::path d = freshDir("parallel_jobs");
+  EXPECT_EQ(run(d, "run free_fall -j 0").code, 4);
+  EXPECT_EQ(run(d, "run free_fall --jobs x").code, 4);
+  EXPECT_FALSE(fs::exists(d / "reports"));
+}
+
+// Oracle: the task: Ctrl-C during a parallel run exits 2 at once, the previous report untouched, no temporary
+// folder, and no process of the run left (the workers are killed and reaped).
+TEST(Parallel, InterruptKillsTheWorkersAndLeavesTheReport) {
+  const fs::path d = freshDir("parallel_sigint");
+  fs::create_directories(d / "D");
+  std::ofstream(d / "D" / "marker") << "previous report\n";
+  posix_spawn_file_actions_t io;
+  posix_spawn_file_actions_init(&io);
+  posix_spawn_file_actions_addopen(&io, 1, (d / "out.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&io, 2, (d / "err.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setpgroup(&attr, 0);  // its own group: what is left of the run can be asked for by the group
+  sigset_t defaults;
+  sigemptyset(&defaults);
+  sigaddset(&defaults, SIGINT);
+  posix_spawnattr_setsigdefault(&attr, &defaults);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGDEF);
+  const std::string exe = PBA_CROSSCHECK_EXE, scenes = PBA_SCENES_DIR, out = (d / "D").string();
+  std::vector<std::string> args = {exe, "--scenes", scenes, "run", "--out", out, "-j", "2"};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, exe.c_str(), &io, &attr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&io);
+  posix_spawnattr_destroy(&attr);
+
+  std::this_thread::sleep_for(std::chrono::milliseconds(1200));
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  const auto start = std::chrono::steady_clock::now();
+  int status = 0;
+  pid_t done = 0;
+  while ((done = ::waitpid(pid, &status, WNOHANG)) == 0 && std::chrono::steady_clock::now() - start < std::chrono::seconds(10))
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  if (done == 0) {
+    ::kill(-pid, SIGKILL);
+    ::waitpid(pid, &status, 0);
+    FAIL() << "crosscheck did not stop within 10 s of SIGINT";
+  }
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(3)) << "SIGINT must wake the parent at once";
+  ASSERT_TRUE(WIFEXITED(status)) << status;
+  EXPECT_EQ(WEXITSTATUS(status), 2) << slurp(d / "out.txt") << slurp(d / "err.txt");
+  EXPECT_NE(slurp(d / "out.txt").find("crosscheck: interrupted;"), std::string::npos) << slurp(d / "out.txt");
+  errno = 0;
+  EXPECT_EQ(::kill(-pid, 0), -1) << "a process of the run is still there";
+  EXPECT_EQ(errno, ESRCH);
+  EXPECT_EQ(slurp(d / "D" / "marker"), "previous report\n");
+  EXPECT_EQ(std::distance(fs::directory_iterator(d / "D"), fs::directory_iterator{}), 1);
+  for (const fs::directory_entry& e : fs::directory_iterator(d))
+    EXPECT_EQ(e.path().filename().string().rfind(".crosscheck-", 0), std::string::npos) << e.path();
+}
+
+}  // namespace
+}  // namespace pba::crosscheck
