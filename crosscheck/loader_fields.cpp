@@ -32,6 +32,11 @@ std::string typeName(const toml::node& node) {
 
 std::string formatShortest(double v) {
   char buf[32];
+  // A whole number as the user wrote it ("80", not "8e+01"), up to where %g would switch to an exponent anyway.
+  if (std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 1e15) {
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+    return buf;
+  }
   for (int digits = 1; digits <= 17; ++digits) {
     std::snprintf(buf, sizeof buf, "%.*g", digits, v);
     if (std::strtod(buf, nullptr) == v) break;

@@ -137,6 +137,7 @@ Trajectory parseTrajectoryCsv(const std::string& text, const std::string& path, 
   std::vector<bool> hasVelocity(samples * bodies, false);
   double lastT = -1.0;
   int lastTLine = 0;
+  std::string lastTText;
   while (std::getline(in, line)) {
     ++lineNo;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -183,10 +184,10 @@ Trajectory parseTrajectoryCsv(const std::string& text, const std::string& path, 
     const int tCol = f[at["t"]].column;
     if (*t < lastT) {
       problems.add(lineNo, tCol, "t", "times must not decrease: t = " + f[at["t"]].text + " comes after t = " +
-                                          std::to_string(lastT) + " (line " + std::to_string(lastTLine) + ")");
+                                          lastTText + " (line " + std::to_string(lastTLine) + ")");
       continue;
     }
-    lastT = *t, lastTLine = lineNo;
+    lastT = *t, lastTLine = lineNo, lastTText = f[at["t"]].text;
     const double k = std::round(*t / dt);
     if (std::fabs(*t - k * dt) > 1e-6 * dt + 1e-12 * std::fabs(*t)) {
       problems.add(lineNo, tCol, "t", "t = " + f[at["t"]].text + " is not a whole number of the scene's time steps (dt = " +

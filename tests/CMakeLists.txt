@@ -23,7 +23,9 @@ add_executable(crosscheck_tests ${PBA_CROSSCHECK_TESTS})
 target_link_libraries(crosscheck_tests PRIVATE pba_crosscheck GTest::gtest_main)
 target_compile_definitions(crosscheck_tests PRIVATE PBA_SCENES_DIR="${PBA_SCENES_DIR}"
                                                      PBA_CROSSCHECK_EXE="$<TARGET_FILE:crosscheck>"
-                                                     PBA_BOUNCE_SOLVER_EXE="$<TARGET_FILE:bounce_solver>")
+                                                     PBA_BOUNCE_SOLVER_EXE="$<TARGET_FILE:bounce_solver>"
+                                                     PBA_README="${PROJECT_SOURCE_DIR}/README.md"
+                                                     PBA_BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs")
 gtest_discover_tests(crosscheck_tests DISCOVERY_TIMEOUT 60)
 
 # The suite: every scene x profile is a ctest case (label `suite`). A profile the scene cannot express
@@ -39,11 +41,12 @@ foreach(scene_file ${PBA_SCENE_FILES})
   endforeach()
 endforeach()
 
-# Determinism: two runs of the whole suite write byte-identical reports. Not under the sanitizers: the suite
-# cases above already run every scene there, and twice the whole suite would only cost time.
+# Determinism: two runs of the whole suite write byte-identical reports, one with a worker at a time (-j 1), one
+# with two (-j 2). Not under the sanitizers: the suite cases above already run every scene there, and twice the
+# whole suite would only cost time.
 if(NOT PBA_SANITIZE)
 add_test(NAME suite.deterministic
-         COMMAND sh -c "rm -rf a b && $<TARGET_FILE:crosscheck> run --out a >/dev/null 2>&1; $<TARGET_FILE:crosscheck> run --out b >/dev/null 2>&1; diff -r a b"
+         COMMAND sh -c "rm -rf a b && $<TARGET_FILE:crosscheck> run -j 1 --out a >/dev/null 2>&1; $<TARGET_FILE:crosscheck> run -j 2 --out b >/dev/null 2>&1; diff -r a b"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(suite.deterministic PROPERTIES LABELS suite)
 endif()
