@@ -4,7 +4,6 @@
 
 #include <fcntl.h>
 #include <poll.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -78,19 +77,6 @@ bool waitReadable(std::vector<pollfd>& fds, const SigintBlocked& blocked, const 
   return false;  // another signal
 }
 
-// CROSSCHECK_TEST_CRASH (parallel.h): the worker of the named scene dies before running it.
-void testCrashHook(const std::string& scene) {
-  const char* hook = std::getenv("CROSSCHECK_TEST_CRASH");
-  if (!hook) return;
-  const std::string h = hook;
-  if (h != scene + ":abort" && h != scene + ":segv") return;
-  const rlimit noCore{0, 0};
-  ::setrlimit(RLIMIT_CORE, &noCore);
-  if (h == scene + ":abort") std::abort();
-  std::signal(SIGSEGV, SIG_DFL);
-  std::raise(SIGSEGV);
-}
-
 void writeAll(int fd, const char* p, std::size_t size) {
   std::size_t done = 0;
   while (done < size) {
@@ -105,7 +91,6 @@ void writeAll(int fd, const char* p, std::size_t size) {
 [[noreturn]] void workerMain(const SceneFile& file, const std::vector<std::string>& engines, int fd) {
   int code = 0;
   try {
-    testCrashHook(file.scene.name);
     encodeResult(runScene(file, engines), [fd](const char* p, std::size_t n) { writeAll(fd, p, n); });
   } catch (const std::exception& e) {
     std::fprintf(stderr, "crosscheck: internal error in the worker of %s: %s\n", file.scene.name.c_str(), e.what());

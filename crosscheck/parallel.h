@@ -45,8 +45,7 @@ struct RunOutcome {
 /// worker is killed with SIGKILL and reaped, and the result is empty. No worker is left behind when it returns or
 /// throws (std::runtime_error when a pipe or a process cannot be made).
 ///
-/// Test only: when the environment variable CROSSCHECK_TEST_CRASH is `<scene name>:abort` or `<scene name>:segv`,
-/// the worker of that scene calls std::abort() or raises SIGSEGV before running it (without a core dump).
+/// A crash inside an engine is such a failure; runProfile()'s test hook CROSSCHECK_TEST_CRASH (runner.h) makes one.
 std::vector<SceneResult> runCases(const std::vector<SceneFile>& files, const std::vector<std::string>& engines,
                                   const RunOptions& opt, RunOutcome* outcome = nullptr);
 

@@ -2,8 +2,12 @@
 // Runs profiles on scenes; divergence and engine errors become statuses, never crashes of the suite.
 #include "crosscheck/runner.h"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <cmath>
+#include <csignal>
+#include <cstdlib>
 #include <exception>
 
 #include "crosscheck/catalog.h"
@@ -38,6 +42,18 @@ std::string divergence(const Scene& scene, int k, const std::vector<BodyState>& 
   if (isRigid2D(scene.bodies[b])) s += ", theta = " + formatNumber(last.angle) + " rad, omega = " + formatNumber(last.angularVelocity) + " rad/s";
   return s;
 }
+// CROSSCHECK_TEST_CRASH (runner.h): a crash of this run, as if inside the engine's step.
+void testCrashHook(const Scene& scene, const std::string& profile) {
+  const char* hook = std::getenv("CROSSCHECK_TEST_CRASH");
+  if (!hook) return;
+  const std::string h = hook, run = scene.name + ":" + profile + ":";
+  if (h != run + "abort" && h != run + "segv") return;
+  const rlimit noCore{0, 0};
+  ::setrlimit(RLIMIT_CORE, &noCore);
+  if (h == run + "abort") std::abort();
+  std::signal(SIGSEGV, SIG_DFL);
+  std::raise(SIGSEGV);
+}
 }  // namespace
 
 Trajectory runProfile(const Scene& scene, const std::string& profile) {
@@ -61,6 +77,7 @@ Trajectory runProfile(const Scene& scene, const std::string& profile) {
     tr.states.reserve((static_cast<std::size_t>(scene.stepCount) + 1) * tr.bodyCount);
     for (int k = 0; k <= scene.stepCount; ++k) {
       if (k > 0) engine->step();
+      if (k == 1) testCrashHook(scene, profile);
       const std::vector<BodyState> s = engine->state();
       if (!std::all_of(s.begin(), s.end(), [](const BodyState& b) { return finite(b) && bounded(b); })) {
         tr.status = RunStatus::Diverged;  // the states kept are steps 0 .. k-1: sampleCount() is k

@@ -28,6 +28,10 @@ constexpr double kExplosionBound = 1e12;
 /// Runs a profile for scene.stepCount steps; every state is kept. Never throws. A state that becomes non-finite or
 /// explodes (kExplosionBound) stops the run: status Diverged, the states up to the step before (sampleCount() is
 /// the step k that diverged), and the message "diverged at step k (t = …): …" with the last finite state.
+///
+/// Test only: when the environment variable CROSSCHECK_TEST_CRASH is `<scene>:<profile>:abort` or
+/// `<scene>:<profile>:segv`, that run calls std::abort() or raises SIGSEGV right after the engine's first step (no
+/// core dump): a crash inside an engine, which `crosscheck run` isolates in the scene's worker (parallel.h).
 Trajectory runProfile(const Scene& scene, const std::string& profile);
 
 /// Runs on demand and remembers them: (profile, dt) → trajectory.

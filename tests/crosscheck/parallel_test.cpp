@@ -222,7 +222,7 @@ TEST(Parallel, ProgressOnATerminalIsOneUpdatedLine) {
 // written, and the run exits 3 (above a failure, below an interruption).
 void expectCrashIsolated(const std::string& how, const std::string& signalText) {
   const fs::path d = freshDir("parallel_crash_" + how);
-  const Result r = run(d, "run free_fall bounce_e08 --out rep -j 2", "CROSSCHECK_TEST_CRASH=free_fall:" + how);
+  const Result r = run(d, "run free_fall bounce_e08 --out rep -j 2", "CROSSCHECK_TEST_CRASH=free_fall:bullet:" + how);
   EXPECT_EQ(r.code, 3) << r.out << r.err;
   const std::string note = "internal error: the worker running this scene was killed by signal " + signalText;
   EXPECT_NE(r.out.find("error: free_fall core internal"), std::string::npos) << r.out;
