@@ -47,6 +47,11 @@ class Parser {
  public:
   explicit Parser(const std::string& s) : s_(s) {}
   NodeP parseAll() {
+    // Bounded so that parsing, evaluating and freeing the tree never recurse deep enough to overflow the stack
+    // (found by fuzzing: 10^4 nested parentheses or unary minuses). Every tolerance of the suite is under 200.
+    if (s_.size() > kMaxLength)
+      throw std::invalid_argument("expression of " + std::to_string(s_.size()) + " characters: at most " +
+                                  std::to_string(kMaxLength) + " are allowed");
     NodeP n = sum();
     skip();
     if (i_ != s_.size()) fail("unexpected '" + std::string(1, s_[i_]) + "'");
@@ -91,10 +96,22 @@ class Parser {
     }
   }
   NodeP unary() {
+    const Nest nest(*this);
     if (eat('-')) return make('u', {unary()});
     if (eat('+')) return unary();
     return power();
   }
+  // Nesting depth of unary operators and parentheses (each goes through unary() once), at most kMaxDepth.
+  struct Nest {
+    explicit Nest(Parser& p) : p_(p) {
+      if (++p_.depth_ > kMaxDepth) p_.fail("nested more than " + std::to_string(kMaxDepth) + " levels deep");
+    }
+    ~Nest() { --p_.depth_; }
+    Parser& p_;
+  };
+  static constexpr std::size_t kMaxLength = 1000;
+  static constexpr int kMaxDepth = 100;
+  int depth_ = 0;
   NodeP power() {
     NodeP base = atom();
     if (eat('^')) return make('^', {base, unary()});  // right-associative
@@ -104,7 +121,7 @@ class Parser {
     skip();
     if (i_ >= s_.size()) fail("expected a number, a name or '('");
     const char c = s_[i_];
-    if (eat('(')) {
+    if (eat('(')) {  // nested through unary(), which counts the depth
       NodeP n = sum();
       if (!eat(')')) fail("expected ')'");
       return n;

@@ -69,10 +69,15 @@ std::size_t commonPrefix(std::string_view a, std::string_view b) {
 }  // namespace
 
 std::string suggest(std::string_view word, const std::vector<std::string>& candidates) {
-  // The closest by edit distance among those near enough; ties go to the longer shared prefix.
+  // The closest by edit distance among those near enough; ties go to the longer shared prefix. Names longer than
+  // kMaxSuggested get no suggestion: the distance costs the product of the lengths (found by fuzzing: thousands of
+  // bodies with names of 10^4 characters took minutes), and nobody mistypes such a name.
+  constexpr std::size_t kMaxSuggested = 64;
+  if (word.size() > kMaxSuggested) return "";
   const std::string* best = nullptr;
   std::size_t bestDist = 0, bestPrefix = 0;
   for (const std::string& c : candidates) {
+    if (c.size() > kMaxSuggested) continue;
     const std::size_t d = editDistance(word, c), p = commonPrefix(word, c);
     if (d > 2 && p < 3) continue;
     if (!best || d < bestDist || (d == bestDist && p > bestPrefix)) {

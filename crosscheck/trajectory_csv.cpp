@@ -188,6 +188,10 @@ Trajectory parseTrajectoryCsv(const std::string& text, const std::string& path, 
       continue;
     }
     lastT = *t, lastTLine = lineNo, lastTText = f[at["t"]].text;
+    if (*t < 0.0) {  // found by fuzzing: a negative step index would wrap around when made a size_t
+      problems.add(lineNo, tCol, "t", "t = " + f[at["t"]].text + " is before the start of the scene, t = 0");
+      continue;
+    }
     const double k = std::round(*t / dt);
     if (std::fabs(*t - k * dt) > 1e-6 * dt + 1e-12 * std::fabs(*t)) {
       problems.add(lineNo, tCol, "t", "t = " + f[at["t"]].text + " is not a whole number of the scene's time steps (dt = " +

@@ -69,5 +69,28 @@ TEST(Expr, EvaluatesAndReportsColumn) {
   EXPECT_THROW(Expr::parse("foo(1)"), std::invalid_argument);
   EXPECT_THROW(Expr::parse("dt").eval({}), std::invalid_argument);
 }
+
+// Oracle: the parser's stated bounds (found by fuzzing: 10^4 nested parentheses overflowed the stack).
+TEST(Expr, NestingAndLengthAreBounded) {
+  const auto nested = [](int n, const std::string& open, const std::string& close) {
+    std::string s;
+    for (int i = 0; i < n; ++i) s += open;
+    s += "1";
+    for (int i = 0; i < n; ++i) s += close;
+    return s;
+  };
+  EXPECT_EQ(Expr::parse(nested(99, "(", ")")).eval({}), 1.0);
+  EXPECT_EQ(Expr::parse(nested(98, "-", "")).eval({}), 1.0);
+  for (const std::string& deep : {nested(101, "(", ")"), nested(101, "-", "")}) {
+    try {
+      Expr::parse(deep);
+      FAIL() << "parsed " << deep.size() << " characters nested 101 deep";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("nested more than 100 levels deep"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW(Expr::parse(std::string(1001, '1')), std::invalid_argument);
+  EXPECT_EQ(Expr::parse(std::string(1000, '0')).eval({}), 0.0);
+}
 }  // namespace
 }  // namespace pba::crosscheck

@@ -79,6 +79,8 @@ TEST(TrajectoryCsv, EveryBadLineIsReportedWhereItIs) {
   EXPECT_TRUE(has(errorsOf(nan), "m.csv:5:7: x: expected a finite number, found 'nan'"));
   std::string unsorted = "t,body,x,y\n0,a,0,0\n0.5,a,0,0\n0,b,0,1\n";
   EXPECT_TRUE(has(errorsOf(unsorted), "m.csv:4:1: t: times must not decrease"));
+  // Found by fuzzing (tests/fuzz/regressions/trajectory_csv/negative_time): a negative time made a wrapped index.
+  EXPECT_TRUE(has(errorsOf("t,body,x,y\n-.5,a,0,0\n"), "m.csv:2:1: t: t = -.5 is before the start of the scene, t = 0"));
   std::string offGrid = kGood;
   offGrid.replace(offGrid.find("0.5,a"), 5, "0.4,a");
   EXPECT_TRUE(has(errorsOf(offGrid), "m.csv:4:1: t: t = 0.4 is not a whole number of the scene's time steps"));
