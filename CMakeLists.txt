@@ -9,6 +9,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(PBA_WERROR "Treat warnings as errors (on in CI presets)" OFF)
 option(PBA_SANITIZE "Build with address + undefined-behaviour sanitizers" OFF)
+option(PBA_FUZZ "Build the libFuzzer targets of tests/fuzz (clang++ only: the `fuzz` preset)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(PBA_WERROR)
@@ -43,4 +44,8 @@ include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(PBA_FUZZ)
+  enable_testing()  # their replay tests (tests/fuzz), also when the fuzz preset leaves BUILD_TESTING off
+  add_subdirectory(tests/fuzz)
 endif()

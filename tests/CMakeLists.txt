@@ -25,7 +25,8 @@ target_compile_definitions(crosscheck_tests PRIVATE PBA_SCENES_DIR="${PBA_SCENES
                                                      PBA_CROSSCHECK_EXE="$<TARGET_FILE:crosscheck>"
                                                      PBA_BOUNCE_SOLVER_EXE="$<TARGET_FILE:bounce_solver>"
                                                      PBA_README="${PROJECT_SOURCE_DIR}/README.md"
-                                                     PBA_BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs")
+                                                     PBA_BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs"
+                                                     PBA_FUZZ_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions")
 gtest_discover_tests(crosscheck_tests DISCOVERY_TIMEOUT 60)
 
 # The suite: every scene x profile is a ctest case (label `suite`). A profile the scene cannot express
