@@ -203,16 +203,10 @@ std::string headerHtml(const std::vector<SceneResult>& results) {
 std::string profilesHtml(const std::vector<SceneResult>& results) {
   std::string s = "<section id=\"profiles\"><h2>Profiles and their settings</h2>\n<table class=\"profiles\"><thead><tr><th>profile</th>"
        "<th>what it is</th><th>settings</th></tr></thead><tbody>\n";
-  std::map<std::string, std::string> settings;
-  for (const SceneResult& r : results)
-    for (const Trajectory& tr : r.runs)
-      if (!tr.settings.empty()) settings.emplace(tr.profile, tr.settings);
-  for (const std::string& p : profileNames()) {
-    if (!settings.count(p) && !profileBuilt(p)) settings[p] = "not built";
-    if (!settings.count(p)) continue;
+  for (const auto& [p, settings] : profileSettings(results)) {
     s += "<tr><td><span class=\"swatch\" style=\"background:" + std::string(profileColour(p)) + "\"></span><code>" +
          esc(p) + "</code></td><td>" + esc(profileInfo(p).description) + "</td><td><details><summary>settings</summary>" +
-         esc(settings[p]) + "</details></td></tr>\n";
+         esc(settings) + "</details></td></tr>\n";
   }
   return s + "</tbody></table></section>\n";
 }

@@ -2,6 +2,7 @@
 // The report writer: checks.csv, results.json, summary.md, SVG plots, trajectory CSVs (DESIGN.md "Reports").
 #pragma once
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "crosscheck/runner.h"
@@ -29,6 +30,8 @@ struct MatrixCell {
   std::string label() const;  ///< "pass 3 (0.42)", "FAIL 1/3 (2.10)", "info (5.00)", or the verdict alone; ", diverged" added when a judged run diverged
 };
 MatrixCell matrixCell(const SceneResult& r, const std::string& profile);
+/// Each profile that ran (its engine's settings line) or is not built ("not built"), in catalog order.
+std::vector<std::pair<std::string, std::string>> profileSettings(const std::vector<SceneResult>& results);
 /// The profiles shown in any scene of the report, in catalog order (the matrix's columns).
 std::vector<std::string> shownProfiles(const std::vector<SceneResult>& results);
 

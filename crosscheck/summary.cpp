@@ -36,15 +36,8 @@ std::string header(const std::vector<SceneResult>& results) {
   s += "`crosscheck: " + std::to_string(t.passed) + " passed, " + std::to_string(t.failed) + " failed, " +
        std::to_string(t.skipped) + " skipped` (counted per check and profile; `info` rows are reported, not judged).\n\n";
   s += "## Profiles and their settings\n\n| profile | what it is | settings |\n|---|---|---|\n";
-  std::map<std::string, std::string> settings;
-  for (const SceneResult& r : results)
-    for (const Trajectory& tr : r.runs)
-      if (!tr.settings.empty()) settings.emplace(tr.profile, tr.settings);
-  for (const std::string& p : profileNames()) {
-    if (!settings.count(p) && !profileBuilt(p)) settings[p] = "not built";
-    if (!settings.count(p)) continue;
-    s += "| `" + p + "` | " + md(profileInfo(p).description) + " | " + md(settings[p]) + " |\n";
-  }
+  for (const auto& [p, settings] : profileSettings(results))
+    s += "| `" + p + "` | " + md(profileInfo(p).description) + " | " + md(settings) + " |\n";
   return s;
 }
 
@@ -105,6 +98,19 @@ std::string MatrixCell::label() const {
   const std::string tail = diverged && verdict != "diverged" ? ", diverged" : "";
   if (verdict == "pass") return "pass " + std::to_string(passed) + ratio + tail;
   return verdict + tail;
+}
+
+std::vector<std::pair<std::string, std::string>> profileSettings(const std::vector<SceneResult>& results) {
+  std::map<std::string, std::string> settings;
+  for (const SceneResult& r : results)
+    for (const Trajectory& tr : r.runs)
+      if (!tr.settings.empty()) settings.emplace(tr.profile, tr.settings);
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const std::string& p : profileNames()) {
+    if (settings.count(p)) out.emplace_back(p, settings[p]);
+    else if (!profileBuilt(p)) out.emplace_back(p, "not built");
+  }
+  return out;
 }
 
 std::vector<std::string> shownProfiles(const std::vector<SceneResult>& results) {
