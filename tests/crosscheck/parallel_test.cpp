@@ -17,7 +17,6 @@
 #include <fstream>
 #include <limits>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -189,15 +188,21 @@ TEST(Parallel, ProgressIsOneLinePerCaseWhenNotATerminal) {
   const std::vector<std::string> scenes = {"free_fall", "bounce_e08", "head_on", "torque"};
   const Result r = run(d, "run free_fall bounce_e08 head_on torque --engine core --out rep -j 2");
   EXPECT_EQ(r.code, 0) << r.out << r.err;
-  const std::regex line(R"(\[(\d+)/4\] (\w+) \(\d+\.\d\d s\))");
+  // "[k/4] <scene> (s.ss s)", read without std::regex (GCC 12 at -O1 warns inside <regex>, and -Werror is on).
   std::set<std::string> seen;
   std::size_t k = 0;
   for (const std::string& l : lines(r.err)) {
-    std::smatch m;
     if (l.rfind("[", 0) != 0) continue;
-    ASSERT_TRUE(std::regex_match(l, m, line)) << l;
-    EXPECT_EQ(std::stoul(m[1]), ++k);
-    seen.insert(m[2]);
+    unsigned index = 0;
+    char name[64] = {}, close = 0;
+    double seconds = 0.0;
+    int used = 0;
+    ASSERT_EQ(std::sscanf(l.c_str(), "[%u/4] %63s (%lf s%c%n", &index, name, &seconds, &close, &used), 4) << l;
+    EXPECT_EQ(close, ')') << l;
+    EXPECT_EQ(static_cast<std::size_t>(used), l.size()) << l;
+    EXPECT_EQ(l[l.size() - 6], '.') << l << ": seconds with two decimals";
+    EXPECT_EQ(index, ++k);
+    seen.insert(name);
   }
   EXPECT_EQ(k, 4u) << r.err;
   EXPECT_EQ(seen, std::set<std::string>(scenes.begin(), scenes.end()));
