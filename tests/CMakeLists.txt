@@ -43,14 +43,12 @@ foreach(scene_file ${PBA_SCENE_FILES})
 endforeach()
 
 # Determinism: two runs of the whole suite write byte-identical reports, one with a worker at a time (-j 1), one
-# with two (-j 2). Not under the sanitizers: the suite cases above already run every scene there, and twice the
-# whole suite would only cost time.
-if(NOT PBA_SANITIZE)
+# with two (-j 2). In every preset (under the sanitizers too: the two runs then also prove the workers' report
+# does not depend on their memory layout).
 add_test(NAME suite.deterministic
          COMMAND sh -c "rm -rf a b && $<TARGET_FILE:crosscheck> run -j 1 --out a >/dev/null 2>&1; $<TARGET_FILE:crosscheck> run -j 2 --out b >/dev/null 2>&1; diff -r a b"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(suite.deterministic PROPERTIES LABELS suite)
-endif()
+set_tests_properties(suite.deterministic PROPERTIES LABELS suite TIMEOUT 1200)
 
 # The offline HTML report in a real browser (label browser; tests/browser).
 add_subdirectory(browser)

@@ -1,10 +1,7 @@
 # The browser test of the report's index.html (label browser): `crosscheck run` writes a whole report, then
 # report.test.mjs opens its index.html in Debian's headless Chromium (/usr/bin/chromium) through playwright-core
-# from node_modules here; scripts/setup installs both. Dev preset only: under the sanitizers it would open the
-# same page again, more slowly.
-if(PBA_SANITIZE)
-  return()
-endif()
+# from node_modules here; scripts/setup installs both. In every preset: under the sanitizers the report is written
+# by the instrumented crosscheck.
 
 set(PBA_BROWSER_REPORT ${CMAKE_CURRENT_BINARY_DIR}/report)
 
@@ -18,7 +15,7 @@ if [ "$rc" -gt 1 ]; then tail -n 20 "$2.log"; echo "browser.report_written: cros
 [ -f "$2/index.html" ] || { echo "browser.report_written: crosscheck run (exit $rc) wrote no $2/index.html"; exit 1; }
 echo "browser.report_written: $2/index.html (crosscheck run exited $rc)"
 ]=] sh $<TARGET_FILE:crosscheck> ${PBA_BROWSER_REPORT})
-set_tests_properties(browser.report_written PROPERTIES FIXTURES_SETUP browser_report LABELS browser TIMEOUT 300)
+set_tests_properties(browser.report_written PROPERTIES FIXTURES_SETUP browser_report LABELS browser TIMEOUT 900)
 
 # playwright-core is found by Node next to the script (tests/browser/node_modules), so no NODE_PATH.
 find_program(PBA_NODE node)
@@ -39,4 +36,4 @@ else()
   add_test(NAME browser.report
            COMMAND sh -c "echo 'browser.report: ${PBA_BROWSER_MISSING} when this build was configured; run scripts/setup, then configure again (cmake --preset dev)'; exit 1")
 endif()
-set_tests_properties(browser.report PROPERTIES FIXTURES_REQUIRED browser_report LABELS browser TIMEOUT 300)
+set_tests_properties(browser.report PROPERTIES FIXTURES_REQUIRED browser_report LABELS browser TIMEOUT 900)
