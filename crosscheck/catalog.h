@@ -11,4 +11,8 @@ const std::vector<std::string>& profileNames();
 const std::vector<std::string>& metricNames();
 /// Metrics taken over all bodies of the scene: their checks have no `body`.
 bool isSceneWideMetric(const std::string& metric);
+/// The items a metric measures, by the label a check's `quantities` names them with (metrics*.cpp, checks.cpp give
+/// them these labels): a pattern ends in <n> (1, 2, …: apex_<n>), <t> (a time: ke_t<t>) or <dt> (a dt of the
+/// sweep: sign_dt_<dt>). `rigid`: the body is a box or polygon (omega, d_angle are measured for those only).
+std::vector<std::string> metricQuantities(const std::string& metric, bool rigid);
 }  // namespace pba::crosscheck

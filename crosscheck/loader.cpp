@@ -14,6 +14,7 @@
 
 #include "core/rigid2d/polygon.h"
 #include "crosscheck/catalog.h"
+#include "crosscheck/input_file.h"
 #include "crosscheck/loader_fields.h"
 #include "crosscheck/loader_forces.h"
 
@@ -23,6 +24,7 @@ namespace {
 using detail::checkBody;
 using detail::checkChoice;
 using detail::forEachTable;
+using detail::format15;
 using detail::formatShortest;
 using detail::ObjectNames;
 using detail::Problems;
@@ -48,8 +50,6 @@ const std::vector<std::string> kDampingKeys = {"body", "k"};
 const std::vector<std::string> kDefaultMaterialKeys = {"restitution", "friction"};
 const std::vector<std::string> kShapes = {"sphere", "particle", "box", "polygon"};
 
-constexpr double kMaxSteps = 1e8;    // steps per run; more is a typo in dt or duration, not a scene
-constexpr double kStepSlack = 1e-6;  // relative miss of duration/dt from a whole number that is round-off
 constexpr Range kUnitInterval{0.0, false, 1.0};
 constexpr double kMinTriangleArea = 1e-12;  // m²; below it the normal (b - a) × (c - a) is round-off
 constexpr double kMinPolygonEdge = 1e-6;    // m; shorter edges have no meaningful normal for F24
@@ -59,6 +59,8 @@ using detail::PairKey;
 void readIdentity(const TableReader& r, Scene& s, const std::optional<std::string>& stem) {
   if (auto v = r.string("name", true, true)) {
     s.name = *v;
+    const std::string unsafe = detail::fileNameProblem(*v);
+    if (!unsafe.empty()) r.report("name", unsafe);
     // The CLI finds a scene by name: `crosscheck run bounce_e08` opens scenes/bounce_e08.toml.
     if (stem && *v != *stem) r.report("name", "is '" + *v + "' but the file is '" + *stem + ".toml'; they must match");
   }
@@ -67,18 +69,14 @@ void readIdentity(const TableReader& r, Scene& s, const std::optional<std::strin
 }
 
 void readWorld(const TableReader& r, Scene& s) {
-  if (auto v = r.integer("dimension", false, 2, 3)) s.dimension = static_cast<int>(*v);
+  if (auto v = r.integer("dimension", false, 2, 3, "2D or 3D")) s.dimension = static_cast<int>(*v);
   if (auto v = r.vec3("gravity", false)) s.gravity = *v;
   if (s.dimension == 2 && s.gravity.z() != 0.0)
     r.report("gravity", "has z = " + formatShortest(s.gravity.z()) + " in a 2D scene (dimension = 2): z must be 0");
-  if (auto v = r.integer("sample_every", false, 1)) s.sampleEvery = static_cast<int>(*v);
-}
-
-// 15 significant digits: hides the round-off of a quotient or product (1.004 / 0.01 = 100.39999999999999).
-std::string format15(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.15g", v);
-  return buf;
+  // Steps between the samples of the trajectory CSVs: a run has at most kMaxSteps steps.
+  constexpr long long kMaxSampleEvery = static_cast<long long>(detail::kMaxSteps);
+  if (auto v = r.integer("sample_every", false, 1, kMaxSampleEvery, "steps between samples; a run has at most 1e8"))
+    s.sampleEvery = static_cast<int>(*v);
 }
 
 void readTiming(const TableReader& r, Scene& s) {
@@ -87,20 +85,17 @@ void readTiming(const TableReader& r, Scene& s) {
   if (dt) s.timeStep = *dt;
   if (!dt || !duration) return;
   // The run is a whole number of steps (Engine::step is exactly one dt), so duration must be n·dt.
-  const double n = *duration / *dt;
-  if (n > kMaxSteps) {
-    r.report("duration", "duration / dt = " + format15(n) + " steps, more than the limit of 1e8");
-    return;
+  long long steps = 0;
+  const std::string why = detail::stepsProblem(*duration, *dt, "duration", &steps);
+  if (why.empty()) {
+    s.stepCount = static_cast<int>(steps);
+  } else if (why.rfind("is not", 0) == 0) {
+    const double nearest = std::max(1.0, std::round(*duration / *dt));
+    r.report("duration", why + "; the nearest valid duration is " + format15(nearest * *dt) + " s (" +
+                             format15(nearest) + " steps)");
+  } else {
+    r.report("duration", why);
   }
-  const double whole = std::round(n);
-  if (std::fabs(n - whole) > kStepSlack * n) {
-    const double steps = std::max(1.0, whole);
-    r.report("duration", "is not a whole number of time steps (duration / dt = " + format15(n) +
-                             "); the nearest valid duration is " + format15(steps * *dt) + " s (" + format15(steps) +
-                             " steps)");
-    return;
-  }
-  s.stepCount = static_cast<int>(whole);
 }
 
 Shape shapeOf(const std::string& name) {
@@ -175,6 +170,8 @@ void readBody(const TableReader& r, Scene& s, ObjectNames& names) {
   if (auto v = r.string("name", true, true)) {
     b.name = *v;
     names.claim(r, *v, "body");
+    const std::string unsafe = detail::fileNameProblem(*v);
+    if (!unsafe.empty()) r.report("name", unsafe);
   }
   readShape(r, b);
   if (isRigid2D(b) && s.dimension != 2)
@@ -261,7 +258,8 @@ void readCoreTable(const TableReader& r, Scene& s) {
   r.rejectUnknown(kCoreKeys, kProfileKeys);
   for (const std::string& key : kProfileKeys)
     if (r.find(key, false)) r.report(key, "set by the profile (" + coreProfiles() + "), not by the scene; remove it");
-  if (auto v = r.integer("collision_passes", false, 1)) s.core.collisionPasses = static_cast<int>(*v);
+  if (auto v = r.integer("collision_passes", false, 1, detail::kMaxCollisionPasses, detail::kPassesWhy))
+    s.core.collisionPasses = static_cast<int>(*v);
   if (auto v = r.string("broad_phase", false)) {
     if (checkChoice(*v, r.posOfField("broad_phase"), r.keyOf("broad_phase"), kBroadPhases, "broad phase",
                     r.problems()))
@@ -374,11 +372,11 @@ void readScene(const toml::table& root, const std::optional<std::string>& stem, 
   forEachTable(root, "point_forces", p, [&](const TableReader& r) { readPointForce(r, s, names); });
   forEachTable(root, "springs", p, [&](const TableReader& r) { detail::readSpring(r, s, names); });
   forEachTable(root, "attractions", p, [&](const TableReader& r) { detail::readAttraction(r, s, names); });
-  forEachTable(root, "checks", p, [&](const TableReader& r) { out.checks.push_back(detail::readCheck(r, names)); });
+  forEachTable(root, "checks", p, [&](const TableReader& r) { out.checks.push_back(detail::readCheck(r, names, s)); });
   // The scene as a whole, once its objects are read (only when they all read: otherwise the numbers are partial).
   if (!p.empty()) return;
   detail::checkStart(s, at, top.boolean("allow_initial_overlap", false).value_or(false), p);
-  detail::checkRunSize(s, top.posOfField("duration"), p);
+  detail::checkRunSize(s, out.checks, top.posOfField("duration"), p);
 }
 
 SceneFile parseScene(const std::string& text, const std::string& path, const std::optional<std::string>& stem) {
@@ -401,26 +399,14 @@ SceneFile parseScene(const std::string& text, const std::string& path, const std
 // runs would already reach the run-size limit (checkRunSize) at a few hundred steps.
 constexpr std::uintmax_t kMaxSceneBytes = 16u << 20;
 
-bool readWholeFile(const std::string& path, std::string& text, std::string& reason) {
-  std::error_code ec;
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  if (!ec && size > kMaxSceneBytes) {
-    reason = "the file is " + std::to_string(size) + " bytes; scene files are limited to 16 MiB (" +
-             std::to_string(kMaxSceneBytes) + " bytes), nothing was parsed";
-    return false;
-  }
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) {
-    reason = std::strerror(errno);
-    return false;
-  }
-  char buf[65536];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
-  const bool failed = std::ferror(f) != 0;  // e.g. a directory: fopen succeeds, reading fails (EISDIR)
-  if (failed) reason = std::strerror(errno);
-  std::fclose(f);
-  return !failed;
+// "cannot read: …": a file that is not regular (a FIFO, /dev/zero, a folder) or over kMaxSceneBytes is never read.
+std::string readSceneText(const std::string& path) {
+  InputFile f = readInputFile(path, kMaxSceneBytes);
+  if (f.tooLarge)
+    f.problem = "the file is " + std::to_string(f.size) + " bytes; scene files are limited to 16 MiB (" +
+                std::to_string(kMaxSceneBytes) + " bytes), nothing was parsed";
+  if (!f.problem.empty()) throw InputError({path + ":1:1: (file): cannot read: " + f.problem});
+  return std::move(f.text);
 }
 
 std::string joinLines(const std::vector<std::string>& lines) {
@@ -434,8 +420,7 @@ InputError::InputError(std::vector<std::string> messages)
     : std::runtime_error(joinLines(messages)), messages_(std::move(messages)) {}
 
 SceneFile loadSceneFile(const std::string& path) {
-  std::string text, reason;
-  if (!readWholeFile(path, text, reason)) throw InputError({path + ":1:1: (file): cannot read: " + reason});
+  const std::string text = readSceneText(path);
   const std::filesystem::path file(path);
   std::optional<std::string> stem;
   if (file.extension() == ".toml") stem = file.stem().string();

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cctype>
 #include <cstdlib>
 
 #include "crosscheck/expr.h"
@@ -93,6 +94,42 @@ std::string joinNames(const std::vector<std::string>& names) {
   std::string out;
   for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
   return out;
+}
+
+std::string fileNameProblem(const std::string& name) {
+  const std::string rule = "names use at most " + std::to_string(kMaxNameLength) +
+                           " of the characters A-Z a-z 0-9 _ . - and do not start with a dot (the report names files "
+                           "and folders after them)";
+  if (name.size() > kMaxNameLength)
+    return "is " + std::to_string(name.size()) + " characters long; " + rule;
+  for (const char ch : name) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (std::isalnum(c) && c < 0x80) continue;
+    if (c == '_' || c == '.' || c == '-') continue;
+    char shown[16];
+    if (c >= 0x21 && c < 0x7f) std::snprintf(shown, sizeof shown, "'%c'", c);
+    else std::snprintf(shown, sizeof shown, "byte 0x%02x", c);
+    return "'" + name + "' has the character " + shown + "; " + rule;
+  }
+  if (!name.empty() && name[0] == '.') return "'" + name + "' starts with a dot; " + rule;
+  return "";
+}
+
+std::string format15(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.15g", v);
+  return buf;
+}
+
+std::string stepsProblem(double length, double dt, const std::string& what, long long* steps) {
+  constexpr double kStepSlack = 1e-6;  // relative miss of length/dt from a whole number that is round-off
+  const double n = length / dt;
+  if (n > kMaxSteps) return what + " / dt = " + format15(n) + " steps, more than the limit of 1e8";
+  const double whole = std::round(n);
+  if (std::fabs(n - whole) > kStepSlack * n)
+    return "is not a whole number of time steps (" + what + " / dt = " + format15(n) + ")";
+  *steps = static_cast<long long>(whole);
+  return "";
 }
 
 void Problems::add(SourcePos pos, const std::string& key, const std::string& message) {
@@ -196,7 +233,7 @@ std::optional<bool> TableReader::boolean(std::string_view key, bool required) co
 }
 
 std::optional<long long> readInteger(const toml::node& node, const std::string& key, long long lo, long long hi,
-                                     Problems& problems) {
+                                     Problems& problems, std::string_view why) {
   const auto* i = node.as_integer();
   if (!i) {
     problems.add(posOf(node.source()), key, "expected an integer, found " + typeName(node));
@@ -204,18 +241,20 @@ std::optional<long long> readInteger(const toml::node& node, const std::string& 
   }
   const long long v = i->get();
   if (v < lo || v > hi) {
-    const std::string bound = hi == std::numeric_limits<int>::max()
-                                  ? ">= " + std::to_string(lo)
-                                  : "in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-    problems.add(posOf(node.source()), key, "must be " + bound + ", found " + std::to_string(v));
+    // The whole range, both ends: "must be >= 1" read wrong for 9223372036854775807, which is too large.
+    const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    problems.add(posOf(node.source()), key,
+                 std::string(v > hi ? "too large: " : "") + "must be in " + range + ", found " + std::to_string(v) +
+                     (why.empty() ? "" : "; " + std::string(why)));
     return std::nullopt;
   }
   return v;
 }
 
-std::optional<long long> TableReader::integer(std::string_view key, bool required, long long lo, long long hi) const {
+std::optional<long long> TableReader::integer(std::string_view key, bool required, long long lo, long long hi,
+                                              std::string_view why) const {
   const toml::node* n = find(key, required);
-  return n ? readInteger(*n, keyOf(key), lo, hi, problems_) : std::nullopt;
+  return n ? readInteger(*n, keyOf(key), lo, hi, problems_, why) : std::nullopt;
 }
 
 const toml::array* TableReader::arrayField(std::string_view key, bool required, const std::string& expected) const {
@@ -303,8 +342,8 @@ std::optional<std::vector<Vec3>> TableReader::vec3s(std::string_view key, bool r
       *a, keyOf(key), [&](const toml::node& e, const std::string& k) { return readVec3(e, k, problems_); });
 }
 
-std::optional<std::vector<int>> TableReader::integers(std::string_view key, bool required, bool nonEmpty,
-                                                      int lo) const {
+std::optional<std::vector<int>> TableReader::integers(std::string_view key, bool required, bool nonEmpty, int lo,
+                                                      int hi, std::string_view why) const {
   const toml::array* a = arrayField(key, required, "an array of integers");
   if (!a) return std::nullopt;
   if (nonEmpty && a->empty()) {
@@ -312,7 +351,7 @@ std::optional<std::vector<int>> TableReader::integers(std::string_view key, bool
     return std::nullopt;
   }
   return readElements<int>(*a, keyOf(key), [&](const toml::node& e, const std::string& k) {
-    const std::optional<long long> v = readInteger(e, k, lo, std::numeric_limits<int>::max(), problems_);
+    const std::optional<long long> v = readInteger(e, k, lo, hi, problems_, why);
     return v ? std::optional<int>(static_cast<int>(*v)) : std::nullopt;
   });
 }

@@ -16,6 +16,29 @@
 
 namespace pba::crosscheck::detail {
 
+/// Limits of the counts a scene file gives (issue 12: nothing unbounded); each message states its limit and why.
+inline constexpr double kMaxSteps = 1e8;              ///< steps per run; more is a typo in dt or duration, not a scene
+inline constexpr int kMaxCollisionPasses = 1000;      ///< F16 sweeps per step ([core] collision_passes, passes)
+inline constexpr int kMaxCheckCount = 1000;           ///< items a check compares (count): a row of checks.csv each
+inline constexpr std::size_t kMaxSweepEntries = 20;   ///< entries of dts and of passes: each is a run of its own
+inline constexpr std::size_t kMaxQuantities = 100;    ///< entries of quantities
+inline constexpr std::size_t kMaxTables = 10000;      ///< tables of one [[array]]: bodies, checks, springs, …
+inline constexpr std::size_t kMaxNameLength = 64;     ///< characters of a scene or body name
+inline constexpr const char* kPassesWhy =
+    "each pass sweeps every contact pair once more per step; stacks settle within a few tens, and more passes only "
+    "multiply the run time";
+
+/// Why a scene or body name cannot name a file, or "" if it can: the characters A-Z a-z 0-9 _ . -, at most
+/// kMaxNameLength of them, not starting with a dot (".." would be the report's parent folder). The report writes
+/// files and folders named after scenes and bodies (plots/<scene>_trajectory.svg, trajectories/<scene>/).
+std::string fileNameProblem(const std::string& name);
+
+/// Why a run of `length` seconds at time step `dt` is not a whole number of steps (the engines step exactly dt), or
+/// "" with *steps set: more than kMaxSteps steps, or a fraction; `what` names the length ("duration").
+std::string stepsProblem(double length, double dt, const std::string& what, long long* steps);
+/// 15 significant digits: hides the round-off of a quotient or product (1.004 / 0.01 = 100.39999999999999).
+std::string format15(double v);
+
 /// Position of a parsed node or key (1-based line and column).
 SourcePos posOf(const toml::source_region& region);
 /// "an integer", "a string", … for a node's TOML type, as printed in type errors.
@@ -60,9 +83,10 @@ inline constexpr Range kNonNegative{0.0, false};
 std::optional<double> readNumber(const toml::node& node, const std::string& key, Problems& problems);
 /// A string from `node`; reports a type problem under `key`.
 std::optional<std::string> readString(const toml::node& node, const std::string& key, Problems& problems);
-/// An integer in [lo, hi] from `node`; a float is a type error.
+/// An integer in [lo, hi] from `node`; a float is a type error. Out of range, the message gives the range and `why`
+/// (the reason for the limit), if any.
 std::optional<long long> readInteger(const toml::node& node, const std::string& key, long long lo, long long hi,
-                                     Problems& problems);
+                                     Problems& problems, std::string_view why = {});
 /// Exactly three finite numbers from `node` (an array).
 std::optional<Vec3> readVec3(const toml::node& node, const std::string& key, Problems& problems);
 /// Exactly two finite numbers from `node` (an array).
@@ -85,9 +109,9 @@ class TableReader {
   std::optional<std::string> string(std::string_view key, bool required, bool nonEmpty = false) const;
   std::optional<double> number(std::string_view key, bool required, const Range& range = {}) const;
   std::optional<bool> boolean(std::string_view key, bool required) const;
-  /// An integer in [lo, hi]; a float is a type error.
-  std::optional<long long> integer(std::string_view key, bool required, long long lo,
-                                   long long hi = std::numeric_limits<int>::max()) const;
+  /// An integer in [lo, hi]; a float is a type error; `why` is the reason for the limit, printed when it is broken.
+  std::optional<long long> integer(std::string_view key, bool required, long long lo, long long hi,
+                                   std::string_view why = {}) const;
   /// Exactly three finite numbers.
   std::optional<Vec3> vec3(std::string_view key, bool required) const;
   /// Exactly `count` arrays of three finite numbers (e.g. a triangle's vertices).
@@ -96,8 +120,9 @@ class TableReader {
   std::optional<Vec2> vec2(std::string_view key, bool required) const;
   /// At least `minCount` arrays of two finite numbers (e.g. a polygon's vertices).
   std::optional<std::vector<Vec2>> vec2s(std::string_view key, bool required, std::size_t minCount) const;
-  /// Integers >= lo; at least one when `nonEmpty`.
-  std::optional<std::vector<int>> integers(std::string_view key, bool required, bool nonEmpty, int lo) const;
+  /// Integers in [lo, hi]; at least one when `nonEmpty`.
+  std::optional<std::vector<int>> integers(std::string_view key, bool required, bool nonEmpty, int lo, int hi,
+                                           std::string_view why = {}) const;
   std::optional<std::vector<std::string>> strings(std::string_view key, bool required, bool nonEmpty) const;
   std::optional<std::vector<double>> numbers(std::string_view key, bool required, const Range& range) const;
 
@@ -163,6 +188,12 @@ void forEachTable(const toml::table& root, const std::string& key, Problems& pro
     problems.add(posOf(n->source()), key, "expected an array of tables ([[" + key + "]]), found " + typeName(*n));
     return;
   }
+  if (a->size() > kMaxTables) {
+    problems.add(posOf(n->source()), key,
+                 "has " + std::to_string(a->size()) + " tables, more than the limit of " + std::to_string(kMaxTables) +
+                     " (the suite's largest scene has 500 bodies; a run keeps every body at every step)");
+    return;
+  }
   for (std::size_t i = 0; i < a->size(); ++i) {
     const std::string prefix = key + "[" + std::to_string(i) + "]";
     const toml::node& e = (*a)[i];
@@ -173,8 +204,9 @@ void forEachTable(const toml::table& root, const std::string& key, Problems& pro
   }
 }
 
-/// One [[checks]] table (loader_checks.cpp); `names` gives the bodies a check may be taken on.
-CheckSpec readCheck(const TableReader& r, const ObjectNames& names);
+/// One [[checks]] table (loader_checks.cpp); `names` gives the bodies a check may be taken on, `scene` (read so
+/// far: timing and bodies) the duration a sweep's time steps must divide and the shapes of the bodies.
+CheckSpec readCheck(const TableReader& r, const ObjectNames& names, const Scene& scene);
 
 /// Where each body's `position` and each plane's `point` was given (for the whole-scene checks' messages).
 struct StartPositions {
@@ -185,7 +217,14 @@ struct StartPositions {
 constexpr double kMaxTrajectoryBytes = 2.5e8;
 /// Bodies that overlap one another, a plane or a static sphere at t = 0 (loader_start.cpp), unless allowed.
 void checkStart(const Scene& s, const StartPositions& at, bool allowOverlap, Problems& problems);
-/// A run too large to keep in memory: refused with what it would need.
-void checkRunSize(const Scene& s, SourcePos durationAt, Problems& problems);
+/// Bytes of states all the runs of one scene may keep together: every profile at the limit of one run.
+constexpr double kMaxSceneRunBytes = 12 * kMaxTrajectoryBytes;
+/// Runs too large to keep in memory: the scene's own run (at `durationAt`) or, together, all the runs its checks
+/// ask for (sweeps, passes, windows); refused with what they would need.
+void checkRunSize(const Scene& s, const std::vector<CheckSpec>& checks, SourcePos durationAt, Problems& problems);
+/// Bytes of the states of a run of `steps` steps of the scene's bodies.
+double runBytes(const Scene& s, long long steps);
+/// "6.4 GB", "250 MB".
+std::string formatBytes(double bytes);
 
 }  // namespace pba::crosscheck::detail

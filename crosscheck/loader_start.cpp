@@ -3,13 +3,16 @@
 // to hold in memory (DESIGN.md "Errors"; issue 7: refused up front with what they would need).
 #include <cmath>
 #include <cstdio>
+#include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "core/api/engine.h"
 #include "core/broadphase/broadphase.h"
 #include "core/collision/polygon_contact.h"
 #include "core/rigid2d/rigid_body.h"
+#include "crosscheck/catalog.h"
 #include "crosscheck/loader_fields.h"
 
 namespace pba::crosscheck::detail {
@@ -103,15 +106,73 @@ void checkStart(const Scene& s, const StartPositions& at, bool allowOverlap, Pro
   }
 }
 
-void checkRunSize(const Scene& s, SourcePos durationAt, Problems& problems) {
-  const double states = (static_cast<double>(s.stepCount) + 1.0) * static_cast<double>(s.bodies.size());
-  const double need = states * static_cast<double>(sizeof(BodyState));
-  if (need <= kMaxTrajectoryBytes) return;
-  problems.add(durationAt, "duration",
-               "a run keeps the state of every body at every step for the checks: " + std::to_string(s.stepCount + 1) +
-                   " states x " + std::to_string(s.bodies.size()) + " bodies x " + std::to_string(sizeof(BodyState)) +
-                   " bytes = " + bytes(need) + " per profile, more than the limit of " + bytes(kMaxTrajectoryBytes) +
-                   "; use a larger dt, a shorter duration or fewer bodies");
+double runBytes(const Scene& s, long long steps) {
+  return (static_cast<double>(steps) + 1.0) * static_cast<double>(s.bodies.size()) *
+         static_cast<double>(sizeof(BodyState));
+}
+
+std::string formatBytes(double v) { return bytes(v); }
+
+namespace {
+// One run RunCache::get would make (runner.cpp): profile, dt, core passes (0: the scene's), steps.
+using RunKey = std::tuple<std::string, double, int, long long>;
+
+bool isCore(const std::string& profile) { return profile.rfind("core", 0) == 0; }
+
+// The runs check c asks for beyond the scene's own (rowsAt, measure, referenceItems, sweepErrors in checks.cpp):
+// each judged or shown profile and its reference, at the scene's dt or each dt of the sweep, at each pass count
+// of core, over the check's window.
+void addCheckRuns(const Scene& s, const CheckSpec& c, std::set<RunKey>& runs) {
+  const bool window = c.until > 0.0;
+  const double length = window ? std::min(c.until, s.duration()) : s.duration();
+  auto steps = [&](double dt) {
+    return dt == s.timeStep && !window ? s.stepCount : std::llround(length / dt);
+  };
+  std::vector<double> dts = {s.timeStep};
+  if (c.metric == "convergence_order" || c.metric == "error_sign") dts.insert(dts.end(), c.dts.begin(), c.dts.end());
+  const std::vector<int> passes = c.passes.empty() ? std::vector<int>{0} : c.passes;
+  for (const auto* list : {&c.profiles, &c.info})
+    for (const std::string& p : *list)
+      for (const int n : passes)
+        for (const double dt : dts) {
+          runs.emplace(p, dt, isCore(p) ? n : 0, steps(dt));
+          if (!c.reference.empty()) runs.emplace(c.reference, dt, isCore(c.reference) ? n : 0, steps(dt));
+        }
+}
+}  // namespace
+
+void checkRunSize(const Scene& s, const std::vector<CheckSpec>& checks, SourcePos durationAt, Problems& problems) {
+  const double need = runBytes(s, s.stepCount);
+  if (need > kMaxTrajectoryBytes) {
+    problems.add(durationAt, "duration",
+                 "a run keeps the state of every body at every step for the checks: " +
+                     std::to_string(s.stepCount + 1) + " states x " + std::to_string(s.bodies.size()) + " bodies x " +
+                     std::to_string(sizeof(BodyState)) + " bytes = " + bytes(need) +
+                     " per profile, more than the limit of " + bytes(kMaxTrajectoryBytes) +
+                     "; use a larger dt, a shorter duration or fewer bodies");
+    return;
+  }
+  // Every run the scene's checks ask for stays in memory with the scene's own (one per profile) until the scene
+  // is done: together they may take what every profile at the limit of one run would.
+  std::set<RunKey> runs;
+  for (const std::string& p : profileNames()) runs.emplace(p, s.timeStep, 0, s.stepCount);
+  double total = static_cast<double>(runs.size()) * need;
+  for (std::size_t i = 0; i < checks.size(); ++i) {
+    const std::size_t before = runs.size();
+    std::set<RunKey> added;
+    addCheckRuns(s, checks[i], added);
+    for (const RunKey& k : added)
+      if (runs.insert(k).second) total += runBytes(s, std::get<3>(k));
+    if (total <= kMaxSceneRunBytes) continue;
+    problems.add(checks[i].pos, "checks[" + std::to_string(i) + "]",
+                 "with the runs of this check (" + std::to_string(runs.size() - before) +
+                     " more: its time steps, pass counts and window for each profile and its reference) the scene "
+                     "keeps " + std::to_string(runs.size()) + " runs = " + bytes(total) +
+                     " of states in memory, more than the limit of " + bytes(kMaxSceneRunBytes) + " (" +
+                     std::to_string(profileNames().size()) + " runs of " + bytes(kMaxTrajectoryBytes) +
+                     "); use fewer dts, pass counts or profiles, or a larger dt");
+    return;
+  }
 }
 
 }  // namespace pba::crosscheck::detail

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
+#include <set>
 
 #include "crosscheck/loader.h"
 
@@ -22,6 +24,33 @@ std::vector<std::string> suiteFiles(const std::string& scenesDir) {
   return out;
 }
 
+namespace {
+// The same file given twice (`run x x`, or a name and its path) is run once: its rows would only repeat.
+std::vector<std::string> distinctFiles(const std::vector<std::string>& paths) {
+  std::vector<std::string> out;
+  std::set<fs::path> seen;
+  for (const std::string& p : paths) {
+    std::error_code ec;
+    const fs::path canonical = fs::weakly_canonical(p, ec);
+    if (ec || seen.insert(canonical).second) out.push_back(p);
+  }
+  return out;
+}
+
+// Two files of one scene name in a run: the report has one folder and one set of plots per scene name, so the
+// second would overwrite the first.
+void checkNamesUnique(const std::vector<SceneFile>& files, std::vector<std::string>& errors) {
+  std::map<std::string, std::string> pathOf;
+  for (const SceneFile& f : files) {
+    const auto [found, added] = pathOf.emplace(f.scene.name, f.path);
+    if (!added)
+      errors.push_back("(command line):1:1: scene: '" + found->second + "' and '" + f.path +
+                       "' are both the scene '" + f.scene.name + "'; the report names its files after the scene, so "
+                       "one would overwrite the other: run them apart, or rename one (its file and its name)");
+  }
+}
+}  // namespace
+
 std::vector<SceneFile> loadSuite(const std::vector<std::string>& targets, const std::string& scenesDir) {
   std::vector<std::string> paths;
   std::vector<std::string> errors;
@@ -36,13 +65,14 @@ std::vector<SceneFile> loadSuite(const std::vector<std::string>& targets, const 
     paths.push_back(path);
   }
   std::vector<SceneFile> files;
-  for (const std::string& p : paths) {
+  for (const std::string& p : distinctFiles(paths)) {
     try {
       files.push_back(loadSceneFile(p));
     } catch (const InputError& e) {
       errors.insert(errors.end(), e.messages().begin(), e.messages().end());
     }
   }
+  checkNamesUnique(files, errors);
   if (!errors.empty()) throw InputError(errors);
   return files;
 }

@@ -6,13 +6,13 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
+#include "crosscheck/input_file.h"
 #include "crosscheck/loader.h"
 
 namespace pba::crosscheck {
@@ -94,7 +94,9 @@ std::string closest(const std::string& name) {
 Trajectory parseTrajectoryCsv(const std::string& text, const std::string& path, const Scene& scene,
                               const std::string& profile) {
   Problems problems(path);
-  std::istringstream in(text);
+  // A UTF-8 byte-order mark (spreadsheets on Windows write one) is not part of the first column's name: skipped.
+  const std::string_view bom = "\xEF\xBB\xBF";
+  std::istringstream in(text.compare(0, bom.size(), bom) == 0 ? text.substr(bom.size()) : text);
   std::string line;
   int lineNo = 0;
   // The header: known column names, each once, the required ones present.
@@ -251,20 +253,18 @@ Trajectory readTrajectoryCsv(const std::string& path, const Scene& scene, const 
   // about 230): a larger file cannot be a trajectory of this scene, and is refused before it is read.
   const double rows = (static_cast<double>(scene.stepCount) + 1.0) * static_cast<double>(scene.bodies.size());
   const double limit = rows * 512.0 + 4096.0;
-  std::error_code ec;
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  if (!ec && static_cast<double>(size) > limit) {
+  InputFile f = readInputFile(path, static_cast<std::uintmax_t>(limit));
+  if (f.tooLarge) {
     char b[64];
     std::snprintf(b, sizeof b, "%.0f", limit);
-    throw InputError({path + ":1:1: (file): is " + std::to_string(size) + " bytes, more than a trajectory of '" +
-                      scene.name + "' can be (" + std::to_string(scene.stepCount + 1) + " steps x " +
-                      std::to_string(scene.bodies.size()) + " bodies x 512 bytes a row = " + b + " bytes); nothing was read"});
+    f.problem = "is " + std::to_string(f.size) + " bytes, more than a trajectory of '" + scene.name + "' can be (" +
+                std::to_string(scene.stepCount + 1) + " steps x " + std::to_string(scene.bodies.size()) +
+                " bodies x 512 bytes a row = " + b + " bytes); nothing was read";
+  } else if (!f.problem.empty()) {
+    f.problem = "cannot open it: " + f.problem;
   }
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError({path + ":1:1: (file): cannot open it"});
-  std::ostringstream text;
-  text << f.rdbuf();
-  const std::string s = text.str();
+  if (!f.problem.empty()) throw InputError({path + ":1:1: (file): " + f.problem});
+  const std::string& s = f.text;
   if (s.find('\0') != std::string::npos) throw InputError({path + ":1:1: (file): not a text file (it contains NUL bytes)"});
   return parseTrajectoryCsv(s, path, scene, profile);
 }

@@ -2,7 +2,9 @@
 // The README's table of bad inputs, run row by row: every row is a test case (BadInput.Row/N), so the table a user
 // reads is exactly what the harness does. Each command runs in a fresh copy of tests/bad_inputs/.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <ostream>
@@ -46,6 +48,23 @@ std::vector<BadInputRow> readmeRows() {
 
 void PrintTo(const BadInputRow& r, std::ostream* os) { *os << "README row " << r.number << " (" << r.what << ")"; }
 
+// Fixtures that cannot be committed files: made in each fresh copy of tests/bad_inputs/.
+void makeUncommittableFixtures(const fs::path& dir) {
+  {  // a file over the 16 MiB limit, sparse: nothing of it is written to disk
+    std::ofstream(dir / "huge.toml") << "name = \"huge\"\n";
+    fs::resize_file(dir / "huge.toml", (16u << 20) + 1);
+  }
+  // A FIFO with no writer (reading it would block forever), /dev/zero (never ends) and a folder, as a scene and as
+  // a CSV; and a scenes folder holding a FIFO, for `list`.
+  for (const char* ext : {".toml", ".csv"}) {
+    ASSERT_EQ(::mkfifo((dir / (std::string("fifo") + ext)).c_str(), 0600), 0);
+    fs::create_symlink("/dev/zero", dir / (std::string("zero") + ext));
+    fs::create_directory(dir / (std::string("folder") + ext));
+  }
+  fs::create_directory(dir / "fifo_scenes");
+  ASSERT_EQ(::mkfifo((dir / "fifo_scenes" / "x.toml").c_str(), 0600), 0);
+}
+
 class BadInput : public ::testing::TestWithParam<BadInputRow> {};
 
 TEST_P(BadInput, Row) {
@@ -54,12 +73,13 @@ TEST_P(BadInput, Row) {
   ASSERT_EQ(row.command.rfind("crosscheck ", 0), 0u) << row.command;
   const fs::path dir = pba::testing::freshDir("bad_input_" + std::to_string(row.number));
   for (const fs::directory_entry& e : fs::directory_iterator(PBA_BAD_INPUTS_DIR)) fs::copy_file(e.path(), dir / e.path().filename());
-  {  // a file over the 16 MiB limit, sparse: nothing of it is written to disk
-    std::ofstream(dir / "huge.toml") << "name = \"huge\"\n";
-    fs::resize_file(dir / "huge.toml", (16u << 20) + 1);
-  }
+  makeUncommittableFixtures(dir);
+  // A row may name its own scenes folder (`crosscheck --scenes fifo_scenes list`); the others use the suite's.
+  const bool ownScenes = row.command.find(" --scenes ") != std::string::npos;
+  const std::string scenes = ownScenes ? "" : std::string(" --scenes '") + PBA_SCENES_DIR + "'";
+  // timeout: a row that hangs (a FIFO read) fails with exit 124 instead of stopping the suite.
   const pba::testing::Result r =
-      pba::testing::shell(dir, std::string("'") + PBA_CROSSCHECK_EXE + "' --scenes '" + PBA_SCENES_DIR + "'" + row.command.substr(10));
+      pba::testing::shell(dir, std::string("timeout 120 '") + PBA_CROSSCHECK_EXE + "'" + scenes + row.command.substr(10));
   EXPECT_EQ(r.code, row.exit) << r.out << r.err;
   EXPECT_NE((r.err + r.out).find(row.message), std::string::npos) << "expected to see:\n" << row.message << "\ngot:\n" << r.err << r.out;
   if (row.exit == 4) {
@@ -71,6 +91,27 @@ TEST_P(BadInput, Row) {
 
 INSTANTIATE_TEST_SUITE_P(Readme, BadInput, ::testing::ValuesIn(readmeRows()),
                          [](const ::testing::TestParamInfo<BadInputRow>& i) { return std::to_string(i.param.number); });
+
+// Issue 12: a FIFO with no writer and a symlink to /dev/zero are refused at once (exit 4 within a second), as a
+// scene of `run`, a scene of the scenes folder of `list`, and a CSV of `verify`; they used to hang or read until
+// bad_alloc.
+TEST(BadInputFiles, FifoAndDevZeroAreRefusedWithinASecond) {
+  const fs::path dir = pba::testing::freshDir("bad_input_fifo");
+  makeUncommittableFixtures(dir);
+  const std::string exe = std::string("timeout 10 '") + PBA_CROSSCHECK_EXE + "'";
+  const std::string suite = exe + " --scenes '" + PBA_SCENES_DIR + "'";
+  for (const std::string& cmd : {suite + " run fifo.toml", suite + " run zero.toml", exe + " --scenes fifo_scenes list",
+                                 suite + " verify --scene bounce_e08 --trajectory fifo.csv",
+                                 suite + " verify --scene bounce_e08 --trajectory zero.csv"}) {
+    const auto start = std::chrono::steady_clock::now();
+    const pba::testing::Result r = pba::testing::shell(dir, cmd);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(r.code, 4) << cmd << "\n" << r.err;
+    EXPECT_LT(seconds, 1.0) << cmd;
+    EXPECT_NE(r.err.find("not a regular file"), std::string::npos) << cmd << "\n" << r.err;
+  }
+  fs::remove_all(dir);
+}
 
 // The issue's floor: at least 20 kinds, numbered 1..n without a gap (a row the parser skipped would leave one).
 TEST(BadInputTable, HasAtLeastTwentyRowsNumberedInOrder) {

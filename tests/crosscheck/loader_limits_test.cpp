@@ -2,6 +2,7 @@
 // The loader's whole-scene checks: bodies overlapping at the start, runs too large to keep, files too large to
 // read (DESIGN.md "Errors"); each message names file:line:col and the key, and says what to do.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "crosscheck/loader.h"
+#include "crosscheck/suite.h"
 #include "crosscheck/trajectory_csv.h"
 #include "loader_messages.h"
 
@@ -81,6 +83,111 @@ TEST(LoaderLimits, ARunTooLargeToKeepIsRefusedWithWhatItWouldNeed) {
   EXPECT_TRUE(errorsOf(header("", "10000.0") + sphere("a", 0.0, 5.0)).empty()) << "64 MB is within the limit";
 }
 
+// A check of `metric` on the sphere 'a' (one body, dt = 0.01, duration = 1) with `extra` keys.
+std::string withCheck(const std::string& metric, const std::string& extra, const std::string& duration = "1.0") {
+  return header("", duration) + sphere("a", 0.0, 5.0) + "[[checks]]\nmetric = \"" + metric +
+         "\"\nbody = \"a\"\nprofiles = [\"core\"]\nreference = \"analytic\"\ntolerance = 0.1\nwhy = \"w\"\n" + extra;
+}
+
+TEST(LoaderLimits, EveryCountHasAStatedLimit) {
+  // Issue 12: each ran unbounded, or said "must be >= 1" of a number too large for an int.
+  EXPECT_TRUE(hasMessageContaining(errorsOf(header("sample_every = 9223372036854775807\n") + sphere("a", 0.0, 5.0)),
+                                   "sample_every: too large: must be in [1, 100000000], found 9223372036854775807"));
+  EXPECT_TRUE(hasMessageContaining(errorsOf(header("[core]\ncollision_passes = 2147483647\n") + sphere("a", 0.0, 5.0)),
+                                   "core.collision_passes: too large: must be in [1, 1000], found 2147483647"));
+  EXPECT_TRUE(hasMessageContaining(errorsOf(withCheck("apex_heights", "count = 20000000\n")),
+                                   "checks[0].count: too large: must be in [1, 1000], found 20000000"));
+  EXPECT_TRUE(hasMessageContaining(errorsOf(withCheck("final_velocity", "passes = [1, 1001]\n")),
+                                   "checks[0].passes[1]: too large: must be in [1, 1000], found 1001"));
+  EXPECT_TRUE(errorsOf(withCheck("apex_heights", "count = 1000\npasses = [1000]\n")).empty()) << "the limits themselves";
+  std::string passes = "passes = [1";
+  for (int n = 2; n <= 21; ++n) passes += ", " + std::to_string(n);
+  EXPECT_TRUE(hasMessageContaining(errorsOf(withCheck("final_velocity", passes + "]\n")),
+                                   "checks[0].passes: has 21 pass counts, more than the limit of 20"));
+  std::string quantities = "quantities = [\"vx\"";
+  for (int n = 0; n < 100; ++n) quantities += ", \"vy\"";
+  EXPECT_TRUE(hasMessageContaining(errorsOf(withCheck("final_velocity", quantities + "]\n")),
+                                   "checks[0].quantities: has 101 entries, more than the limit of 100"));
+}
+
+TEST(LoaderLimits, AnArrayOfTablesHasAtMostTenThousand) {
+  std::string text = header();
+  for (int i = 0; i <= 10000; ++i) text += "[[springs]]\n";  // the limit is checked before any table is read
+  const auto m = errorsOf(text);
+  ASSERT_EQ(m.size(), 1u) << m.front();
+  EXPECT_EQ(m[0].rfind("t.toml:6:1: springs: has 10001 tables, more than the limit of 10000", 0), 0u) << m[0];
+}
+
+TEST(LoaderLimits, SweepTimeStepsDivideTheDurationAndFitInMemory) {
+  const std::string sweep = "expected = 1\n";
+  auto dts = [&](const std::string& list, const std::string& duration = "1.0") {
+    std::string text = withCheck("convergence_order", sweep + "dts = " + list + "\n", duration);
+    text.replace(text.find("reference = \"analytic\"\n"), 0, "");
+    return errorsOf(text);
+  };
+  EXPECT_TRUE(dts("[0.004, 0.002, 0.001]").empty());
+  EXPECT_TRUE(hasMessageContaining(dts("[0.003, 0.002, 0.001]"),
+                                   "checks[0].dts[0]: is not a whole number of time steps (duration / dt = "
+                                   "333.333333333333); the nearest valid dt is 0.003003003003003 s (333 steps)"));
+  EXPECT_TRUE(hasMessageContaining(dts("[2, 0.002, 0.001]"), "checks[0].dts[0]: is larger than duration = 1 s"));
+  EXPECT_TRUE(hasMessageContaining(dts("[0.002, 0.002, 0.001]"), "checks[0].dts[1]: time step 0.002 is given twice"));
+  EXPECT_TRUE(hasMessageContaining(dts("[4e-8, 2e-8, 1e-8]"),
+                                   "checks[0].dts[2]: the run at this dt keeps the state of every body at every step "
+                                   "for the checks: 100000001 states x 1 bodies x 64 bytes = 6.4 GB per profile"));
+  // With a window the sweep runs up to `until`: its dts divide that.
+  EXPECT_TRUE(hasMessageContaining(dts("[0.3, 0.2, 0.1]\nuntil = 0.5"),
+                                   "checks[0].dts[0]: is not a whole number of time steps (until / dt = 1.66666666666667)"));
+}
+
+TEST(LoaderLimits, AllTheRunsOfAScenesChecksTogetherFitInMemory) {
+  // 12 runs of 64 MB at the scene's dt (1e6 steps), plus 4 dts x 5 profiles (4 judged and the reference) of 80 to
+  // 200 MB: 3.6 GB together, each run within 250 MB.
+  std::string text = withCheck("convergence_order", "expected = 1\ndts = [1e-6, 8e-7, 5e-7, 4e-7, 3.2e-7]\n");
+  text.replace(text.find("dt = 0.01"), 9, "dt = 0.000001");
+  text.replace(text.find("profiles = [\"core\"]"), 19, "profiles = [\"core\", \"core-symplectic\", \"core-midpoint\", \"core-rk4\"]");
+  const auto m = errorsOf(text);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_NE(m[0].find("checks[0]: with the runs of this check (20 more"), std::string::npos) << m[0];
+  EXPECT_NE(m[0].find("= 3.61 GB of states in memory, more than the limit of 3 GB (12 runs of 250 MB)"), std::string::npos) << m[0];
+  text.replace(text.find(", 3.2e-7"), 8, "");
+  EXPECT_TRUE(errorsOf(text).empty()) << "2.6 GB";
+}
+
+TEST(LoaderNames, SceneAndBodyNamesAreFileSafe) {
+  auto named = [](const std::string& scene, const std::string& body) {
+    std::string text = header() + sphere(body, 0.0, 5.0);
+    return errorsOf(text.replace(text.find("name = \"t\""), 10, "name = \"" + scene + "\""));
+  };
+  EXPECT_TRUE(named("bounce-e0.8_v2", std::string(64, 'b')).empty()) << "the allowed set, 64 characters";
+  const std::string rule = "names use at most 64 of the characters A-Z a-z 0-9 _ . - and do not start with a dot";
+  EXPECT_TRUE(hasMessageContaining(named("..", "a"), "t.toml:1:8: name: '..' starts with a dot; " + rule));
+  EXPECT_TRUE(hasMessageContaining(named(".", "a"), "name: '.' starts with a dot"));
+  EXPECT_TRUE(hasMessageContaining(named(std::string(250, 'x'), "a"), "name: is 250 characters long; " + rule));
+  EXPECT_TRUE(hasMessageContaining(named("t", "a/b"), "bodies[0].name: 'a/b' has the character '/'; " + rule));
+  EXPECT_TRUE(hasMessageContaining(named("t", "a b"), "bodies[0].name: 'a b' has the character byte 0x20"));
+  EXPECT_TRUE(hasMessageContaining(named("t", "caf\xc3\xa9"), "has the character byte 0xc3"));
+  EXPECT_TRUE(hasMessageContaining(named("t", std::string(65, 'b')), "bodies[0].name: is 65 characters long"));
+}
+
+TEST(LoaderChecks, QuantitiesAreTheMetricsItems) {
+  // Issue 12: quantities = ["nope"] ran the scene and failed the check as "nothing to measure" (exit 1).
+  EXPECT_TRUE(hasMessageContaining(errorsOf(withCheck("final_velocity", "quantities = [\"nope\"]\n")),
+                                   "t.toml:12:15: checks[0].quantities[0]: metric 'final_velocity' does not measure "
+                                   "'nope' on 'a' (a sphere or particle); it measures vx, vy, vz"));
+  EXPECT_TRUE(hasMessageContaining(errorsOf(withCheck("final_velocity", "quantities = [\"omega\"]\n")),
+                                   "does not measure 'omega' on 'a' (a sphere or particle)"));
+  EXPECT_TRUE(hasMessageContaining(errorsOf(withCheck("final_velocity", "quantities = [\"vx\", \"vx\"]\n")),
+                                   "checks[0].quantities[1]: 'vx' is given twice"));
+  EXPECT_TRUE(hasMessageContaining(errorsOf(withCheck("apex_heights", "quantities = [\"apex_0\"]\n")),
+                                   "it measures apex_<n>"));
+  for (const std::string ok : {"quantities = [\"apex_1\", \"apex_12\"]\n"})
+    EXPECT_TRUE(errorsOf(withCheck("apex_heights", ok)).empty()) << ok;
+  EXPECT_TRUE(errorsOf(withCheck("error_sign", "expected = 1\ndts = [0.01, 0.005]\nquantities = [\"sign_dt_0.005\"]\n")).empty());
+  EXPECT_TRUE(hasMessageContaining(
+      errorsOf(withCheck("error_sign", "expected = 1\ndts = [0.01, 0.005]\nquantities = [\"sign_dt_0.002\"]\n")),
+      "does not measure 'sign_dt_0.002'"));
+}
+
 class TempDir : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -123,6 +230,66 @@ TEST_F(LoaderFiles, ATrajectoryLargerThanTheSceneAllowsIsRefused) {
     EXPECT_EQ(e.messages().front(), p.string() + ":1:1: (file): is 55809 bytes, more than a trajectory of 't' can be (101 "
                                                  "steps x 1 bodies x 512 bytes a row = 55808 bytes); nothing was read");
   }
+}
+
+// Issue 12: a FIFO with no writer hung `run` and `list`; /dev/zero was read until bad_alloc; a folder was "empty".
+TEST_F(LoaderFiles, OnlyARegularFileIsRead) {
+  ASSERT_EQ(::mkfifo((dir_ / "fifo.toml").c_str(), 0600), 0);
+  fs::create_symlink("/dev/zero", dir_ / "zero.toml");
+  fs::create_directory(dir_ / "folder.toml");
+  const std::string p = dir_.string() + "/";
+  EXPECT_EQ(loadError(p + "fifo.toml"), p + "fifo.toml:1:1: (file): cannot read: is a FIFO, not a regular file");
+  EXPECT_EQ(loadError(p + "zero.toml"),
+            p + "zero.toml:1:1: (file): cannot read: is a character device (like /dev/zero), not a regular file");
+  EXPECT_EQ(loadError(p + "folder.toml"), p + "folder.toml:1:1: (file): cannot read: is a directory, not a file");
+  const Scene scene = parseSceneText(header() + sphere("a", 0.0, 5.0), "t.toml").scene;
+  for (const std::string name : {"fifo.toml", "zero.toml", "folder.toml"}) {
+    try {
+      readTrajectoryCsv(p + name, scene, "mine");
+      ADD_FAILURE() << "read " << name;
+    } catch (const InputError& e) {
+      EXPECT_NE(e.messages().front().find(":1:1: (file): cannot open it: is a"), std::string::npos) << e.what();
+    }
+  }
+  // A symlink to a regular file is read as that file.
+  { std::ofstream(dir_ / "real.toml") << header() << sphere("a", 0.0, 5.0); }
+  fs::create_symlink(dir_ / "real.toml", dir_ / "t.toml");
+  EXPECT_EQ(loadError(p + "t.toml"), "");
+}
+
+// Issue 12: two scenes of one name in a run, the second overwrote the first's report files.
+TEST_F(LoaderFiles, ASceneNameIsUniqueWithinARun) {
+  for (const char* folder : {"a", "b"}) {
+    fs::create_directory(dir_ / folder);
+    std::string text = header() + sphere("ball", 0.0, 5.0);
+    std::ofstream(dir_ / folder / "x.toml") << text.replace(text.find("name = \"t\""), 10, "name = \"x\"");
+  }
+  const std::string a = (dir_ / "a" / "x.toml").string(), b = (dir_ / "b" / "x.toml").string();
+  try {
+    loadSuite({a, b}, PBA_SCENES_DIR);
+    ADD_FAILURE() << "two scenes 'x' in one run";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.messages().front().rfind("(command line):1:1: scene: '" + a + "' and '" + b +
+                                             "' are both the scene 'x'; the report names its files after the scene",
+                                         0),
+              0u)
+        << e.what();
+  }
+  // The same file twice, by name and by path too, is one scene of the run.
+  EXPECT_EQ(loadSuite({a, a, (dir_ / "a" / ".." / "a" / "x.toml").string()}, PBA_SCENES_DIR).size(), 1u);
+  EXPECT_EQ(loadSuite({"free_fall", std::string(PBA_SCENES_DIR) + "/free_fall.toml"}, PBA_SCENES_DIR).size(), 1u);
+}
+
+TEST_F(LoaderFiles, ACsvWithAByteOrderMarkIsRead) {
+  const Scene scene = parseSceneText(header() + sphere("a", 0.0, 5.0), "t.toml").scene;
+  std::string rows;
+  for (int k = 0; k <= 100; ++k) rows += std::to_string(k * 0.01) + ",a,0,5\n";
+  { std::ofstream(dir_ / "plain.csv") << "t,body,x,y\n" << rows; }
+  { std::ofstream(dir_ / "bom.csv") << "\xEF\xBB\xBFt,body,x,y\n" << rows; }
+  const Trajectory plain = readTrajectoryCsv((dir_ / "plain.csv").string(), scene, "mine");
+  const Trajectory bom = readTrajectoryCsv((dir_ / "bom.csv").string(), scene, "mine");
+  EXPECT_EQ(bom.sampleCount(), plain.sampleCount());
+  EXPECT_EQ(bom.at(100, 0).position, plain.at(100, 0).position);
 }
 
 }  // namespace
