@@ -109,6 +109,12 @@ Shape shapeOf(const std::string& name) {
 void readVertices(const TableReader& r, Body& b) {
   std::optional<std::vector<Vec2>> v = r.vec2s("vertices", true, 3);
   if (!v) return;
+  if (v->size() > detail::kMaxPolygonVertices) {
+    r.report("vertices", "has " + std::to_string(v->size()) + " points, more than the limit of " +
+                             std::to_string(detail::kMaxPolygonVertices) +
+                             " (core's contact test costs vertices x vertices per pair and step; Box2D takes 8)");
+    return;
+  }
   if (rigid2d::polygonArea(*v) < 0.0) std::reverse(v->begin(), v->end());
   std::string why;
   if (!rigid2d::isConvexCounterClockwise(*v, kMinPolygonEdge, &why)) {

@@ -24,6 +24,7 @@ inline constexpr std::size_t kMaxSweepEntries = 20;   ///< entries of dts and of
 inline constexpr std::size_t kMaxQuantities = 100;    ///< entries of quantities
 inline constexpr std::size_t kMaxTables = 10000;      ///< tables of one [[array]]: bodies, checks, springs, …
 inline constexpr std::size_t kMaxNameLength = 64;     ///< characters of a scene or body name
+inline constexpr std::size_t kMaxPolygonVertices = 256;  ///< points of a polygon's outline
 inline constexpr const char* kPassesWhy =
     "each pass sweeps every contact pair once more per step; stacks settle within a few tens, and more passes only "
     "multiply the run time";

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -100,6 +101,11 @@ TEST(LoaderLimits, EveryCountHasAStatedLimit) {
   EXPECT_TRUE(hasMessageContaining(errorsOf(withCheck("final_velocity", "passes = [1, 1001]\n")),
                                    "checks[0].passes[1]: too large: must be in [1, 1000], found 1001"));
   EXPECT_TRUE(errorsOf(withCheck("apex_heights", "count = 1000\npasses = [1000]\n")).empty()) << "the limits themselves";
+  std::string outline = "dimension = 2\n[[bodies]]\nname = \"p\"\nshape = \"polygon\"\nmass = 1.0\nposition = [0.0, 5.0, 0.0]\nvertices = [";
+  for (int k = 0; k < 257; ++k)
+    outline += (k ? ", [" : "[") + std::to_string(std::cos(2 * M_PI * k / 257)) + ", " + std::to_string(std::sin(2 * M_PI * k / 257)) + "]";
+  EXPECT_TRUE(hasMessageContaining(errorsOf(header("gravity = [0.0, -9.81, 0.0]\n") + outline + "]\n"),
+                                   "bodies[0].vertices: has 257 points, more than the limit of 256"));
   std::string passes = "passes = [1";
   for (int n = 2; n <= 21; ++n) passes += ", " + std::to_string(n);
   EXPECT_TRUE(hasMessageContaining(errorsOf(withCheck("final_velocity", passes + "]\n")),
@@ -172,7 +178,7 @@ TEST(LoaderNames, SceneAndBodyNamesAreFileSafe) {
 TEST(LoaderChecks, QuantitiesAreTheMetricsItems) {
   // Issue 12: quantities = ["nope"] ran the scene and failed the check as "nothing to measure" (exit 1).
   EXPECT_TRUE(hasMessageContaining(errorsOf(withCheck("final_velocity", "quantities = [\"nope\"]\n")),
-                                   "t.toml:12:15: checks[0].quantities[0]: metric 'final_velocity' does not measure "
+                                   "t.toml:19:15: checks[0].quantities[0]: metric 'final_velocity' does not measure "
                                    "'nope' on 'a' (a sphere or particle); it measures vx, vy, vz"));
   EXPECT_TRUE(hasMessageContaining(errorsOf(withCheck("final_velocity", "quantities = [\"omega\"]\n")),
                                    "does not measure 'omega' on 'a' (a sphere or particle)"));
