@@ -213,7 +213,8 @@ void readQuantities(const TableReader& r, CheckSpec& c, const Scene& s) {
   for (std::size_t i = 0; i < v->size(); ++i) {
     const std::string& q = (*v)[i];
     const bool found = std::any_of(known.begin(), known.end(), [&](const std::string& p) { return matches(q, p, c); });
-    const bool twice = std::find(v->begin(), v->begin() + static_cast<std::ptrdiff_t>(i), q) != v->begin() + static_cast<std::ptrdiff_t>(i);
+    const auto before = v->begin() + static_cast<std::ptrdiff_t>(i);
+    const bool twice = std::find(v->begin(), before, q) != before;
     if (found && !twice) continue;
     const std::string on = c.body.empty() ? "" : " on '" + c.body + "'" + (rigid ? "" : " (a sphere or particle)");
     r.problems().add(r.posOfElement("quantities", i), r.keyOf("quantities") + "[" + std::to_string(i) + "]",

@@ -79,7 +79,7 @@ TEST_P(BadInput, Row) {
   const std::string scenes = ownScenes ? "" : std::string(" --scenes '") + PBA_SCENES_DIR + "'";
   // timeout: a row that hangs (a FIFO read) fails with exit 124 instead of stopping the suite.
   const pba::testing::Result r =
-      pba::testing::shell(dir, std::string("timeout 120 '") + PBA_CROSSCHECK_EXE + "'" + scenes + row.command.substr(10));
+      pba::testing::shell(dir, "timeout 120 '" + std::string(PBA_CROSSCHECK_EXE) + "'" + scenes + row.command.substr(10));
   EXPECT_EQ(r.code, row.exit) << r.out << r.err;
   EXPECT_NE((r.err + r.out).find(row.message), std::string::npos) << "expected to see:\n" << row.message << "\ngot:\n" << r.err << r.out;
   if (row.exit == 4) {

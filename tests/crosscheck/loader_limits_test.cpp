@@ -100,10 +100,13 @@ TEST(LoaderLimits, EveryCountHasAStatedLimit) {
                                    "checks[0].count: too large: must be in [1, 1000], found 20000000"));
   EXPECT_TRUE(hasMessageContaining(errorsOf(withCheck("final_velocity", "passes = [1, 1001]\n")),
                                    "checks[0].passes[1]: too large: must be in [1, 1000], found 1001"));
-  EXPECT_TRUE(errorsOf(withCheck("apex_heights", "count = 1000\npasses = [1000]\n")).empty()) << "the limits themselves";
-  std::string outline = "dimension = 2\n[[bodies]]\nname = \"p\"\nshape = \"polygon\"\nmass = 1.0\nposition = [0.0, 5.0, 0.0]\nvertices = [";
-  for (int k = 0; k < 257; ++k)
-    outline += (k ? ", [" : "[") + std::to_string(std::cos(2 * M_PI * k / 257)) + ", " + std::to_string(std::sin(2 * M_PI * k / 257)) + "]";
+  EXPECT_TRUE(errorsOf(withCheck("apex_heights", "count = 1000\npasses = [1000]\n")).empty()) << "the limits";
+  std::string outline = "dimension = 2\n[[bodies]]\nname = \"p\"\nshape = \"polygon\"\nmass = 1.0\n"
+                        "position = [0.0, 5.0, 0.0]\nvertices = [";
+  for (int k = 0; k < 257; ++k) {
+    const double a = 2 * M_PI * k / 257;
+    outline += (k ? ", [" : "[") + std::to_string(std::cos(a)) + ", " + std::to_string(std::sin(a)) + "]";
+  }
   EXPECT_TRUE(hasMessageContaining(errorsOf(header("gravity = [0.0, -9.81, 0.0]\n") + outline + "]\n"),
                                    "bodies[0].vertices: has 257 points, more than the limit of 256"));
   std::string passes = "passes = [1";
@@ -125,11 +128,8 @@ TEST(LoaderLimits, AnArrayOfTablesHasAtMostTenThousand) {
 }
 
 TEST(LoaderLimits, SweepTimeStepsDivideTheDurationAndFitInMemory) {
-  const std::string sweep = "expected = 1\n";
-  auto dts = [&](const std::string& list, const std::string& duration = "1.0") {
-    std::string text = withCheck("convergence_order", sweep + "dts = " + list + "\n", duration);
-    text.replace(text.find("reference = \"analytic\"\n"), 0, "");
-    return errorsOf(text);
+  auto dts = [](const std::string& list) {
+    return errorsOf(withCheck("convergence_order", "expected = 1\ndts = " + list + "\n"));
   };
   EXPECT_TRUE(dts("[0.004, 0.002, 0.001]").empty());
   EXPECT_TRUE(hasMessageContaining(dts("[0.003, 0.002, 0.001]"),
@@ -142,7 +142,8 @@ TEST(LoaderLimits, SweepTimeStepsDivideTheDurationAndFitInMemory) {
                                    "for the checks: 100000001 states x 1 bodies x 64 bytes = 6.4 GB per profile"));
   // With a window the sweep runs up to `until`: its dts divide that.
   EXPECT_TRUE(hasMessageContaining(dts("[0.3, 0.2, 0.1]\nuntil = 0.5"),
-                                   "checks[0].dts[0]: is not a whole number of time steps (until / dt = 1.66666666666667)"));
+                                   "checks[0].dts[0]: is not a whole number of time steps (until / dt = "
+                                   "1.66666666666667)"));
 }
 
 TEST(LoaderLimits, AllTheRunsOfAScenesChecksTogetherFitInMemory) {
@@ -150,11 +151,14 @@ TEST(LoaderLimits, AllTheRunsOfAScenesChecksTogetherFitInMemory) {
   // 200 MB: 3.6 GB together, each run within 250 MB.
   std::string text = withCheck("convergence_order", "expected = 1\ndts = [1e-6, 8e-7, 5e-7, 4e-7, 3.2e-7]\n");
   text.replace(text.find("dt = 0.01"), 9, "dt = 0.000001");
-  text.replace(text.find("profiles = [\"core\"]"), 19, "profiles = [\"core\", \"core-symplectic\", \"core-midpoint\", \"core-rk4\"]");
+  text.replace(text.find("profiles = [\"core\"]"), 19,
+               "profiles = [\"core\", \"core-symplectic\", \"core-midpoint\", \"core-rk4\"]");
   const auto m = errorsOf(text);
   ASSERT_EQ(m.size(), 1u);
   EXPECT_NE(m[0].find("checks[0]: with the runs of this check (20 more"), std::string::npos) << m[0];
-  EXPECT_NE(m[0].find("= 3.61 GB of states in memory, more than the limit of 3 GB (12 runs of 250 MB)"), std::string::npos) << m[0];
+  EXPECT_NE(m[0].find("= 3.61 GB of states in memory, more than the limit of 3 GB (12 runs of 250 MB)"),
+            std::string::npos)
+      << m[0];
   text.replace(text.find(", 3.2e-7"), 8, "");
   EXPECT_TRUE(errorsOf(text).empty()) << "2.6 GB";
 }
@@ -188,9 +192,10 @@ TEST(LoaderChecks, QuantitiesAreTheMetricsItems) {
                                    "it measures apex_<n>"));
   for (const std::string ok : {"quantities = [\"apex_1\", \"apex_12\"]\n"})
     EXPECT_TRUE(errorsOf(withCheck("apex_heights", ok)).empty()) << ok;
-  EXPECT_TRUE(errorsOf(withCheck("error_sign", "expected = 1\ndts = [0.01, 0.005]\nquantities = [\"sign_dt_0.005\"]\n")).empty());
+  const std::string sweep = "expected = 1\ndts = [0.01, 0.005]\n";
+  EXPECT_TRUE(errorsOf(withCheck("error_sign", sweep + "quantities = [\"sign_dt_0.005\"]\n")).empty());
   EXPECT_TRUE(hasMessageContaining(
-      errorsOf(withCheck("error_sign", "expected = 1\ndts = [0.01, 0.005]\nquantities = [\"sign_dt_0.002\"]\n")),
+      errorsOf(withCheck("error_sign", sweep + "quantities = [\"sign_dt_0.002\"]\n")),
       "does not measure 'sign_dt_0.002'"));
 }
 

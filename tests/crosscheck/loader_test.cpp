@@ -354,9 +354,9 @@ TEST(Loader, UnknownCoreKeySuggestsTheClosest) {
                 "t.toml:8:1: core.collision_pases: unknown key; did you mean 'collision_passes'?",
                 "t.toml:9:15: core.broad_phase: unknown broad phase 'sweep'; did you mean 'sweep_and_prune'?"}));
   EXPECT_EQ(errorsOf(staticSceneWith("collision_passes = 4", "collision_passes = 0")),
-            (std::vector<std::string>{"t.toml:8:20: core.collision_passes: must be in [1, 1000], found 0; each pass sweeps every contact pair once "
-                                      "more per step; stacks settle within a few tens, and more passes only multiply "
-                                      "the run time"}));
+            (std::vector<std::string>{"t.toml:8:20: core.collision_passes: must be in [1, 1000], found 0; each pass "
+                                      "sweeps every contact pair once more per step; stacks settle within a few tens, "
+                                      "and more passes only multiply the run time"}));
 }
 
 // Oracle: a missing key is reported at its enclosing table ([[bodies]] on line 6), a top-level one at 1:1.
@@ -526,9 +526,9 @@ TEST(Loader, PerBodyMetricNeedsBody) {
 TEST(Loader, PassesMustBePositiveIntegers) {
   const std::string check = "profiles = [\"core\"]\nreference = \"analytic\"\ntolerance = 0.01\n";
   EXPECT_EQ(errorsOf(sceneWithCheck(check + "passes = [0]\n")),
-            (std::vector<std::string>{"t.toml:23:11: checks[0].passes[0]: must be in [1, 1000], found 0; each pass sweeps every "
-                                      "contact pair once more per step; stacks settle within a few tens, and more "
-                                      "passes only multiply the run time"}));
+            (std::vector<std::string>{"t.toml:23:11: checks[0].passes[0]: must be in [1, 1000], found 0; each pass "
+                                      "sweeps every contact pair once more per step; stacks settle within a few tens, "
+                                      "and more passes only multiply the run time"}));
   EXPECT_EQ(errorsOf(sceneWithCheck(check + "passes = []\n")),
             (std::vector<std::string>{"t.toml:23:10: checks[0].passes: must not be empty"}));
   EXPECT_EQ(errorsOf(sceneWithCheck(check + "passes = [1, 2.5, 1]\n")),
