@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
 // The `crosscheck` command line (DESIGN.md "Command line"): list, run. Exit codes 0 1 2 3 4.
 // `run -j N` runs each scene in a worker process of its own, N at a time (parallel.h); --in-process runs them here.
-// `run` exits with the first that applies: 4 bad input (nothing run or written); 2 interrupted (SIGINT; the report
-// is not written); 3 internal error (a scene's worker crashed: its rows are check "internal", verdict error, and the
-// report is written; or an exception, and no report); 1 a check failed; 0.
+// `run` exits with the first that applies: 4 bad input (nothing run or written); 2 interrupted (SIGINT, SIGTERM or
+// SIGHUP; the report is not written); 3 internal error (an engine crashed: the rows of its run are verdict error;
+// or a scene's worker failed otherwise: its rows are check "internal"; the report is written either way; or an
+// exception, and no report); 1 a check failed; 0.
 #include <algorithm>
 #include <csignal>
 #include <cstdio>
@@ -29,7 +30,7 @@ using namespace pba::crosscheck;
 
 namespace {
 volatile std::sig_atomic_t gInterrupted = 0;
-void onSigint(int) { gInterrupted = 1; }
+void onStopSignal(int) { gInterrupted = 1; }
 
 int listCommand(const std::string& scenesDir) {
   std::cout << "scenes (" << scenesDir << "):\n";
@@ -95,8 +96,8 @@ int runCommand(const std::vector<std::string>& targets, const std::vector<std::s
   writeReport(results, out);
   const Tally t = tally(results);
   if (outcome.internalErrors) {
-    std::cerr << "crosscheck: internal error: the worker of " << outcome.internalErrors
-              << " scene(s) failed; their rows are the check \"internal\"\n";
+    std::cerr << "crosscheck: internal error in " << outcome.internalErrors
+              << " scene(s): an engine crashed or a worker failed; the rows it cost are verdict error, with the reason\n";
   }
   std::cout << "crosscheck: " << t.passed << " passed, " << t.failed << " failed, " << t.skipped << " skipped\n";
   return outcome.internalErrors ? 3 : t.failed ? 1 : 0;
@@ -126,7 +127,7 @@ int main(int argc, char** argv) {
           },
           "N >= 1"))
       ->capture_default_str();
-  run->add_flag("--in-process", runOptions.inProcess, "run the cases in this process, one after the other (for gdb)");
+  run->add_flag("--in-process", runOptions.inProcess, "run the cases in this process, one after the other (for gdb; no crash isolation)");
   CLI::App* bench = app.add_subcommand("bench", "cost per body per step of each engine on N spheres in a box, or N 2D boxes in a container");
   BenchOptions benchOptions;
   bench->add_option("--sizes", benchOptions.sizes, "numbers of spheres")->delimiter(',')->capture_default_str();
@@ -157,7 +158,7 @@ int main(int argc, char** argv) {
     std::cerr << "crosscheck: bad input, nothing was run or written\n";
     return 4;
   }
-  std::signal(SIGINT, onSigint);
+  for (int sig : kStopSignals) std::signal(sig, onStopSignal);
   try {
     if (*list) return listCommand(scenesDir);
     if (*bench) return runBench(benchOptions);

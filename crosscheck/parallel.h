@@ -11,6 +11,9 @@
 
 namespace pba::crosscheck {
 
+/// The signals that stop a run as Ctrl-C does: the caller's handler sets RunOptions::interrupted.
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};
+
 /// A case that has just finished, as runCases() reports it (in completion order).
 struct CaseDone {
   std::size_t index = 0;        ///< in `files`
@@ -18,14 +21,14 @@ struct CaseDone {
   std::size_t total = 0;        ///< cases in the run
   std::size_t running = 0;      ///< workers still running
   double seconds = 0.0;         ///< wall time of the case
-  bool internalError = false;   ///< its worker crashed, exited non-zero or sent bytes that do not decode
+  bool internalError = false;   ///< an engine run of it crashed, or its worker failed otherwise (RunOutcome)
 };
 
 struct RunOptions {
   int jobs = 1;                 ///< at most this many workers at once (below 1: 1)
   bool inProcess = false;       ///< run the cases in this process, one after the other, as for gdb (no isolation)
-  /// Set by the caller's SIGINT handler. While runCases() waits on its workers SIGINT is blocked except inside
-  /// its ppoll(), so a Ctrl-C wakes it at once: it kills and reaps every worker and returns.
+  /// Set by the caller's handler of kStopSignals. While runCases() waits on its workers they are blocked except
+  /// inside its ppoll(), so a Ctrl-C, SIGTERM or SIGHUP wakes it at once: it kills and reaps every worker and returns.
   const volatile std::sig_atomic_t* interrupted = nullptr;
   std::function<void(const CaseDone&)> onFinished;                 ///< each case as it finishes (completion order)
   std::function<void(std::size_t, const SceneResult&)> onInOrder;  ///< case i once cases 0..i have all finished
@@ -34,18 +37,24 @@ struct RunOptions {
 /// How a run of runCases() went.
 struct RunOutcome {
   bool interrupted = false;       ///< stopped by `interrupted`; no result is returned
-  std::size_t internalErrors = 0; ///< cases whose worker failed (see internalErrorResult)
+  std::size_t internalErrors = 0; ///< cases where an engine run crashed or whose worker failed otherwise
 };
 
-/// Runs runScene(files[i], engines) for every i, each in a forked worker process (no exec) that ignores SIGINT and
-/// streams encodeResult() of its result back through a pipe, which the parent decodes as it comes (results can be
-/// hundreds of MB); results are in the order of `files` whatever the order of completion, so the output is the
-/// same for any `jobs`. A worker killed by a signal, exiting non-zero or
-/// sending undecodable bytes makes its case an internalErrorResult() and the other cases go on. Interrupted: every
-/// worker is killed with SIGKILL and reaped, and the result is empty. No worker is left behind when it returns or
-/// throws (std::runtime_error when a pipe or a process cannot be made).
+/// Runs runScene(files[i], engines) for every i, each in a forked worker process (no exec) that streams
+/// encodeResult() of its result back through a pipe, which the parent decodes as it comes (results can be hundreds
+/// of MB); results are in the order of `files` whatever the order of completion, so the output is the same for any
+/// `jobs`. A worker ignores kStopSignals and dies with the parent (PR_SET_PDEATHSIG, SIGKILL).
 ///
-/// A crash inside an engine is such a failure; runProfile()'s test hook CROSSCHECK_TEST_CRASH (runner.h) makes one.
+/// Crash isolation is per engine run: the worker notes each run it starts (RunWatch) in a page shared with the
+/// parent. A worker killed by a signal inside a run (an engine that aborts or segfaults; runProfile()'s test hook
+/// CROSSCHECK_TEST_CRASH makes one) is started again on its scene, told that this run crashed: that run becomes an
+/// Error trajectory, "the engine crashed: killed by signal 6 (Aborted) in step k", so its profile's rows are verdict
+/// error with that note, and every other row of the scene is as without the crash. Each run crashes at most once,
+/// so a scene is started at most once more than it has runs. A worker killed outside any run, exiting non-zero or
+/// sending undecodable bytes makes its case an internalErrorResult(). Either way the other cases go on and the case
+/// counts in RunOutcome::internalErrors. Interrupted: every worker is killed with SIGKILL and reaped, and the result
+/// is empty. No worker is left behind when it returns or throws (std::runtime_error when a pipe, a page or a process
+/// cannot be made). opt.inProcess runs the cases here with no isolation: a crash ends the process.
 std::vector<SceneResult> runCases(const std::vector<SceneFile>& files, const std::vector<std::string>& engines,
                                   const RunOptions& opt, RunOutcome* outcome = nullptr);
 

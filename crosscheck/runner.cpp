@@ -56,7 +56,7 @@ void testCrashHook(const Scene& scene, const std::string& profile) {
 }
 }  // namespace
 
-Trajectory runProfile(const Scene& scene, const std::string& profile) {
+Trajectory runProfile(const Scene& scene, const std::string& profile, const std::function<void(int)>& stepping) {
   Trajectory tr;
   tr.profile = profile;
   tr.dt = scene.timeStep;
@@ -73,9 +73,11 @@ Trajectory runProfile(const Scene& scene, const std::string& profile) {
     return tr;
   }
   try {
+    if (stepping) stepping(0);
     engine->load(scene);
     tr.states.reserve((static_cast<std::size_t>(scene.stepCount) + 1) * tr.bodyCount);
     for (int k = 0; k <= scene.stepCount; ++k) {
+      if (k > 0 && stepping) stepping(k);
       if (k > 0) engine->step();
       if (k == 1) testCrashHook(scene, profile);
       const std::vector<BodyState> s = engine->state();
@@ -131,17 +133,37 @@ const Trajectory& RunCache::get(const std::string& profile, double dt) {
   auto it = runs_.find(key);
   if (it != runs_.end()) return it->second;
   if (passes > 0) s.core.collisionPasses = passes;
-  return runs_.emplace(key, runProfile(s, profile)).first->second;
+  return runs_.emplace(key, run(s, {profile, dt, passes, s.stepCount})).first->second;
 }
 
-SceneResult runScene(const SceneFile& file, const std::vector<std::string>& engines) {
+Trajectory RunCache::run(const Scene& s, const RunKey& key) const {
+  if (!watch_) return runProfile(s, key.profile);
+  const auto crashed = watch_->crashed.find(key);
+  if (crashed != watch_->crashed.end()) {  // it killed an earlier worker: the same run would crash this one too
+    Trajectory tr;
+    tr.profile = key.profile;
+    tr.dt = s.timeStep;
+    tr.bodyCount = s.bodies.size();
+    if (const std::unique_ptr<Engine> engine = makeEngine(key.profile)) tr.settings = engine->settings();
+    tr.status = RunStatus::Error;
+    tr.message = crashed->second;
+    return tr;
+  }
+  if (watch_->starting) watch_->starting(key);
+  Trajectory tr = runProfile(s, key.profile, watch_->stepping);
+  if (watch_->finished) watch_->finished();
+  return tr;
+}
+
+SceneResult runScene(const SceneFile& file, const std::vector<std::string>& engines, const RunWatch* watch) {
   SceneResult r;
   r.file = file;
   for (const std::string& p : profileNames()) {
     if (engines.empty() || std::find(engines.begin(), engines.end(), p) != engines.end()) r.profiles.push_back(p);
   }
-  RunCache cache(file.scene);
+  RunCache cache(file.scene, watch);
   for (const std::string& p : r.profiles) r.runs.push_back(cache.get(p));
+  testCrashHook(file.scene, "harness");
   for (std::size_t i = 0; i < file.checks.size(); ++i) {
     std::vector<Row> rows = evaluateCheck(file, i, cache, r.profiles);
     r.rows.insert(r.rows.end(), rows.begin(), rows.end());

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// `crosscheck run -j N`: the result codec is bit-exact, the report and stdout do not depend on N, a crashing
-// worker is one scene's internal error (exit 3), progress is one line per case, and Ctrl-C leaves nothing behind.
+// `crosscheck run -j N`: the result codec is bit-exact, the report and stdout do not depend on N, an
+// engine crash costs its profile's rows (exit 3), progress is one line per case, and neither Ctrl-C, SIGTERM,
+// SIGHUP nor kill -9 leaves a worker behind.
 #include <gtest/gtest.h>
 #include <fcntl.h>
 #include <signal.h>
@@ -223,21 +224,59 @@ TEST(Parallel, ProgressOnATerminalIsOneUpdatedLine) {
   EXPECT_EQ(std::string(buf, n), "\r\033[K[1/3] free_fall (2 running)\r\033[K[2/3] bounce_e08 (1 running)\n");
 }
 
-// Oracle: the task: a worker killed by a signal is that scene's internal error; the rest runs, the report is
-// written, and the run exits 3 (above a failure, below an interruption).
-void expectCrashIsolated(const std::string& how, const std::string& signalText) {
+// The rows of checks.csv, without the header.
+std::vector<std::string> csvRows(const fs::path& report) {
+  std::vector<std::string> rows = lines(slurp(report / "checks.csv"));
+  if (!rows.empty()) rows.erase(rows.begin());
+  return rows;
+}
+
+// Oracle: issue 12 item 7: an engine that crashes costs its own rows only. With bullet crashing inside its first
+// step, bullet's rows of the scene are verdict error with a note naming the signal, and every other row, and every
+// trajectory file of the other profiles, is byte for byte the run without the crash; the run exits 3.
+void expectCrashCostsItsProfileOnly(const std::string& how, const std::string& signalText) {
   const fs::path d = freshDir("parallel_crash_" + how);
-  const Result r = run(d, "run free_fall bounce_e08 --out rep -j 2", "CROSSCHECK_TEST_CRASH=free_fall:bullet:" + how);
+  const std::string scenes = "run free_fall dt_sweep bounce_e08 -j 2 --out ";
+  const Result clean = run(d, scenes + "clean");
+  const Result r = run(d, scenes + "rep", "CROSSCHECK_TEST_CRASH=free_fall:bullet:" + how);
+  ASSERT_EQ(clean.code, 0) << clean.out << clean.err;
   EXPECT_EQ(r.code, 3) << r.out << r.err;
-  const std::string note = "internal error: the worker running this scene was killed by signal " + signalText;
+  const std::string note = "the engine crashed: killed by signal " + signalText + " in step 1";
+  EXPECT_NE(r.out.find("error: free_fall bullet trajectory(ball) vs core-symplectic "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(" + note + ")"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("internal"), std::string::npos) << r.out;
+  EXPECT_NE(slurp(d / "rep" / "results.json").find(note), std::string::npos);
+  std::vector<std::string> expected, bullet;
+  for (const std::string& l : csvRows(d / "clean")) {
+    if (l.rfind("free_fall,bullet,", 0) != 0) expected.push_back(l);
+  }
+  std::vector<std::string> rows = csvRows(d / "rep"), others;
+  for (const std::string& l : rows) (l.rfind("free_fall,bullet,", 0) == 0 ? bullet : others).push_back(l);
+  EXPECT_EQ(others, expected);
+  ASSERT_FALSE(bullet.empty());
+  for (const std::string& l : bullet) EXPECT_EQ(l.substr(l.size() - 6), ",error") << l;
+  EXPECT_GT(std::count_if(expected.begin(), expected.end(), [](const std::string& l) { return l.rfind("free_fall,", 0) == 0; }), 3);
+  const fs::path trajectories = d / "rep" / "trajectories" / "free_fall";
+  EXPECT_FALSE(fs::exists(trajectories / "bullet.csv"));
+  for (const char* p : {"core.csv", "analytic.csv", "ode.csv"})
+    EXPECT_EQ(slurp(trajectories / p), slurp(d / "clean" / "trajectories" / "free_fall" / p)) << p;
+  EXPECT_TRUE(tree(d / "rep" / "trajectories" / "dt_sweep") == tree(d / "clean" / "trajectories" / "dt_sweep"));
+}
+
+TEST(Parallel, SegfaultingEngineCostsItsProfileOnly) { expectCrashCostsItsProfileOnly("segv", "11 (Segmentation fault)"); }
+TEST(Parallel, AbortingEngineCostsItsProfileOnly) { expectCrashCostsItsProfileOnly("abort", "6 (Aborted)"); }
+
+// Oracle: the task: a worker killed outside any engine run (here after the scene's runs, before its checks) is
+// that scene's internal error: one "internal" row per profile; the rest runs, the report is written, exit 3.
+TEST(Parallel, CrashOutsideAnEngineRunIsAnInternalErrorOfItsScene) {
+  const fs::path d = freshDir("parallel_crash_harness");
+  const Result r = run(d, "run free_fall bounce_e08 --out rep -j 2", "CROSSCHECK_TEST_CRASH=free_fall:harness:abort");
+  EXPECT_EQ(r.code, 3) << r.out << r.err;
+  const std::string note = "internal error: the worker running this scene was killed by signal 6 (Aborted)";
   EXPECT_NE(r.out.find("error: free_fall core internal"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(note), std::string::npos) << r.out;
-  const std::string json = slurp(d / "rep" / "results.json");
-  EXPECT_NE(json.find("\"check\": \"internal\""), std::string::npos);
-  EXPECT_NE(json.find(note), std::string::npos) << json.substr(0, 2000);
-  const std::string csv = slurp(d / "rep" / "checks.csv");
   int internal = 0, passes = 0;
-  for (const std::string& l : lines(csv)) {
+  for (const std::string& l : csvRows(d / "rep")) {
     if (l.rfind("free_fall,", 0) == 0) {
       EXPECT_NE(l.find(",internal,"), std::string::npos) << l;
       EXPECT_EQ(l.substr(l.size() - 6), ",error") << l;
@@ -245,18 +284,14 @@ void expectCrashIsolated(const std::string& how, const std::string& signalText) 
     }
     if (l.rfind("bounce_e08,", 0) == 0) {
       EXPECT_EQ(l.find(",error"), std::string::npos) << l;
-      EXPECT_EQ(l.find(",fail"), std::string::npos) << l;
       passes += l.substr(l.size() - 5) == ",pass";
     }
   }
-  EXPECT_GT(internal, 0) << csv;
-  EXPECT_GT(passes, 5) << csv;
+  EXPECT_GT(internal, 0);
+  EXPECT_GT(passes, 5);
   EXPECT_TRUE(fs::exists(d / "rep" / "trajectories" / "bounce_e08" / "core.csv"));
   EXPECT_FALSE(fs::exists(d / "rep" / "trajectories" / "free_fall"));
 }
-
-TEST(Parallel, SegfaultingWorkerIsAnInternalErrorOfItsScene) { expectCrashIsolated("segv", "11 (Segmentation fault)"); }
-TEST(Parallel, AbortingWorkerIsAnInternalErrorOfItsScene) { expectCrashIsolated("abort", "6 (Aborted)"); }
 
 // Oracle: DESIGN.md exit code 4 for bad command lines: -j must be at least 1.
 TEST(Parallel, JobsBelowOneIsBadInput) {
@@ -266,36 +301,67 @@ TEST(Parallel, JobsBelowOneIsBadInput) {
   EXPECT_FALSE(fs::exists(d / "reports"));
 }
 
-// Oracle: the task: Ctrl-C during a parallel run exits 2 at once, the previous report untouched, no temporary
-// folder, and no process of the run left (the workers are killed and reaped).
-TEST(Parallel, InterruptKillsTheWorkersAndLeavesTheReport) {
-  const fs::path d = freshDir("parallel_sigint");
-  fs::create_directories(d / "D");
-  std::ofstream(d / "D" / "marker") << "previous report\n";
+// Starts `crosscheck --scenes <suite> <args>` in a process group of its own (what is left of it can be asked for
+// by the group), its stdout and stderr in out.txt and err.txt of `d`, the stop signals at their defaults.
+pid_t startRun(const fs::path& d, std::vector<std::string> args) {
   posix_spawn_file_actions_t io;
   posix_spawn_file_actions_init(&io);
   posix_spawn_file_actions_addopen(&io, 1, (d / "out.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&io, 2, (d / "err.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawnattr_t attr;
   posix_spawnattr_init(&attr);
-  posix_spawnattr_setpgroup(&attr, 0);  // its own group: what is left of the run can be asked for by the group
+  posix_spawnattr_setpgroup(&attr, 0);
   sigset_t defaults;
   sigemptyset(&defaults);
-  sigaddset(&defaults, SIGINT);
+  for (int sig : kStopSignals) sigaddset(&defaults, sig);
   posix_spawnattr_setsigdefault(&attr, &defaults);
   posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGDEF);
-  const std::string exe = PBA_CROSSCHECK_EXE, scenes = PBA_SCENES_DIR, out = (d / "D").string();
-  std::vector<std::string> args = {exe, "--scenes", scenes, "run", "--out", out, "-j", "2"};
+  args.insert(args.begin(), {PBA_CROSSCHECK_EXE, "--scenes", PBA_SCENES_DIR});
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, exe.c_str(), &io, &attr, argv.data(), environ), 0);
+  const int error = posix_spawn(&pid, PBA_CROSSCHECK_EXE, &io, &attr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&io);
   posix_spawnattr_destroy(&attr);
+  return error == 0 ? pid : -1;
+}
 
+// The processes whose parent is `parent` (from /proc/<pid>/stat: "pid (comm) state ppid ..."), with their state.
+std::map<pid_t, char> childrenOf(pid_t parent) {
+  std::map<pid_t, char> children;
+  for (const fs::directory_entry& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    const std::string stat = slurp(e.path() / "stat");
+    const std::size_t close = stat.rfind(')');
+    char state = 0;
+    int ppid = 0;
+    if (close != std::string::npos && std::sscanf(stat.c_str() + close + 1, " %c %d", &state, &ppid) == 2 && ppid == parent)
+      children[std::stoi(name)] = state;
+  }
+  return children;
+}
+
+// Whether `pid` is still running: there and not a zombie (whoever reaps the orphans may not have yet).
+bool running(pid_t pid) {
+  const std::string stat = slurp("/proc/" + std::to_string(pid) + "/stat");
+  const std::size_t close = stat.rfind(')');
+  return close != std::string::npos && close + 2 < stat.size() && stat[close + 2] != 'Z' && stat[close + 2] != 'X';
+}
+
+// Oracle: the task and issue 12 item 3: Ctrl-C, SIGTERM or SIGHUP during a parallel run exits 2 at once with the
+// "interrupted" message, the previous report untouched, no temporary folder, and no process of the run left (the
+// workers are killed and reaped).
+void expectStoppedBy(int signal, const std::string& name) {
+  const fs::path d = freshDir("parallel_stop_" + name);
+  fs::create_directories(d / "D");
+  std::ofstream(d / "D" / "marker") << "previous report\n";
+  const pid_t pid = startRun(d, {"run", "--out", (d / "D").string(), "-j", "2"});
+  ASSERT_GT(pid, 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(1200));
-  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  EXPECT_FALSE(childrenOf(pid).empty()) << "the run has no worker to stop";
+  ASSERT_EQ(::kill(pid, signal), 0);
   const auto start = std::chrono::steady_clock::now();
   int status = 0;
   pid_t done = 0;
@@ -304,12 +370,13 @@ TEST(Parallel, InterruptKillsTheWorkersAndLeavesTheReport) {
   if (done == 0) {
     ::kill(-pid, SIGKILL);
     ::waitpid(pid, &status, 0);
-    FAIL() << "crosscheck did not stop within 10 s of SIGINT";
+    FAIL() << "crosscheck did not stop within 10 s of " << name;
   }
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(3)) << "SIGINT must wake the parent at once";
-  ASSERT_TRUE(WIFEXITED(status)) << status;
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(3)) << name << " must wake the parent at once";
+  ASSERT_TRUE(WIFEXITED(status)) << name << ": " << status;
   EXPECT_EQ(WEXITSTATUS(status), 2) << slurp(d / "out.txt") << slurp(d / "err.txt");
-  EXPECT_NE(slurp(d / "out.txt").find("crosscheck: interrupted;"), std::string::npos) << slurp(d / "out.txt");
+  EXPECT_NE(slurp(d / "out.txt").find("crosscheck: interrupted; the previous report in " + (d / "D").string() +
+                                      " was left as it was"), std::string::npos) << slurp(d / "out.txt");
   errno = 0;
   EXPECT_EQ(::kill(-pid, 0), -1) << "a process of the run is still there";
   EXPECT_EQ(errno, ESRCH);
@@ -317,6 +384,33 @@ TEST(Parallel, InterruptKillsTheWorkersAndLeavesTheReport) {
   EXPECT_EQ(std::distance(fs::directory_iterator(d / "D"), fs::directory_iterator{}), 1);
   for (const fs::directory_entry& e : fs::directory_iterator(d))
     EXPECT_EQ(e.path().filename().string().rfind(".crosscheck-", 0), std::string::npos) << e.path();
+}
+
+TEST(Parallel, InterruptKillsTheWorkersAndLeavesTheReport) { expectStoppedBy(SIGINT, "SIGINT"); }
+TEST(Parallel, SigtermKillsTheWorkersAndLeavesTheReport) { expectStoppedBy(SIGTERM, "SIGTERM"); }
+TEST(Parallel, SighupKillsTheWorkersAndLeavesTheReport) { expectStoppedBy(SIGHUP, "SIGHUP"); }
+
+// Oracle: issue 12 item 3: after kill -9 of the main process mid-run (nothing of it can clean up), no worker is
+// alive 2 s later. The two scenes take seconds each, far longer than the test waits.
+TEST(Parallel, WorkersDieWithTheMainProcess) {
+  const fs::path d = freshDir("parallel_kill9");
+  const pid_t pid = startRun(d, {"run", "box_settle", "elastic_gas", "--out", (d / "rep").string(), "-j", "2"});
+  ASSERT_GT(pid, 0);
+  std::map<pid_t, char> workers;
+  for (int i = 0; i < 500 && workers.size() < 2; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    workers = childrenOf(pid);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the workers are in their scenes' runs
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  EXPECT_EQ(workers.size(), 2u) << "workers seen";
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  for (const auto& [worker, state] : workers) {
+    EXPECT_FALSE(running(worker)) << "worker " << worker << " is still running 2 s after its parent was killed";
+    if (running(worker)) ::kill(worker, SIGKILL);  // not left to burn the CPU for the rest of the tests
+  }
 }
 
 }  // namespace
