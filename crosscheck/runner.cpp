@@ -42,7 +42,8 @@ std::string divergence(const Scene& scene, int k, const std::vector<BodyState>& 
   if (isRigid2D(scene.bodies[b])) s += ", theta = " + formatNumber(last.angle) + " rad, omega = " + formatNumber(last.angularVelocity) + " rad/s";
   return s;
 }
-// CROSSCHECK_TEST_CRASH (runner.h): a crash of this run, as if inside the engine's step.
+// CROSSCHECK_TEST_CRASH (runner.h): a crash of this run, as if inside the engine's step (or of the harness itself,
+// when `profile` is "harness").
 void testCrashHook(const Scene& scene, const std::string& profile) {
   const char* hook = std::getenv("CROSSCHECK_TEST_CRASH");
   if (!hook) return;
