@@ -96,8 +96,8 @@ int runCommand(const std::vector<std::string>& targets, const std::vector<std::s
   writeReport(results, out);
   const Tally t = tally(results);
   if (outcome.internalErrors) {
-    std::cerr << "crosscheck: internal error in " << outcome.internalErrors
-              << " scene(s): an engine crashed or a worker failed; the rows it cost are verdict error, with the reason\n";
+    std::cerr << "crosscheck: internal error in " << outcome.internalErrors << " scene(s): an engine crashed or a"
+              << " worker failed; the rows it cost are verdict error, with the reason\n";
   }
   std::cout << "crosscheck: " << t.passed << " passed, " << t.failed << " failed, " << t.skipped << " skipped\n";
   return outcome.internalErrors ? 3 : t.failed ? 1 : 0;
@@ -127,7 +127,8 @@ int main(int argc, char** argv) {
           },
           "N >= 1"))
       ->capture_default_str();
-  run->add_flag("--in-process", runOptions.inProcess, "run the cases in this process, one after the other (for gdb; no crash isolation)");
+  run->add_flag("--in-process", runOptions.inProcess,
+                "run the cases in this process, one after the other (for gdb; no crash isolation)");
   CLI::App* bench = app.add_subcommand("bench", "cost per body per step of each engine on N spheres in a box, or N 2D boxes in a container");
   BenchOptions benchOptions;
   bench->add_option("--sizes", benchOptions.sizes, "numbers of spheres")->delimiter(',')->capture_default_str();

@@ -142,7 +142,8 @@ RunWatch watchInto(RunInProgress* page, const std::map<RunKey, std::string>& cra
 }
 
 // The worker: runs the case and streams its encoded result into the pipe. Never returns.
-[[noreturn]] void workerMain(const SceneFile& file, const std::vector<std::string>& engines, const RunWatch& watch, int fd) {
+[[noreturn]] void workerMain(const SceneFile& file, const std::vector<std::string>& engines, const RunWatch& watch,
+                             int fd) {
   int code = 0;
   try {
     encodeResult(runScene(file, engines, &watch), [fd](const char* p, std::size_t n) { writeAll(fd, p, n); });
@@ -333,9 +334,10 @@ std::vector<SceneResult> runWorkers(const std::vector<SceneFile>& files, const s
         }
         cases.done[w.index] = std::move(taken.result);
         if (taken.internalError) ++out.internalErrors;
+        const double seconds = secondsSince(cases.start[w.index]);
+        ++cases.finished;
         if (opt.onFinished)
-          opt.onFinished({w.index, ++cases.finished, files.size(), workers.list.size(), secondsSince(cases.start[w.index]),
-                          taken.internalError});
+          opt.onFinished({w.index, cases.finished, files.size(), workers.list.size(), seconds, taken.internalError});
       }
       reportInOrder(opt, cases.done, cases.inOrder);
     }

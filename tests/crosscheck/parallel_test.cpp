@@ -255,7 +255,8 @@ void expectCrashCostsItsProfileOnly(const std::string& how, const std::string& s
   EXPECT_EQ(others, expected);
   ASSERT_FALSE(bullet.empty());
   for (const std::string& l : bullet) EXPECT_EQ(l.substr(l.size() - 6), ",error") << l;
-  EXPECT_GT(std::count_if(expected.begin(), expected.end(), [](const std::string& l) { return l.rfind("free_fall,", 0) == 0; }), 3);
+  const auto ofFreeFall = [](const std::string& l) { return l.rfind("free_fall,", 0) == 0; };
+  EXPECT_GT(std::count_if(expected.begin(), expected.end(), ofFreeFall), 3) << "free_fall's other profiles have rows";
   const fs::path trajectories = d / "rep" / "trajectories" / "free_fall";
   EXPECT_FALSE(fs::exists(trajectories / "bullet.csv"));
   for (const char* p : {"core.csv", "analytic.csv", "ode.csv"})
@@ -263,7 +264,9 @@ void expectCrashCostsItsProfileOnly(const std::string& how, const std::string& s
   EXPECT_TRUE(tree(d / "rep" / "trajectories" / "dt_sweep") == tree(d / "clean" / "trajectories" / "dt_sweep"));
 }
 
-TEST(Parallel, SegfaultingEngineCostsItsProfileOnly) { expectCrashCostsItsProfileOnly("segv", "11 (Segmentation fault)"); }
+TEST(Parallel, SegfaultingEngineCostsItsProfileOnly) {
+  expectCrashCostsItsProfileOnly("segv", "11 (Segmentation fault)");
+}
 TEST(Parallel, AbortingEngineCostsItsProfileOnly) { expectCrashCostsItsProfileOnly("abort", "6 (Aborted)"); }
 
 // Oracle: the task: a worker killed outside any engine run (here after the scene's runs, before its checks) is
@@ -337,8 +340,8 @@ std::map<pid_t, char> childrenOf(pid_t parent) {
     const std::size_t close = stat.rfind(')');
     char state = 0;
     int ppid = 0;
-    if (close != std::string::npos && std::sscanf(stat.c_str() + close + 1, " %c %d", &state, &ppid) == 2 && ppid == parent)
-      children[std::stoi(name)] = state;
+    if (close == std::string::npos || std::sscanf(stat.c_str() + close + 1, " %c %d", &state, &ppid) != 2) continue;
+    if (ppid == parent) children[std::stoi(name)] = state;
   }
   return children;
 }
@@ -372,7 +375,7 @@ void expectStoppedBy(int signal, const std::string& name) {
     ::waitpid(pid, &status, 0);
     FAIL() << "crosscheck did not stop within 10 s of " << name;
   }
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(3)) << name << " must wake the parent at once";
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(3)) << name << " must wake the parent";
   ASSERT_TRUE(WIFEXITED(status)) << name << ": " << status;
   EXPECT_EQ(WEXITSTATUS(status), 2) << slurp(d / "out.txt") << slurp(d / "err.txt");
   EXPECT_NE(slurp(d / "out.txt").find("crosscheck: interrupted; the previous report in " + (d / "D").string() +
