@@ -9,18 +9,25 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
+#include <algorithm>
 #include <map>
 #include <functional>
 #include <memory>
 #include <random>
 
+#include "crosscheck/loader.h"
 #include "crosscheck/profiles.h"
+#include "crosscheck/report_folder.h"
 
 namespace pba::crosscheck {
 namespace {
 constexpr double kRadius = 0.05;
+// What bench can run: core with each broad phase, and the engines it compares core with.
+const std::vector<std::string> kBenchEngines = {"core:grid", "core:sap", "core:brute", "bullet", "ode", "box2d"};
+const std::vector<std::string> kScenarios = {"spheres", "boxes"};
+// Bounds of the command line: far above the README's runs (100000 bodies, 200 steps), below a run of days or of more
+// memory than a machine has (about 1 kB per body).
+constexpr long kMaxBodies = 1000000, kMaxSteps = 100000;
 
 struct Figures {
   double activeNs = NAN, settledNs = NAN, bytesPerBody = NAN;  // ns per body per step; peak RSS per body
@@ -157,7 +164,43 @@ std::string cell(double v, const char* fmt) {
 }
 }  // namespace
 
+const std::vector<std::string>& benchFiles() {
+  static const std::vector<std::string> files = {"bench.md", "bench.csv", "bench_boxes.md", "bench_boxes.csv"};
+  return files;
+}
+
+void checkBenchOptions(const BenchOptions& o) {
+  std::vector<std::string> problems;
+  auto join = [](const std::vector<std::string>& names) {
+    std::string s;
+    for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
+    return s;
+  };
+  const std::string at = "(command line):1:1: ";
+  if (o.engines.empty()) problems.push_back(at + "--engines: no engine given; the engines are " + join(kBenchEngines));
+  for (const std::string& e : o.engines) {
+    if (std::find(kBenchEngines.begin(), kBenchEngines.end(), e) == kBenchEngines.end())
+      problems.push_back(at + "--engines: unknown engine '" + e + "'; the engines are " + join(kBenchEngines));
+  }
+  if (o.sizes.empty()) problems.push_back(at + "--sizes: no size given; give numbers of bodies, e.g. 1000,10000");
+  for (int n : o.sizes) {
+    if (n < 1 || n > kMaxBodies)
+      problems.push_back(at + "--sizes: must be a number of bodies from 1 to " + std::to_string(kMaxBodies) + ", found " +
+                         std::to_string(n));
+  }
+  if (o.steps < 1 || o.steps > kMaxSteps)
+    problems.push_back(at + "--steps: must be from 1 to " + std::to_string(kMaxSteps) + " measured steps, found " +
+                       std::to_string(o.steps));
+  if (std::find(kScenarios.begin(), kScenarios.end(), o.scenario) == kScenarios.end())
+    problems.push_back(at + "--scenario: expected one of " + join(kScenarios) + ", found '" + o.scenario + "'");
+  const std::string out = outputFolderProblem(o.out);
+  if (!out.empty()) problems.push_back(out);
+  if (!problems.empty()) throw InputError(problems);
+}
+
 int runBench(const BenchOptions& o) {
+  checkBenchOptions(o);
+  removeLeftovers(o.out);
   std::map<std::pair<std::string, int>, Figures> fig;
   for (int n : o.sizes) {
     double none[2];
@@ -208,10 +251,11 @@ int runBench(const BenchOptions& o) {
     md += "| " + e + " | " + cell(exponent(ns, active), "%.2f") + " | " + cell(exponent(ns, settled), "%.2f") + " |\n";
   }
   std::printf("%s", md.c_str());
-  std::filesystem::create_directories(o.out);
   const std::string stem = o.scenario == "boxes" ? "bench_boxes" : "bench";
-  std::ofstream(std::filesystem::path(o.out) / (stem + ".md")) << md;
-  std::ofstream(std::filesystem::path(o.out) / (stem + ".csv")) << csv;
+  StagedReport staged(o.out);
+  staged.write(stem + ".md", md);
+  staged.write(stem + ".csv", csv);
+  staged.add();
   return 0;
 }
 

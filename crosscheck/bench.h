@@ -11,7 +11,7 @@ namespace pba::crosscheck {
 
 struct BenchOptions {
   std::vector<int> sizes = {1000, 10000, 100000};
-  /// core:grid, core:sap, core:brute (core-symplectic with that broad phase), bullet, ode
+  /// core:grid, core:sap, core:brute (core-symplectic with that broad phase), bullet, ode, box2d
   std::vector<std::string> engines = {"core:grid", "core:sap", "core:brute", "bullet", "ode"};
   int steps = 20;            ///< measured steps per phase
   int bruteMax = 10000;      ///< brute force is O(N²): not run above this N
@@ -28,8 +28,17 @@ Scene benchBoxScene(int n, bool settled);
 /// (active) or resting as a touching simple-cubic pile (settled), ε = 0.3, μ = 0, dt = 1/240 s.
 Scene benchScene(int n, bool settled);
 
-/// Runs every (engine, N) in its own child process (for its peak memory), prints the table, writes
-/// `<out>/bench.md` and `<out>/bench.csv`. Returns the exit code.
+/// The files bench writes in a report folder (bench.md, bench.csv, bench_boxes.md, bench_boxes.csv): a suite run
+/// keeps them.
+const std::vector<std::string>& benchFiles();
+
+/// Bad input (InputError, exit 4: nothing is run or written) unless every option is one bench can run: the engines
+/// known, sizes and steps in their ranges, a known scenario, and an --out a report may be written in (as for run).
+void checkBenchOptions(const BenchOptions& options);
+
+/// Checks the options (checkBenchOptions), runs every (engine, N) in its own child process (for its peak memory),
+/// prints the table, adds `bench.md` and `bench.csv` (`bench_boxes.*` for boxes) to the report folder `out`. Returns
+/// the exit code; a write that fails throws std::runtime_error (exit 3) and leaves the folder as it was.
 int runBench(const BenchOptions& options);
 
 }  // namespace pba::crosscheck

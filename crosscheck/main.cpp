@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <csignal>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <thread>
 
@@ -21,10 +20,10 @@
 #include "crosscheck/parallel.h"
 #include "crosscheck/profiles.h"
 #include "crosscheck/report.h"
+#include "crosscheck/report_folder.h"
 #include "crosscheck/suite.h"
 #include "crosscheck/verify.h"
 
-namespace fs = std::filesystem;
 using namespace pba::crosscheck;
 
 namespace {
@@ -59,19 +58,6 @@ void printFailures(const SceneResult& r) {
   }
 }
 
-// Whether the report can be written in `out`, checked before anything runs (bad input: nothing is created). The
-// nearest existing folder on the way must be one, and writable; an existing `out` must be a folder.
-void checkOutputFolder(const std::string& out) {
-  const fs::path target = fs::absolute(out).lexically_normal();
-  fs::path p = target.has_filename() ? target : target.parent_path();
-  std::error_code ec;
-  while (!fs::exists(p, ec) && p.has_parent_path() && p != p.parent_path()) p = p.parent_path();
-  std::string why;
-  if (!fs::is_directory(p, ec)) why = "'" + p.string() + "' is not a folder";
-  else if (::access(p.c_str(), W_OK) != 0) why = "no permission to write in '" + p.string() + "'";
-  if (!why.empty()) throw InputError({"(command line):1:1: --out: cannot write the report in '" + out + "': " + why});
-}
-
 int runCommand(const std::vector<std::string>& targets, const std::vector<std::string>& engines, const std::string& out,
                const std::string& scenesDir, RunOptions opt) {
   checkOutputFolder(out);
@@ -81,6 +67,7 @@ int runCommand(const std::vector<std::string>& targets, const std::vector<std::s
       throw InputError({"(command line):1:1: --engine: unknown profile '" + e + "'; run `crosscheck list`"});
   }
   const std::vector<SceneFile> files = loadSuite(targets, scenesDir);  // all input errors before any run
+  removeLeftovers(out);
   Progress progress(stderr, ::isatty(2) != 0);
   opt.interrupted = &gInterrupted;
   opt.onFinished = [&](const CaseDone& d) { progress.update(d, files[d.index].scene.name); };
@@ -129,13 +116,13 @@ int main(int argc, char** argv) {
   run->add_flag("--in-process", runOptions.inProcess, "run the cases in this process, one after the other (for gdb)");
   CLI::App* bench = app.add_subcommand("bench", "cost per body per step of each engine on N spheres in a box, or N 2D boxes in a container");
   BenchOptions benchOptions;
-  bench->add_option("--sizes", benchOptions.sizes, "numbers of spheres")->delimiter(',')->capture_default_str();
-  bench->add_option("--engines", benchOptions.engines, "core:grid core:sap core:brute bullet ode")->delimiter(',');
-  bench->add_option("--steps", benchOptions.steps, "measured steps per phase")->check(CLI::PositiveNumber);
+  // Their values are checked by checkBenchOptions (plain messages, every problem at once), not by CLI11.
+  bench->add_option("--sizes", benchOptions.sizes, "numbers of bodies, 1 to 1000000")->delimiter(',')->capture_default_str();
+  bench->add_option("--engines", benchOptions.engines, "core:grid core:sap core:brute bullet ode box2d")->delimiter(',');
+  bench->add_option("--steps", benchOptions.steps, "measured steps per phase, 1 to 100000")->capture_default_str();
   bench->add_option("--out", benchOptions.out, "folder for bench.md and bench.csv (bench_boxes.* for boxes)")
       ->capture_default_str();
   bench->add_option("--scenario", benchOptions.scenario, "spheres (3D, against Bullet) or boxes (2D, against Box2D)")
-      ->check(CLI::IsMember({"spheres", "boxes"}))
       ->capture_default_str();
   CLI::App* verify = app.add_subcommand("verify", "grade a trajectory CSV written by your own solver against a scene's checks");
   VerifyOptions verifyOptions;
@@ -158,6 +145,7 @@ int main(int argc, char** argv) {
     return 4;
   }
   std::signal(SIGINT, onSigint);
+  std::signal(SIGXFSZ, SIG_IGN);  // a file size limit (ulimit -f) is then EFBIG from write(), reported, not a kill
   try {
     if (*list) return listCommand(scenesDir);
     if (*bench) return runBench(benchOptions);

@@ -1,19 +1,38 @@
 // SPDX-License-Identifier: MIT
 // Report files. Deterministic: rows in suite order, fixed number formatting, no timestamps.
+//
+// The report folder (report_folder.cpp), designed so that `--out` never deletes or overwrites a file crosscheck did
+// not write:
+// - Every report folder carries a marker, `.crosscheck-report`: a fixed header line, then the relative path of every
+//   file crosscheck wrote there, sorted (no time, no pid: reports/ stays byte-identical from run to run). `bench`
+//   adds its files to it.
+// - `--out D` is checked before anything runs (bad input, exit 4): D absent or an empty folder is fine; a folder whose
+//   marker lists every file in it (and whose sub-folders all lead to one) is a report, which may be replaced; a
+//   report written before the marker existed is recognized by its layout (only the suite's names and places,
+//   results.json as crosscheck begins it). Anything else is refused naming one file that is not crosscheck's: a
+//   folder of the user's, a report the user added a file to (we refuse rather than merge: a merge could not be one
+//   rename), a file, or a link (links are never followed: D a link is refused, a link inside is an entry of its own).
+// - The new report is written completely into `.crosscheck-tmp-PID` next to D, each write checked (close included;
+//   SIGXFSZ is ignored so a file size limit is EFBIG). Only then D is checked again, renamed `.crosscheck-old-PID`,
+//   the new folder renamed D, and of the old one only the files it lists are removed, then the folders that leaves
+//   empty. A failure before the swap removes the temporary folder and leaves D as it was (exit 3).
+// - bench's files of an old report are carried over as they are: a file copied, a link recreated as the same link.
+// - A run starts by removing the `.crosscheck-tmp-PID` and `.crosscheck-old-PID` folders next to D whose process is
+//   gone (kill(PID, 0) fails with ESRCH); those of a live process (a concurrent run) are left alone, and an old
+//   report loses only its own files.
 #include "crosscheck/report.h"
-
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
+#include "crosscheck/bench.h"
 #include "crosscheck/profiles.h"
+#include "crosscheck/report_folder.h"
 
 namespace fs = std::filesystem;
 
@@ -41,13 +60,6 @@ std::map<std::pair<std::size_t, std::string>, std::string> groupVerdicts(const S
     if (it == g.end() || rank(row.verdict) > rank(it->second)) g[key] = row.verdict;
   }
   return g;
-}
-
-void writeFile(const fs::path& p, const std::string& text) {
-  fs::create_directories(p.parent_path());
-  std::ofstream f(p, std::ios::binary);
-  f << text;
-  if (!f) throw std::runtime_error("cannot write " + p.string());
 }
 
 std::string csvField(const std::string& s) {
@@ -118,43 +130,24 @@ Tally tally(const std::vector<SceneResult>& results) {
 std::string summaryMarkdown(const std::vector<SceneResult>& results);  // summary.cpp
 
 void writeReport(const std::vector<SceneResult>& results, const std::string& outDir) {
-  const fs::path out = fs::absolute(outDir).lexically_normal();
-  const fs::path parent = out.has_filename() ? out.parent_path() : out.parent_path().parent_path();
-  const fs::path target = out.has_filename() ? out : out.parent_path();
-  fs::create_directories(parent);
-  const fs::path tmp = parent / (".crosscheck-tmp-" + std::to_string(::getpid()));
-  fs::remove_all(tmp);
-  try {
-    writeFile(tmp / "checks.csv", checksCsv(results));
-    writeFile(tmp / "results.json", resultsJson(results).dump(1) + "\n");
-    writeFile(tmp / "summary.md", summaryMarkdown(results));
-    writeFile(tmp / "index.html", indexHtml(results));
-    for (const SceneResult& r : results) {
-      const std::string& name = r.file.scene.name;
-      writeFile(tmp / "plots" / (name + "_trajectory.svg"), trajectorySvg(r));
-      if (r.file.scene.hasRigid2D()) writeFile(tmp / "plots" / (name + "_angle.svg"), angleSvg(r));
-      if (hasApexPlot(r)) {
-        writeFile(tmp / "plots" / (name + "_apex.svg"), apexSvg(r));
-        writeFile(tmp / "plots" / (name + "_apex_deviation.svg"), apexDeviationSvg(r));
-      }
-      for (const Trajectory& tr : r.runs) {
-        if (tr.ok()) writeFile(tmp / "trajectories" / name / (tr.profile + ".csv"), trajectoryCsv(tr, r.file.scene.sampleEvery));
-      }
+  StagedReport staged(outDir);
+  staged.write("checks.csv", checksCsv(results));
+  staged.write("results.json", resultsJson(results).dump(1) + "\n");
+  staged.write("summary.md", summaryMarkdown(results));
+  staged.write("index.html", indexHtml(results));
+  for (const SceneResult& r : results) {
+    const std::string& name = r.file.scene.name;
+    staged.write("plots/" + name + "_trajectory.svg", trajectorySvg(r));
+    if (r.file.scene.hasRigid2D()) staged.write("plots/" + name + "_angle.svg", angleSvg(r));
+    if (hasApexPlot(r)) {
+      staged.write("plots/" + name + "_apex.svg", apexSvg(r));
+      staged.write("plots/" + name + "_apex_deviation.svg", apexDeviationSvg(r));
     }
-    // The benchmark's files are written by `crosscheck bench`, not by the suite: carry them over.
-    for (const char* keep : {"bench.md", "bench.csv", "bench_boxes.md", "bench_boxes.csv"}) {
-      if (fs::exists(target / keep)) fs::copy_file(target / keep, tmp / keep);
+    for (const Trajectory& tr : r.runs) {
+      if (tr.ok()) staged.write("trajectories/" + name + "/" + tr.profile + ".csv", trajectoryCsv(tr, r.file.scene.sampleEvery));
     }
-    // Swap: the old report is moved aside, the new one renamed in, then the old one removed.
-    const fs::path old = parent / (".crosscheck-old-" + std::to_string(::getpid()));
-    fs::remove_all(old);
-    if (fs::exists(target)) fs::rename(target, old);
-    fs::rename(tmp, target);
-    fs::remove_all(old);
-  } catch (const std::exception& e) {
-    fs::remove_all(tmp);
-    throw std::runtime_error(std::string("writing the report: ") + e.what());
   }
+  staged.replace(benchFiles());  // bench's files are written by `crosscheck bench`, not by the suite: carried over
 }
 
 }  // namespace pba::crosscheck

@@ -53,7 +53,7 @@ TEST_P(BadInput, Row) {
   SCOPED_TRACE("README row " + std::to_string(row.number) + ": " + row.what);
   ASSERT_EQ(row.command.rfind("crosscheck ", 0), 0u) << row.command;
   const fs::path dir = pba::testing::freshDir("bad_input_" + std::to_string(row.number));
-  for (const fs::directory_entry& e : fs::directory_iterator(PBA_BAD_INPUTS_DIR)) fs::copy_file(e.path(), dir / e.path().filename());
+  fs::copy(PBA_BAD_INPUTS_DIR, dir, fs::copy_options::recursive);  // sub-folders too (user_folder/: a folder of the user's)
   {  // a file over the 16 MiB limit, sparse: nothing of it is written to disk
     std::ofstream(dir / "huge.toml") << "name = \"huge\"\n";
     fs::resize_file(dir / "huge.toml", (16u << 20) + 1);

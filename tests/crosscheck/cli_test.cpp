@@ -2,6 +2,7 @@
 // The CLI contract (DESIGN.md "Command line"): exit codes, the closing line, and bad input leaving the report alone.
 #include <gtest/gtest.h>
 
+#include "crosscheck/report_folder.h"
 #include "shell.h"
 #include <sys/wait.h>
 
@@ -28,6 +29,7 @@ TEST(Cli, BadSceneExitsFourAndLeavesReportIntact) {
   const fs::path d = freshDir("bad");
   fs::create_directories(d / "reports");
   std::ofstream(d / "reports" / "summary.md") << "previous report\n";
+  std::ofstream(d / "reports" / pba::crosscheck::kReportMarker) << pba::crosscheck::reportMarkerText({"summary.md"});
   std::ofstream(d / "broken.toml") << "name = \"broken\"\ntitle = \"t\"\nnote = \"n\"\ndt = 0.01\nduration = 1.0\n"
                                       "[[bodies]]\nname = \"b\"\nshape = \"sphere\"\nradius = 0.5\nmass = -1.0\n"
                                       "position = [0, 1, 0]\n";
@@ -36,7 +38,7 @@ TEST(Cli, BadSceneExitsFourAndLeavesReportIntact) {
   EXPECT_NE(r.err.find("broken.toml:10:8: bodies[0].mass: must be > 0"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("bodies[0].mass"), std::string::npos) << r.err;
   EXPECT_EQ(slurp(d / "reports" / "summary.md"), "previous report\n");
-  EXPECT_EQ(std::distance(fs::directory_iterator(d / "reports"), fs::directory_iterator{}), 1);
+  EXPECT_EQ(std::distance(fs::directory_iterator(d / "reports"), fs::directory_iterator{}), 2);  // and the marker
 }
 
 // Oracle: DESIGN.md: unknown scene names and profiles are bad input (4).

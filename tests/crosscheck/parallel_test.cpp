@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "crosscheck/parallel.h"
+#include "crosscheck/report_folder.h"
 #include "crosscheck/result_codec.h"
 #include "crosscheck/suite.h"
 #include "shell.h"
@@ -272,6 +273,7 @@ TEST(Parallel, InterruptKillsTheWorkersAndLeavesTheReport) {
   const fs::path d = freshDir("parallel_sigint");
   fs::create_directories(d / "D");
   std::ofstream(d / "D" / "marker") << "previous report\n";
+  std::ofstream(d / "D" / pba::crosscheck::kReportMarker) << pba::crosscheck::reportMarkerText({"marker"});  // a report
   posix_spawn_file_actions_t io;
   posix_spawn_file_actions_init(&io);
   posix_spawn_file_actions_addopen(&io, 1, (d / "out.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -314,7 +316,7 @@ TEST(Parallel, InterruptKillsTheWorkersAndLeavesTheReport) {
   EXPECT_EQ(::kill(-pid, 0), -1) << "a process of the run is still there";
   EXPECT_EQ(errno, ESRCH);
   EXPECT_EQ(slurp(d / "D" / "marker"), "previous report\n");
-  EXPECT_EQ(std::distance(fs::directory_iterator(d / "D"), fs::directory_iterator{}), 1);
+  EXPECT_EQ(std::distance(fs::directory_iterator(d / "D"), fs::directory_iterator{}), 2);  // and the marker
   for (const fs::directory_entry& e : fs::directory_iterator(d))
     EXPECT_EQ(e.path().filename().string().rfind(".crosscheck-", 0), std::string::npos) << e.path();
 }
