@@ -7,14 +7,17 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
 
+#include "crosscheck/bench.h"
 #include "crosscheck/loader.h"
 
 namespace fs = std::filesystem;
@@ -24,7 +27,8 @@ namespace pba::crosscheck {
 const char* const kReportMarker = ".crosscheck-report";
 
 namespace {
-const char* const kMarkerHeader = "crosscheck report: the files crosscheck wrote in this folder; a later run removes only these";
+const char* const kMarkerHeader =
+    "crosscheck report: the files crosscheck wrote in this folder; a later run removes only these";
 constexpr std::uintmax_t kMaxMarkerBytes = 16u << 20;
 const char* const kTmpPrefix = ".crosscheck-tmp-";
 const char* const kOldPrefix = ".crosscheck-old-";
@@ -72,7 +76,8 @@ bool safeRelative(const std::string& s) {
 std::optional<std::set<std::string>> readMarker(const fs::path& folder) {
   std::error_code ec;
   const fs::path m = folder / kReportMarker;
-  if (!fs::is_regular_file(fs::symlink_status(m, ec)) || fs::file_size(m, ec) > kMaxMarkerBytes || ec) return std::nullopt;
+  if (!fs::is_regular_file(fs::symlink_status(m, ec)) || fs::file_size(m, ec) > kMaxMarkerBytes || ec)
+    return std::nullopt;
   std::ifstream f(m, std::ios::binary);
   std::string line;
   if (!std::getline(f, line) || line != kMarkerHeader) return std::nullopt;
@@ -98,9 +103,12 @@ Walk walk(const fs::path& folder) {
     const fs::file_status st = it->symlink_status(ec);
     if (ec) break;
     const std::string rel = it->path().lexically_relative(folder).string();
-    if (fs::is_directory(st)) w.dirs.push_back(rel);
-    else if (fs::is_regular_file(st) || fs::is_symlink(st)) w.files.push_back(rel);
-    else w.others.push_back(rel);
+    if (fs::is_directory(st))
+      w.dirs.push_back(rel);
+    else if (fs::is_regular_file(st) || fs::is_symlink(st))
+      w.files.push_back(rel);
+    else
+      w.others.push_back(rel);
   }
   if (ec) w.error = "cannot read it: " + ec.message();
   for (std::vector<std::string>* v : {&w.files, &w.dirs, &w.others}) std::sort(v->begin(), v->end());
@@ -114,8 +122,10 @@ bool contains(const std::vector<std::string>& sorted, const std::string& s) {
 // A report of a crosscheck from before the marker: only names and places the suite writes, the four files every run
 // writes, results.json as it begins. Recognized so that existing reports (reports/, ctest's) can be replaced.
 bool legacyReport(const fs::path& folder, const Walk& w) {
-  static const std::set<std::string> top = {"checks.csv", "results.json", "summary.md", "index.html",
-                                            "bench.md", "bench.csv", "bench_boxes.md", "bench_boxes.csv"};
+  // The files every run of that crosscheck wrote at the top (a fixed, past layout), and bench's.
+  static const std::vector<std::string> required = {"checks.csv", "results.json", "summary.md", "index.html"};
+  std::set<std::string> top(required.begin(), required.end());
+  top.insert(benchFiles().begin(), benchFiles().end());
   for (const std::string& f : w.files) {
     const fs::path p(f);
     const std::size_t depth = static_cast<std::size_t>(std::distance(p.begin(), p.end()));
@@ -129,8 +139,8 @@ bool legacyReport(const fs::path& folder, const Walk& w) {
     const fs::path p(d);
     if (d != "plots" && d != "trajectories" && p.parent_path() != "trajectories") return false;
   }
-  for (const char* required : {"checks.csv", "results.json", "summary.md", "index.html"}) {
-    if (!contains(w.files, required) || !fs::is_regular_file(fs::symlink_status(folder / required))) return false;
+  for (const std::string& f : required) {
+    if (!contains(w.files, f) || !fs::is_regular_file(fs::symlink_status(folder / f))) return false;
   }
   std::ifstream json(folder / "results.json", std::ios::binary);
   char head[14] = {};
@@ -140,8 +150,9 @@ bool legacyReport(const fs::path& folder, const Walk& w) {
 
 std::string notOurs(const std::string& entry, bool marked) {
   return "it holds '" + entry + "', which crosscheck did not write" +
-         (marked ? "; a report is replaced only when it holds nothing else (move that out, or give another folder)"
-                 : std::string(", and it is not a report (no ") + kReportMarker + " in it); give a new or empty folder");
+         (marked
+              ? "; a report is replaced only when it holds nothing else (move that out, or give another folder)"
+              : std::string(", and it is not a report (no ") + kReportMarker + " in it); give a new or empty folder");
 }
 
 // Whether the existing folder may receive a report, and its own files: empty, a report crosscheck wrote (its marker
@@ -156,7 +167,8 @@ std::string judgeFolder(const fs::path& folder, std::vector<std::string>* ours) 
   std::set<std::string> listed(files.begin(), files.end());
   if (marked) {
     const std::optional<std::set<std::string>> m = readMarker(folder);
-    if (!m) return std::string("its ") + kReportMarker + " is not one crosscheck wrote, so nothing in the folder is replaced";
+    if (!m)
+      return std::string("its ") + kReportMarker + " is not one crosscheck wrote, so nothing in the folder is replaced";
     listed = *m;
   } else if (!w.files.empty() && !legacyReport(folder, w)) {
     return notOurs(w.files.front(), false);
@@ -194,8 +206,9 @@ bool removeOwnFiles(const fs::path& folder, const std::vector<std::string>& file
 pid_t leftoverPid(const std::string& name, bool* tmp) {
   *tmp = name.rfind(kTmpPrefix, 0) == 0;
   if (!*tmp && name.rfind(kOldPrefix, 0) != 0) return 0;
-  const std::string digits = name.substr(std::strlen(kTmpPrefix));
-  if (digits.empty() || digits.size() > 9 || digits[0] == '0' || digits.find_first_not_of("0123456789") != std::string::npos)
+  const std::string digits = name.substr(std::strlen(kTmpPrefix));  // both prefixes have 16 characters
+  if (digits.empty() || digits.size() > 9 || digits[0] == '0' ||
+      digits.find_first_not_of("0123456789") != std::string::npos)
     return 0;
   return static_cast<pid_t>(std::stol(digits));
 }
@@ -239,22 +252,27 @@ OutputFolder inspectOutputFolder(const std::string& out) {
     f.problem = "it is a file, not a folder";
   } else if (fs::exists(st)) {
     f.exists = true;
-    if (::access(f.target.c_str(), W_OK) != 0) f.problem = "no permission to write in '" + f.target.string() + "'";
+    if (::access(f.target.c_str(), W_OK) != 0)
+      f.problem = "no permission to write in '" + f.target.string() + "'";
     else if (::access(parent.c_str(), W_OK) != 0)
       f.problem = "no permission to write in '" + parent.string() + "' (the new report is written there first)";
-    else f.problem = judgeFolder(f.target, &f.files);
+    else
+      f.problem = judgeFolder(f.target, &f.files);
   } else {  // the nearest existing folder on the way must be one, and writable
     fs::path p = parent;
     while (!fs::exists(fs::symlink_status(p, ec)) && p.has_parent_path() && p != p.parent_path()) p = p.parent_path();
-    if (!fs::is_directory(p, ec)) f.problem = "'" + p.string() + "' is not a folder";
-    else if (::access(p.c_str(), W_OK) != 0) f.problem = "no permission to write in '" + p.string() + "'";
+    if (!fs::is_directory(p, ec))
+      f.problem = "'" + p.string() + "' is not a folder";
+    else if (::access(p.c_str(), W_OK) != 0)
+      f.problem = "no permission to write in '" + p.string() + "'";
   }
   return f;
 }
 
 std::string outputFolderProblem(const std::string& out, const std::string& flag) {
   const OutputFolder f = inspectOutputFolder(out);
-  return f.problem.empty() ? "" : "(command line):1:1: " + flag + ": cannot write the report in '" + out + "': " + f.problem;
+  return f.problem.empty() ? ""
+                           : "(command line):1:1: " + flag + ": cannot write the report in '" + out + "': " + f.problem;
 }
 
 void checkOutputFolder(const std::string& out, const std::string& flag) {
@@ -273,8 +291,10 @@ void removeLeftovers(const std::string& out) {
     if (::kill(pid, 0) != 0 && errno == ESRCH) dead.emplace_back(it->path(), tmp);
   }
   for (const auto& [folder, tmp] : dead) {
-    if (tmp) fs::remove_all(folder, ec);  // a temporary folder holds only what its run wrote
-    else removeOldReport(folder, ownFiles(folder));
+    if (tmp)
+      fs::remove_all(folder, ec);  // a temporary folder holds only what its run wrote
+    else
+      removeOldReport(folder, ownFiles(folder));
   }
 }
 
@@ -325,7 +345,8 @@ void StagedReport::writeMarker(const std::set<std::string>& files) {
 
 void StagedReport::replace(const std::vector<std::string>& carried) {
   const OutputFolder now = inspectOutputFolder(target_.string());  // again: the folder may have changed during the run
-  if (!now.problem.empty()) throw std::runtime_error("writing the report: cannot replace " + target_.string() + ": " + now.problem);
+  if (!now.problem.empty())
+    throw std::runtime_error("writing the report: cannot replace " + target_.string() + ": " + now.problem);
   for (const std::string& f : carried)
     if (contains(now.files, f)) carryOver(f);
   writeMarker(files_);
@@ -342,7 +363,8 @@ void StagedReport::replace(const std::vector<std::string>& carried) {
 
 void StagedReport::add() {
   const OutputFolder now = inspectOutputFolder(target_.string());
-  if (!now.problem.empty()) throw std::runtime_error("writing the report: cannot add to " + target_.string() + ": " + now.problem);
+  if (!now.problem.empty())
+    throw std::runtime_error("writing the report: cannot add to " + target_.string() + ": " + now.problem);
   std::set<std::string> all(now.files.begin(), now.files.end());
   all.insert(files_.begin(), files_.end());
   writeMarker(all);

@@ -34,9 +34,12 @@ std::map<std::string, std::string> snapshot(const fs::path& folder) {
   std::map<std::string, std::string> s;
   for (auto it = fs::recursive_directory_iterator(folder); it != fs::recursive_directory_iterator(); ++it) {
     const std::string rel = it->path().lexically_relative(folder).string();
-    if (it->is_symlink()) s[rel] = "-> " + fs::read_symlink(it->path()).string();
-    else if (it->is_directory()) s[rel + "/"] = "";
-    else s[rel] = slurp(it->path());
+    if (it->is_symlink())
+      s[rel] = "-> " + fs::read_symlink(it->path()).string();
+    else if (it->is_directory())
+      s[rel + "/"] = "";
+    else
+      s[rel] = slurp(it->path());
   }
   return s;
 }
@@ -61,8 +64,11 @@ TEST(ReportFolder, UserFolderIsRefusedAndItsFileKept) {
   std::ofstream(d / "x" / "precious") << "mine\n";
   const Result r = run(d, "run free_fall --engine core --out x");
   EXPECT_EQ(r.code, 4) << r.out << r.err;
-  EXPECT_NE(r.err.find("(command line):1:1: --out: cannot write the report in 'x': it holds 'precious', which crosscheck "
-                       "did not write"), std::string::npos) << r.err;
+  EXPECT_NE(
+      r.err.find("(command line):1:1: --out: cannot write the report in 'x': it holds 'precious', which crosscheck "
+                 "did not write"),
+      std::string::npos)
+      << r.err;
   EXPECT_EQ(snapshot(d / "x"), (std::map<std::string, std::string>{{"precious", "mine\n"}}));
   EXPECT_FALSE(hasLeftover(d));
 }
@@ -87,7 +93,8 @@ TEST(ReportFolder, FileAndLinkAreRefused) {
   EXPECT_NE(r.err.find("--out: cannot write the report in 'link': it is a symbolic link"), std::string::npos) << r.err;
   r = run(d, "run free_fall --engine core --out file");
   EXPECT_EQ(r.code, 4);
-  EXPECT_NE(r.err.find("--out: cannot write the report in 'file': it is a file, not a folder"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--out: cannot write the report in 'file': it is a file, not a folder"), std::string::npos)
+      << r.err;
   EXPECT_TRUE(fs::is_empty(d / "real"));
   EXPECT_EQ(slurp(d / "file"), "mine\n");
 }
@@ -127,7 +134,8 @@ TEST(ReportFolder, ReportWithoutMarkerIsReplacedOnlyWhenItIsOne) {
   EXPECT_TRUE(fs::exists(d / "rep" / pba::crosscheck::kReportMarker));
 
   fs::create_directories(d / "fake");
-  for (const char* f : {"checks.csv", "results.json", "summary.md", "index.html"}) std::ofstream(d / "fake" / f) << "mine\n";
+  for (const char* f : {"checks.csv", "results.json", "summary.md", "index.html"})
+    std::ofstream(d / "fake" / f) << "mine\n";
   EXPECT_EQ(run(d, "run free_fall --engine core --out fake").code, 4);
   EXPECT_EQ(slurp(d / "fake" / "summary.md"), "mine\n");
 }
@@ -154,7 +162,8 @@ TEST(ReportFolder, FileSizeLimitIsExitThreeAndTheOldReportStays) {
       d, "sh -c \"ulimit -f 64; exec '" PBA_CROSSCHECK_EXE "' --scenes '" PBA_SCENES_DIR "' run free_fall --out D\"");
   EXPECT_EQ(r.code, 3) << r.out << r.err;
   EXPECT_NE(r.err.find("crosscheck: internal error: writing the report: " + d.string() + "/.crosscheck-tmp-"),
-            std::string::npos) << r.err;
+            std::string::npos)
+      << r.err;
   EXPECT_NE(r.err.find(": File too large"), std::string::npos) << r.err;
   EXPECT_EQ(snapshot(d / "D"), before);
   EXPECT_FALSE(hasLeftover(d));
@@ -218,7 +227,9 @@ TEST(ReportFolder, BenchRespectsTheMarker) {
   std::ofstream(d / "x" / "precious") << "mine\n";
   const Result r = run(d, "bench --sizes 8 --steps 1 --engines core:grid --out x");
   EXPECT_EQ(r.code, 4) << r.out << r.err;
-  EXPECT_NE(r.err.find("(command line):1:1: --out: cannot write the report in 'x': it holds 'precious'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(command line):1:1: --out: cannot write the report in 'x': it holds 'precious'"),
+            std::string::npos)
+      << r.err;
   EXPECT_EQ(snapshot(d / "x"), (std::map<std::string, std::string>{{"precious", "mine\n"}}));
 }
 
@@ -231,13 +242,19 @@ TEST(ReportFolder, BenchBadArgumentsExitFourWithoutRunning) {
       {"--engines nonsense --sizes 8 --steps 1 --out rep",
        "--engines: unknown engine 'nonsense'; the engines are core:grid, core:sap, core:brute, bullet, ode, box2d"},
       {"--engines core:nonsense --sizes 8 --steps 1 --out rep", "--engines: unknown engine 'core:nonsense'"},
-      {"--engines core:grid --sizes 0 --steps 1 --out rep", "--sizes: must be a number of bodies from 1 to 1000000, found 0"},
-      {"--engines core:grid --sizes 100,-5 --steps 1 --out rep", "--sizes: must be a number of bodies from 1 to 1000000, found -5"},
-      {"--engines core:grid --sizes 1000001 --steps 1 --out rep", "--sizes: must be a number of bodies from 1 to 1000000, found 1000001"},
-      {"--engines core:grid --sizes 8 --steps 0 --out rep", "--steps: must be from 1 to 100000 measured steps, found 0"},
-      {"--engines core:grid --sizes 8 --steps 100001 --out rep", "--steps: must be from 1 to 100000 measured steps, found 100001"},
+      {"--engines core:grid --sizes 0 --steps 1 --out rep",
+       "--sizes: must be a number of bodies from 1 to 1000000, found 0"},
+      {"--engines core:grid --sizes 100,-5 --steps 1 --out rep",
+       "--sizes: must be a number of bodies from 1 to 1000000, found -5"},
+      {"--engines core:grid --sizes 1000001 --steps 1 --out rep",
+       "--sizes: must be a number of bodies from 1 to 1000000, found 1000001"},
+      {"--engines core:grid --sizes 8 --steps 0 --out rep",
+       "--steps: must be from 1 to 100000 measured steps, found 0"},
+      {"--engines core:grid --sizes 8 --steps 100001 --out rep",
+       "--steps: must be from 1 to 100000 measured steps, found 100001"},
       {fine + " --scenario nope", "--scenario: expected one of spheres, boxes, found 'nope'"},
-      {"--engines core:grid --sizes 8 --steps 1 --out file", "--out: cannot write the report in 'file': it is a file, not a folder"}};
+      {"--engines core:grid --sizes 8 --steps 1 --out file",
+       "--out: cannot write the report in 'file': it is a file, not a folder"}};
   for (const auto& [args, message] : cases) {
     const Result r = run(d, "bench " + args);
     EXPECT_EQ(r.code, 4) << args << "\n" << r.out << r.err;
@@ -264,7 +281,8 @@ TEST(ReportFolder, ReadOnlyOutIsExitFourBeforeRunning) {
   const Result suite = pba::testing::shell(d, exe + "run free_fall --engine core --out ro");
   ::chmod((d / "ro").c_str(), 0755);
   EXPECT_EQ(bench.code, 4) << bench.err;
-  EXPECT_NE(bench.err.find("--out: cannot write the report in 'ro': no permission to write in"), std::string::npos) << bench.err;
+  EXPECT_NE(bench.err.find("--out: cannot write the report in 'ro': no permission to write in"), std::string::npos)
+      << bench.err;
   EXPECT_EQ(bench.out.find("| engine |"), std::string::npos) << bench.out;
   EXPECT_EQ(suite.code, 4) << suite.err;
   EXPECT_TRUE(fs::is_empty(d / "ro"));
