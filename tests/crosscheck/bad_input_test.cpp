@@ -72,7 +72,7 @@ TEST_P(BadInput, Row) {
   SCOPED_TRACE("README row " + std::to_string(row.number) + ": " + row.what);
   ASSERT_EQ(row.command.rfind("crosscheck ", 0), 0u) << row.command;
   const fs::path dir = pba::testing::freshDir("bad_input_" + std::to_string(row.number));
-  for (const fs::directory_entry& e : fs::directory_iterator(PBA_BAD_INPUTS_DIR)) fs::copy_file(e.path(), dir / e.path().filename());
+  fs::copy(PBA_BAD_INPUTS_DIR, dir, fs::copy_options::recursive);  // sub-folders too (user_folder/: a folder of the user's)
   makeUncommittableFixtures(dir);
   // A row may name its own scenes folder (`crosscheck --scenes fifo_scenes list`); the others use the suite's.
   const bool ownScenes = row.command.find(" --scenes ") != std::string::npos;

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "crosscheck/parallel.h"
+#include "crosscheck/report_folder.h"
 #include "crosscheck/result_codec.h"
 #include "crosscheck/suite.h"
 #include "shell.h"
@@ -360,6 +361,7 @@ void expectStoppedBy(int signal, const std::string& name) {
   const fs::path d = freshDir("parallel_stop_" + name);
   fs::create_directories(d / "D");
   std::ofstream(d / "D" / "marker") << "previous report\n";
+  std::ofstream(d / "D" / pba::crosscheck::kReportMarker) << pba::crosscheck::reportMarkerText({"marker"});  // a report
   const pid_t pid = startRun(d, {"run", "--out", (d / "D").string(), "-j", "2"});
   ASSERT_GT(pid, 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(1200));
@@ -384,7 +386,7 @@ void expectStoppedBy(int signal, const std::string& name) {
   EXPECT_EQ(::kill(-pid, 0), -1) << "a process of the run is still there";
   EXPECT_EQ(errno, ESRCH);
   EXPECT_EQ(slurp(d / "D" / "marker"), "previous report\n");
-  EXPECT_EQ(std::distance(fs::directory_iterator(d / "D"), fs::directory_iterator{}), 1);
+  EXPECT_EQ(std::distance(fs::directory_iterator(d / "D"), fs::directory_iterator{}), 2);  // and the marker
   for (const fs::directory_entry& e : fs::directory_iterator(d))
     EXPECT_EQ(e.path().filename().string().rfind(".crosscheck-", 0), std::string::npos) << e.path();
 }
