@@ -7,9 +7,8 @@
 //   file crosscheck wrote there, sorted (no time, no pid: reports/ stays byte-identical from run to run). `bench`
 //   adds its files to it.
 // - `--out D` is checked before anything runs (bad input, exit 4): D absent or an empty folder is fine; a folder whose
-//   marker lists every file in it (and whose sub-folders all lead to one) is a report, which may be replaced; a
-//   report written before the marker existed is recognized by its layout (only the suite's names and places,
-//   results.json as crosscheck begins it). Anything else is refused naming one file that is not crosscheck's: a
+//   marker lists every file in it (and whose sub-folders all lead to one) is a report, which may be replaced.
+//   Anything else is refused naming one file that is not crosscheck's (a report from before the marker too): a
 //   folder of the user's, a report the user added a file to (we refuse rather than merge: a merge could not be one
 //   rename), a file, or a link (links are never followed: D a link is refused, a link inside is an entry of its own).
 // - The new report is written completely into `.crosscheck-tmp-PID` next to D, each write checked (close included;

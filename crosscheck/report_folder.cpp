@@ -119,35 +119,6 @@ bool contains(const std::vector<std::string>& sorted, const std::string& s) {
   return std::binary_search(sorted.begin(), sorted.end(), s);
 }
 
-// A report of a crosscheck from before the marker: only names and places the suite writes, the four files every run
-// writes, results.json as it begins. Recognized so that existing reports (reports/, ctest's) can be replaced.
-bool legacyReport(const fs::path& folder, const Walk& w) {
-  // The files every run of that crosscheck wrote at the top (a fixed, past layout), and bench's.
-  static const std::vector<std::string> required = {"checks.csv", "results.json", "summary.md", "index.html"};
-  std::set<std::string> top(required.begin(), required.end());
-  top.insert(benchFiles().begin(), benchFiles().end());
-  for (const std::string& f : w.files) {
-    const fs::path p(f);
-    const std::size_t depth = static_cast<std::size_t>(std::distance(p.begin(), p.end()));
-    const std::string first = p.begin()->string(), ext = p.extension().string();
-    const bool known = depth == 1   ? top.count(f) > 0
-                       : depth == 2 ? first == "plots" && ext == ".svg"
-                                    : depth == 3 && first == "trajectories" && ext == ".csv";
-    if (!known) return false;
-  }
-  for (const std::string& d : w.dirs) {
-    const fs::path p(d);
-    if (d != "plots" && d != "trajectories" && p.parent_path() != "trajectories") return false;
-  }
-  for (const std::string& f : required) {
-    if (!contains(w.files, f) || !fs::is_regular_file(fs::symlink_status(folder / f))) return false;
-  }
-  std::ifstream json(folder / "results.json", std::ios::binary);
-  char head[14] = {};
-  json.read(head, sizeof head);
-  return std::string(head, sizeof head) == "{\n \"scenes\": [";
-}
-
 std::string notOurs(const std::string& entry, bool marked) {
   return "it holds '" + entry + "', which crosscheck did not write" +
          (marked
@@ -155,8 +126,9 @@ std::string notOurs(const std::string& entry, bool marked) {
               : std::string(", and it is not a report (no ") + kReportMarker + " in it); give a new or empty folder");
 }
 
-// Whether the existing folder may receive a report, and its own files: empty, a report crosscheck wrote (its marker
-// lists every file in it), or a report from before the marker. Everything else holds a file of the user's.
+// Whether the existing folder may receive a report, and its own files: empty, or a report crosscheck wrote (its
+// marker lists every file in it). Everything else holds a file of the user's: a folder without the marker is never
+// replaced, whatever it looks like (a report from before the marker included: it is to be removed by hand).
 std::string judgeFolder(const fs::path& folder, std::vector<std::string>* ours) {
   const Walk w = walk(folder);
   if (!w.error.empty()) return w.error;
@@ -170,7 +142,7 @@ std::string judgeFolder(const fs::path& folder, std::vector<std::string>* ours) 
     if (!m)
       return std::string("its ") + kReportMarker + " is not one crosscheck wrote, so nothing in the folder is replaced";
     listed = *m;
-  } else if (!w.files.empty() && !legacyReport(folder, w)) {
+  } else if (!w.files.empty()) {
     return notOurs(w.files.front(), false);
   } else if (w.files.empty() && !w.dirs.empty()) {
     return notOurs(w.dirs.front() + "/", false);
@@ -213,7 +185,7 @@ pid_t leftoverPid(const std::string& name, bool* tmp) {
   return static_cast<pid_t>(std::stol(digits));
 }
 
-// The files of `folder` its marker lists (all of them in a report from before the marker); none in any other folder.
+// The files of `folder` its marker lists; none in a folder without a marker crosscheck wrote.
 std::vector<std::string> ownFiles(const fs::path& folder) {
   const Walk w = walk(folder);
   std::vector<std::string> own;
@@ -221,8 +193,6 @@ std::vector<std::string> ownFiles(const fs::path& folder) {
   if (const std::optional<std::set<std::string>> listed = readMarker(folder)) {
     for (const std::string& f : w.files)
       if (listed->count(f)) own.push_back(f);
-  } else if (w.others.empty() && !contains(w.files, kReportMarker) && legacyReport(folder, w)) {
-    own = w.files;
   }
   return own;
 }

@@ -125,13 +125,17 @@ TEST(ReportFolder, SecondRunReplacesTheReportAndRefusesAnAddedFile) {
   EXPECT_FALSE(hasLeftover(d));
 }
 
-// A report of a crosscheck from before the marker is replaced (reports/, ctest's folders); a look-alike is not.
-TEST(ReportFolder, ReportWithoutMarkerIsReplacedOnlyWhenItIsOne) {
-  const fs::path d = freshDir("rf_legacy");
+// Oracle: issue 12 item 1: a folder without the marker is never replaced, however much it looks like a report: a
+// report whose marker was removed, and a look-alike holding the four top-level files, are both refused intact.
+TEST(ReportFolder, FolderWithoutMarkerIsRefusedWhateverItHolds) {
+  const fs::path d = freshDir("rf_unmarked");
   ASSERT_EQ(run(d, "run free_fall --engine core --out rep").code, 0);
   fs::remove(d / "rep" / pba::crosscheck::kReportMarker);
-  EXPECT_EQ(run(d, "run free_fall --engine core --out rep").code, 0);
-  EXPECT_TRUE(fs::exists(d / "rep" / pba::crosscheck::kReportMarker));
+  const auto before = snapshot(d / "rep");
+  const Result r = run(d, "run free_fall --engine core --out rep");
+  EXPECT_EQ(r.code, 4) << r.err;
+  EXPECT_NE(r.err.find("it is not a report (no .crosscheck-report in it)"), std::string::npos) << r.err;
+  EXPECT_EQ(snapshot(d / "rep"), before);
 
   fs::create_directories(d / "fake");
   for (const char* f : {"checks.csv", "results.json", "summary.md", "index.html"})
