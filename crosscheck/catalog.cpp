@@ -12,21 +12,73 @@ const std::vector<std::string>& profileNames() {
                                                  "box2d-defaults", "core-midpoint", "core-rk4"};
   return names;
 }
-const std::vector<std::string>& metricNames() {
-  static const std::vector<std::string> names = {
-      "apex_heights", "impact_times", "rest_height", "max_depth", "time_to_rest", "trajectory", "energy_drift",
-      "convergence_order", "error_sign", "final_velocity", "final_direction", "rebound_velocity",
-      "angle", "rest_tilt", "displacement", "period", "amplitude_growth", "stability_limit",
-      "divergence_step",
+
+namespace {
+/// One metric: whether it is taken over all bodies, and the quantities each of its items carries (Item::vars, set
+/// in metrics*.cpp and checks.cpp; metrics_test checks that they set exactly these).
+struct MetricEntry {
+  std::string name;
+  bool sceneWide;
+  std::vector<std::string> itemQuantities;
+};
+
+const std::vector<MetricEntry>& metricTable() {
+  static const std::vector<MetricEntry> table = {
+      {"apex_heights", false, {"t", "k", "v_impact"}},
+      {"impact_times", false, {"t", "k", "v_impact"}},
+      {"rest_height", false, {"t", "k"}},
+      {"max_depth", false, {"t", "k"}},
+      {"time_to_rest", false, {"t", "k", "v_rest"}},
+      {"trajectory", false, {"t", "k"}},
+      {"energy_drift", false, {"t", "k", "m", "v_impact"}},
+      {"convergence_order", false, {}},
+      {"error_sign", false, {"dt"}},
+      {"final_velocity", false, {"t"}},
+      {"final_direction", false, {"t"}},
+      {"rebound_velocity", false, {"t", "v_impact"}},
+      {"angle", false, {"t", "k"}},
+      {"rest_tilt", false, {"t", "k"}},
+      {"displacement", false, {"t"}},
+      {"period", false, {"t", "k"}},
+      {"amplitude_growth", false, {"t", "k"}},
+      {"stability_limit", false, {"t", "omega"}},
+      {"divergence_step", false, {}},
       // over all bodies (no `body` key):
-      "total_momentum_change", "total_energy_change", "max_penetration", "mean_height", "max_speed",
-      "kinetic_energy", "mass_center_drift"};
+      {"total_momentum_change", true, {"t"}},
+      {"total_energy_change", true, {"t"}},
+      {"max_penetration", true, {"t"}},
+      {"mean_height", true, {"t"}},
+      {"max_speed", true, {"t"}},
+      {"kinetic_energy", true, {"t"}},
+      {"mass_center_drift", true, {"t"}},
+  };
+  return table;
+}
+
+const MetricEntry* findMetric(const std::string& metric) {
+  for (const MetricEntry& m : metricTable())
+    if (m.name == metric) return &m;
+  return nullptr;
+}
+}  // namespace
+
+const std::vector<std::string>& metricNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const MetricEntry& m : metricTable()) out.push_back(m.name);
+    return out;
+  }();
   return names;
 }
 
 bool isSceneWideMetric(const std::string& metric) {
-  static const std::vector<std::string> names = {"total_momentum_change", "total_energy_change", "max_penetration",
-                                                 "mean_height", "max_speed", "kinetic_energy", "mass_center_drift"};
-  return std::find(names.begin(), names.end(), metric) != names.end();
+  const MetricEntry* m = findMetric(metric);
+  return m && m->sceneWide;
+}
+
+const std::vector<std::string>& metricItemQuantities(const std::string& metric) {
+  static const std::vector<std::string> none;
+  const MetricEntry* m = findMetric(metric);
+  return m ? m->itemQuantities : none;
 }
 }  // namespace pba::crosscheck

@@ -11,4 +11,7 @@ const std::vector<std::string>& profileNames();
 const std::vector<std::string>& metricNames();
 /// Metrics taken over all bodies of the scene: their checks have no `body`.
 bool isSceneWideMetric(const std::string& metric);
+/// The quantities every item of `metric` carries for its expressions (t, k, v_impact, ...): the one list of them.
+/// Empty for an unknown metric.
+const std::vector<std::string>& metricItemQuantities(const std::string& metric);
 }  // namespace pba::crosscheck

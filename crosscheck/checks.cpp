@@ -15,6 +15,7 @@
 #include "crosscheck/metrics_oscillator.h"
 #include "crosscheck/metrics_scene.h"
 #include "crosscheck/profiles.h"
+#include "crosscheck/quantities.h"
 #include "crosscheck/runner.h"
 
 namespace pba::crosscheck {
@@ -27,30 +28,6 @@ std::size_t bodyIndex(const Scene& s, const std::string& name) {
     if (s.bodies[i].name == name) return i;
   }
   throw std::invalid_argument("unknown body '" + name + "'");
-}
-
-std::map<std::string, double> sceneVars(const Scene& s, std::size_t body, double dt) {
-  std::map<std::string, double> v = {{"dt", dt}, {"g", s.gravity.norm()}, {"duration", s.duration()},
-                                     {"m", s.bodies[body].mass}, {"v_rest", restSpeed(s, body, dt)}};
-  const HeightFrame f = HeightFrame::of(s, body);
-  BodyState initial;
-  initial.position = s.bodies[body].position;
-  v["h0"] = f.height(initial);
-  v["e"] = s.planes.empty() ? 1.0 : s.material(s.bodies[body].name, s.planes.front().name).restitution;
-  if (isRigid2D(s.bodies[body])) {  // F19 inertia and the constant angular acceleration of the body's couples
-    const double alpha = RigidEventSimulation::angularAcceleration(s, body);
-    v["alpha"] = alpha;
-    v["omega0"] = s.bodies[body].angularVelocity;
-  }
-  v["pi"] = M_PI;
-  if (s.hasPairForces()) {  // F8, F9: the body's oscillator or orbit, when it has one
-    if (const std::optional<Oscillator> o = Oscillator::of(s, body, nullptr)) {
-      v["omega"] = o->omega;
-      v["zeta"] = o->zeta;
-      v["amplitude"] = o->amplitude;
-    }
-  }
-  return v;
 }
 
 const char* statusVerdict(RunStatus st) {
@@ -126,9 +103,28 @@ std::vector<Item> measureOscillator(const CheckSpec& c, const Scene& s, const Tr
 }  // namespace
 
 namespace {
+// The offset of a trajectory or angle check at each sample of `tr` (empty without one); *failure says why when it
+// is not a finite number at some sample (e.g. "1 / t" at t = 0).
+std::vector<double> offsetSamples(const CheckSpec& c, const Scene& s, std::size_t body, const Trajectory& tr,
+                                  std::string* failure) {
+  std::vector<double> offset;
+  if (c.offset.empty()) return offset;
+  const Expr e = Expr::parse(c.offset);
+  std::map<std::string, double> vars = sceneQuantities(s, body, s.timeStep);
+  for (std::size_t i = 0; i < tr.sampleCount(); ++i) {
+    vars["t"] = tr.time(i);
+    const std::optional<double> v = evaluateField(e, vars, ExprField::Offset, failure);
+    if (!v) return *failure += " at t = " + std::to_string(tr.time(i)) + " s", std::vector<double>{};
+    offset.push_back(*v);
+  }
+  return offset;
+}
+}  // namespace
+
+namespace {
 // The items of metric c.metric for `profile`; sweep and trajectory metrics also run the reference.
 std::vector<Item> measure(const CheckSpec& c, RunCache& runs, const std::string& profile, std::size_t body,
-                          std::string* note, std::string* failure) {
+                          const std::vector<double>& offset, std::string* note, std::string* failure) {
   const Scene& s = runs.scene();
   const Trajectory& tr = runs.get(profile);
   const HeightFrame f = HeightFrame::of(s, body);
@@ -160,15 +156,6 @@ std::vector<Item> measure(const CheckSpec& c, RunCache& runs, const std::string&
   if (c.metric == "trajectory" || c.metric == "angle") {
     const Trajectory& ref = runs.get(c.reference);
     if (!ref.ok()) return *failure = "reference " + c.reference + ": " + ref.message, std::vector<Item>{};
-    std::vector<double> offset;
-    if (!c.offset.empty()) {
-      const Expr e = Expr::parse(c.offset);
-      std::map<std::string, double> vars = sceneVars(s, body, s.timeStep);
-      for (std::size_t i = 0; i < tr.sampleCount(); ++i) {
-        vars["t"] = tr.time(i);
-        offset.push_back(e.eval(vars));
-      }
-    }
     if (c.metric == "angle") return angleDeviation(tr, ref, body, offset);
     const Vec3 down = s.gravity.norm() > 0 ? Vec3(s.gravity.normalized()) : Vec3::Zero();
     return trajectoryDeviation(tr, ref, body, down, offset);
@@ -192,7 +179,7 @@ std::vector<Item> measure(const CheckSpec& c, RunCache& runs, const std::string&
 
 // Reference items: the reference profile's own measurement, or zeros for a deviation metric.
 std::vector<Item> referenceItems(const CheckSpec& c, RunCache& runs, std::size_t body, const std::vector<Item>& measured,
-                                 std::string* failure) {
+                                 const std::vector<double>& offset, std::string* failure) {
   if (!c.expected.empty() || c.metric == "trajectory" || c.metric == "angle") {
     std::vector<Item> ref = measured;
     for (Item& it : ref) it.value = c.expected.empty() ? 0.0 : kNaN;  // expected is evaluated per item
@@ -201,7 +188,7 @@ std::vector<Item> referenceItems(const CheckSpec& c, RunCache& runs, std::size_t
   const Trajectory& r = runs.get(c.reference);
   if (!r.ok()) return *failure = "reference " + c.reference + ": " + r.message, std::vector<Item>{};
   std::string note;
-  return measure(c, runs, c.reference, body, &note, failure);
+  return measure(c, runs, c.reference, body, offset, &note, failure);
 }
 }  // namespace
 
@@ -230,7 +217,38 @@ void judge(Row& row, const CheckSpec& c, bool informational) {
   const bool inside = std::fabs(row.deviation) <= row.tolerance;
   bool pass = c.mode == CheckMode::Agree ? inside : !inside;
   if (std::isnan(row.measured)) pass = false, row.note = row.note.empty() ? "not measured" : row.note;
+  // A reference that measured nothing is no comparison either (NaN is never "outside" a tolerance in differ mode).
+  if (std::isnan(row.reference)) pass = false, row.note = row.note.empty() ? "reference not measured" : row.note;
   row.verdict = informational ? "info" : (pass ? "pass" : "fail");
+}
+
+void addNote(Row& row, const std::string& text) { row.note += (row.note.empty() ? "" : "; ") + text; }
+
+// The expected value and the tolerance of one item. One that cannot be evaluated (a quantity of an item the run did
+// not produce) or is not a value it may take (inf, nan, a negative tolerance) makes the row an error, never a pass.
+void judgeItem(Row& row, const CheckSpec& c, const Item* m, const Item* r, std::map<std::string, double> vars,
+               bool informational) {
+  for (const Item* it : {m, r}) {  // the reference's quantities win (v_impact of the exact motion)
+    if (it) for (const auto& [key, value] : it->vars) vars[key] = value;
+  }
+  std::string why;
+  if (r && c.expected.empty()) row.reference = r->value;
+  if (r && !c.expected.empty()) {
+    if (const std::optional<double> v = evaluateField(Expr::parse(c.expected), vars, ExprField::Expected, &why))
+      row.reference = *v;
+  }
+  if (r && why.empty()) vars["expected"] = row.reference;
+  if (m) row.measured = m->value, row.unit = m->unit;
+  row.deviation = row.measured - row.reference;
+  if (why.empty()) {
+    if (const std::optional<double> v = evaluateField(Expr::parse(c.tolerance), vars, ExprField::Tolerance, &why))
+      row.tolerance = *v;
+  }
+  judge(row, c, informational);
+  if (!r && !informational) row.verdict = "fail";
+  if (why.empty()) return;
+  addNote(row, why);
+  if (!informational) row.verdict = "error";
 }
 
 std::vector<Row> rowsAt(const SceneFile& file, std::size_t index, RunCache& runs, const std::string& profile,
@@ -243,8 +261,10 @@ std::vector<Row> rowsAt(const SceneFile& file, std::size_t index, RunCache& runs
   const bool divergenceExpected = c.metric == "divergence_step" && tr.status == RunStatus::Diverged;
   if (!tr.ok() && !divergenceExpected) return base.verdict = statusVerdict(tr.status), base.note = tr.message, std::vector<Row>{base};
   std::string note = divergenceExpected ? tr.message : std::string(), failure;
-  const std::vector<Item> meas = select(c, measure(c, runs, profile, body, &note, &failure));
-  const std::vector<Item> ref = failure.empty() ? select(c, referenceItems(c, runs, body, meas, &failure)) : meas;
+  const std::vector<double> offset = offsetSamples(c, s, body, tr, &failure);
+  if (!failure.empty()) return base.verdict = informational ? "info" : "error", base.note = failure, std::vector<Row>{base};
+  const std::vector<Item> meas = select(c, measure(c, runs, profile, body, offset, &note, &failure));
+  const std::vector<Item> ref = failure.empty() ? select(c, referenceItems(c, runs, body, meas, offset, &failure)) : meas;
   if (!failure.empty()) return base.verdict = "n/a", base.note = failure, std::vector<Row>{base};
   const std::size_t n = c.count > 0 ? static_cast<std::size_t>(c.count) : ref.size();
   if (n == 0) {  // nothing to compare is a failure of the check, never a silent pass
@@ -253,8 +273,7 @@ std::vector<Row> rowsAt(const SceneFile& file, std::size_t index, RunCache& runs
                 std::to_string(ref.size()) + " reference item(s)" + (c.until > 0 ? ", window until " + std::to_string(c.until) + " s" : "") + ")";
     return {base};
   }
-  const Expr tol = Expr::parse(c.tolerance);
-  const Expr expected = Expr::parse(c.expected.empty() ? "0" : c.expected);
+  const std::map<std::string, double> vars = sceneQuantities(s, body, s.timeStep);
   std::vector<Row> rows;
   for (std::size_t k = 0; k < n; ++k) {
     Row row = base;
@@ -262,19 +281,9 @@ std::vector<Row> rowsAt(const SceneFile& file, std::size_t index, RunCache& runs
     const Item* r = k < ref.size() ? &ref[k] : nullptr;
     const Item* m = k < meas.size() ? &meas[k] : nullptr;
     row.quantity = r ? r->label : (m ? m->label : "item_" + std::to_string(k + 1));
-    std::map<std::string, double> vars = sceneVars(s, body, s.timeStep);
-    for (const Item* it : {m, r}) {  // the reference's quantities win (v_impact of the exact motion)
-      if (it) for (const auto& [key, value] : it->vars) vars[key] = value;
-    }
-    if (r) row.reference = c.expected.empty() ? r->value : expected.eval(vars);
-    if (m) row.measured = m->value, row.unit = m->unit;
     if (!m) row.note = "the profile produced " + std::to_string(meas.size()) + " item(s), the check needs " + std::to_string(n);
     if (!r) row.note = "the reference produced " + std::to_string(ref.size()) + " item(s), the check needs " + std::to_string(n);
-    vars["expected"] = row.reference;
-    row.deviation = row.measured - row.reference;
-    row.tolerance = tol.eval(vars);
-    judge(row, c, informational);
-    if (!r && !informational) row.verdict = "fail";
+    judgeItem(row, c, m, r, vars, informational);
     rows.push_back(row);
   }
   return rows;

@@ -379,6 +379,7 @@ void readScene(const toml::table& root, const std::optional<std::string>& stem, 
   if (!p.empty()) return;
   detail::checkStart(s, at, top.boolean("allow_initial_overlap", false).value_or(false), p);
   detail::checkRunSize(s, top.posOfField("duration"), p);
+  detail::checkExpressions(s, out.checks, p);
 }
 
 SceneFile parseScene(const std::string& text, const std::string& path, const std::optional<std::string>& stem) {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The [[checks]] tables of a scene file (DESIGN.md "Scenes"): metric, subject, profiles, reference, sweeps, passes.
 #include <algorithm>
+#include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -86,11 +88,14 @@ void readCheckReference(const TableReader& r, CheckSpec& c) {
     if (checkChoice(*v, r.posOfField("reference"), r.keyOf("reference"), profileNames(), "profile", r.problems()))
       c.reference = *v;
   }
-  if (auto v = readExpression(r, "expected", false, Range{})) c.expected = *v;
+  if (auto v = readExpression(r, ExprField::Expected, false)) c.expected = *v;
   if (r.find("offset", false) && !c.metric.empty() && c.metric != "trajectory" && c.metric != "angle")
     r.report("offset", "only allowed with metrics 'trajectory' and 'angle', not '" + c.metric + "'");
-  if (auto v = readExpression(r, "offset", false, Range{})) c.offset = *v;
-  if (auto v = readExpression(r, "tolerance", true, kNonNegative)) c.tolerance = *v;
+  if (auto v = readExpression(r, ExprField::Offset, false)) c.offset = *v;
+  if (auto v = readExpression(r, ExprField::Tolerance, true)) c.tolerance = *v;
+  c.expectedAt = r.posOfField("expected");
+  c.offsetAt = r.posOfField("offset");
+  c.toleranceAt = r.posOfField("tolerance");
 }
 
 void readCheckSweep(const TableReader& r, CheckSpec& c) {
@@ -121,7 +126,48 @@ void readCheckPasses(const TableReader& r, CheckSpec& c) {
   }
   c.passes = *passes;
 }
+
+std::string quantityMeaning(const std::string& name) {
+  for (const Quantity& q : knownQuantities())
+    if (name == q.name) return q.meaning;
+  return {};
+}
+
+std::string joinSet(const std::set<std::string>& a, const std::map<std::string, double>& b) {
+  std::set<std::string> all = a;
+  for (const auto& [name, value] : b) all.insert(name);
+  return joinNames({all.begin(), all.end()});
+}
+
+void checkExpression(const Scene& s, const CheckSpec& c, std::size_t index, ExprField field, Problems& problems) {
+  const std::string& text = field == ExprField::Expected ? c.expected : field == ExprField::Offset ? c.offset : c.tolerance;
+  if (text.empty()) return;
+  const SourcePos at = field == ExprField::Expected ? c.expectedAt : field == ExprField::Offset ? c.offsetAt : c.toleranceAt;
+  const std::string key = "checks[" + std::to_string(index) + "]." + fieldName(field);
+  const QuantityScope scope = quantityScope(s, c, field);
+  const Expr e = Expr::parse(text);
+  bool fixed = true;
+  for (const std::string& name : e.variables()) {
+    fixed = fixed && scope.fixed.count(name);
+    if (scope.defines(name)) continue;
+    const std::string on = c.body.empty() ? "" : " on '" + c.body + "'";
+    problems.add(at, key, "\"" + text + "\" uses " + name + " (" + quantityMeaning(name) + "), which the " + fieldName(field) +
+                              " of metric '" + c.metric + "'" + on + " does not define; it defines " +
+                              joinSet(scope.perItem, scope.fixed));
+    return;
+  }
+  if (!fixed || e.variables().empty()) return;  // numbers alone were evaluated as they were read
+  const std::string problem = valueProblem(field, text, e.eval(scope.fixed), valuesOf(e, scope.fixed));
+  if (!problem.empty()) problems.add(at, key, problem);
+}
 }  // namespace
+
+void checkExpressions(const Scene& s, const std::vector<CheckSpec>& checks, Problems& problems) {
+  if (s.bodies.empty()) return;  // no body lends its quantities
+  for (std::size_t i = 0; i < checks.size(); ++i)
+    for (ExprField f : {ExprField::Expected, ExprField::Offset, ExprField::Tolerance})
+      checkExpression(s, checks[i], i, f, problems);
+}
 
 CheckSpec readCheck(const TableReader& r, const ObjectNames& names) {
   r.rejectUnknown(kCheckKeys);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/api/math.h"
+#include "crosscheck/quantities.h"
 #include "crosscheck/scene_file.h"
 
 namespace pba::crosscheck::detail {
@@ -149,9 +150,9 @@ using PairKey = std::pair<std::string, std::string>;
 /// Two different objects named by the array field `key`, at least one of them a body (two static objects never
 /// touch); each problem is reported.
 std::optional<PairKey> readObjectPair(const TableReader& r, std::string_view key, const ObjectNames& names);
-/// An expression (Expr::parse, quantities from knownQuantities()) or a number in `range`, kept as text.
-std::optional<std::string> readExpression(const TableReader& r, std::string_view key, bool required,
-                                          const Range& range);
+/// The expression of `field` (key expected, offset or tolerance): Expr::parse, quantities from knownQuantities(),
+/// one of numbers alone a finite value (a tolerance >= 0); or a number (a tolerance >= 0); kept as text.
+std::optional<std::string> readExpression(const TableReader& r, ExprField field, bool required);
 
 /// Calls fn(reader) for each table of the array of tables `key` ([[key]] in the file).
 template <class Fn>
@@ -175,6 +176,9 @@ void forEachTable(const toml::table& root, const std::string& key, Problems& pro
 
 /// One [[checks]] table (loader_checks.cpp); `names` gives the bodies a check may be taken on.
 CheckSpec readCheck(const TableReader& r, const ObjectNames& names);
+/// Once the scene is read: every quantity an expression of a check uses is one its metric and body define, and an
+/// expression of quantities fixed before the run (dt, g, m, ...) evaluates to a value its key takes.
+void checkExpressions(const Scene& s, const std::vector<CheckSpec>& checks, Problems& problems);
 
 /// Where each body's `position` and each plane's `point` was given (for the whole-scene checks' messages).
 struct StartPositions {

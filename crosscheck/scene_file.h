@@ -36,6 +36,7 @@ struct CheckSpec {
   std::vector<std::string> quantities;  ///< items of the metric to judge, by label (empty: all)
   double until = 0.0;                   ///< s: the check looks at the runs up to this time only (0: whole run)
   SourcePos pos;                        ///< of the [[checks]] table, for error messages
+  SourcePos expectedAt, offsetAt, toleranceAt;  ///< of those values, for the messages of checkExpressions
 };
 
 /// A parsed, validated scene file.
