@@ -1,6 +1,6 @@
 # pba_crosscheck: loader, analytic oracle, runner, metrics, checks, report writer. `crosscheck`: the CLI.
 add_library(pba_crosscheck STATIC
-  analytic.cpp analytic_events.cpp analytic_oscillator.cpp analytic_rigid.cpp bench.cpp errata.cpp catalog.cpp checks.cpp expr.cpp loader.cpp loader_checks.cpp loader_fields.cpp loader_forces.cpp loader_start.cpp metrics.cpp metrics_oscillator.cpp metrics_scene.cpp plots.cpp profiles.cpp quantities.cpp report.cpp
+  analytic.cpp analytic_events.cpp analytic_oscillator.cpp analytic_rigid.cpp bench.cpp errata.cpp catalog.cpp checks.cpp expr.cpp loader.cpp loader_checks.cpp loader_fields.cpp loader_forces.cpp loader_start.cpp loader_values.cpp metrics.cpp metrics_oscillator.cpp metrics_scene.cpp plots.cpp profiles.cpp quantities.cpp report.cpp
   html.cpp parallel.cpp result_codec.cpp runner.cpp suite.cpp summary.cpp trajectory_csv.cpp verify.cpp)
 target_link_libraries(pba_crosscheck PUBLIC pba_core nlohmann_json::nlohmann_json)
 # index.html's style sheet and script live in report_assets/ as files of their own and are compiled in as strings.

@@ -120,6 +120,7 @@ void readVertices(const TableReader& r, Body& b) {
     r.report("vertices", "must outline a convex polygon (vertices in order around it, edges >= 1e-6 m): " + why);
     return;
   }
+  if (!detail::checkPolygonValues(r, *v)) return;
   const Vec2 centroid = rigid2d::polygonCentroid(*v);
   for (Vec2& p : *v) p -= centroid;
   b.vertices = std::move(*v);
@@ -140,9 +141,10 @@ void readShape(const TableReader& r, Body& b) {
     r.report("vertices", "is for shape = \"polygon\" only; remove it");
   if (box) {
     if (const std::optional<Vec2> size = r.vec2("size", true)) {
-      if (size->x() > 0.0 && size->y() > 0.0)
-        b.size = *size;
-      else
+      if (size->x() > 0.0 && size->y() > 0.0) {
+        if (detail::checkLength(r, "size", size->minCoeff()) && detail::checkLength(r, "size", size->maxCoeff()))
+          b.size = *size;
+      } else
         r.report("size", "both sides must be > 0, found [" + formatShortest(size->x()) + ", " +
                              formatShortest(size->y()) + "]");
     }
@@ -159,7 +161,7 @@ void readShape(const TableReader& r, Body& b) {
     r.report("radius", "must be 0 or absent for a particle, found " + formatShortest(*radius));
   else if (!known && *radius < 0.0)
     r.report("radius", "must be >= 0, found " + formatShortest(*radius));
-  else
+  else if (!sphere || detail::checkLength(r, "radius", *radius))
     b.radius = *radius;
 }
 
@@ -179,7 +181,9 @@ void readBody(const TableReader& r, Scene& s, ObjectNames& names) {
   readShape(r, b);
   if (isRigid2D(b) && s.dimension != 2)
     r.report("shape", "boxes and polygons are 2D rigid bodies (F17-F28): the scene needs dimension = 2");
-  if (auto v = r.number("mass", true, detail::kPositive)) b.mass = *v;
+  if (auto v = r.number("mass", true, detail::kPositive)) {
+    if (detail::checkMass(r, *v)) b.mass = *v;
+  }
   if (auto v = r.vec3("position", true)) {
     b.position = *v;
     requirePlanar(r, "position", *v, s.dimension);

@@ -174,6 +174,12 @@ void forEachTable(const toml::table& root, const std::string& key, Problems& pro
   }
 }
 
+/// The ranges every engine can take (loader_values.cpp): a body's mass, a length (a radius, a box's side), a
+/// polygon's size, area and corners. Each reports its problem, with the range and the reason, and returns false.
+bool checkMass(const TableReader& r, double mass);
+bool checkLength(const TableReader& r, std::string_view key, double length);
+bool checkPolygonValues(const TableReader& r, const std::vector<Vec2>& vertices);
+
 /// One [[checks]] table (loader_checks.cpp); `names` gives the bodies a check may be taken on.
 CheckSpec readCheck(const TableReader& r, const ObjectNames& names);
 /// Once the scene is read: every quantity an expression of a check uses is one its metric and body define, and an

@@ -16,6 +16,24 @@ namespace {
 
 double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
+/// Within float's range with a margin (3.4e38 overflows; products of two such values must not): |x| <= 1e30.
+bool inFloatRange(double x) { return std::abs(x) <= 1e30; }
+bool inFloatRange(const Vec3& v) { return v.cwiseAbs().maxCoeff() <= 1e30; }
+
+/// Why Box2D cannot take a box or polygon of this area (empty if it can): b2PolygonShape::ComputeMass and
+/// ComputeCentroid assert area > b2_epsilon (1.19e-7 m², in float), so 10 times that is the least taken; and a
+/// sliver whose float round-off (6e-8 of its size d, squared) is not under 1e-3 of its area would make Set's float
+/// hull drop a vertex or degenerate (an assertion too).
+std::string areaProblem(const std::string& what, double area, double size) {
+  const double least = 10.0 * b2_epsilon;
+  if (!(area >= least))
+    return what + " has an area of " + std::to_string(area) + " m^2; Box2D computes its mass in float and needs at "
+           "least 10 b2_epsilon = 1.2e-6 m^2 (it asserts area > b2_epsilon)";
+  if (!(area >= 1e-4 * size * size))
+    return what + " is a sliver (area below 1e-4 of its size squared): Box2D's float hull would degenerate";
+  return {};
+}
+
 /// Why Box2D cannot take this outline as the polygon it is (empty if it can). b2PolygonShape::Set builds a convex
 /// hull: it would silently drop collinear, reflex or welded vertices (closer than b2_linearSlop/2), so those are
 /// refused here, and the hull it builds must keep every vertex.
@@ -34,6 +52,9 @@ std::string polygonProblem(const Body& b) {
     if (!(cross2(edge, next) > 0.0)) return what + " is not strictly convex and counter-clockwise";
     extent = std::max(extent, v[i].norm());
   }
+  // Before Set, which asserts when its float hull degenerates: an area Box2D can take (areaProblem).
+  const std::string area = areaProblem(what, outlineArea(v), 2.0 * extent);
+  if (!area.empty()) return area;
   const double weld = 0.5 * b2_linearSlop;
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j)
@@ -64,6 +85,10 @@ std::string bodyProblem(const Body& b, double dt) {
   if (!b.position.allFinite() || !b.velocity.allFinite() || !std::isfinite(b.angle) ||
       !std::isfinite(b.angularVelocity))
     return what + " has a non-finite position, velocity, angle or angular velocity";
+  // Box2D keeps them in float: beyond its range b2Body's constructor asserts (bd->position.IsValid()).
+  if (!inFloatRange(b.position) || !inFloatRange(b.velocity) || !inFloatRange(b.mass) ||
+      !inFloatRange(b.radius + b.size.norm()))
+    return what + " has a position, velocity, mass or size beyond what Box2D's float holds here (|x| <= 1e30; float overflows at 3.4e38)";
   // Box2D clamps the motion of one step (b2_common.h:95,100), which would change the scene's physics silently.
   if (!(b.velocity.norm() * dt <= b2_maxTranslation))
     return what + " moves more than b2_maxTranslation = 2 m in one step; Box2D would clamp its speed";
@@ -72,6 +97,7 @@ std::string bodyProblem(const Body& b, double dt) {
   if (b.shape == Shape::Sphere && !(b.radius > 0.0)) return "sphere '" + b.name + "' needs radius > 0";
   if (b.shape == Shape::Box && !(b.size.x() > 0.0 && b.size.y() > 0.0))
     return "box '" + b.name + "' needs both sides > 0";
+  if (b.shape == Shape::Box) return areaProblem("box '" + b.name + "'", b.size.x() * b.size.y(), b.size.norm());
   if (b.shape == Shape::Polygon) return polygonProblem(b);
   return {};
 }

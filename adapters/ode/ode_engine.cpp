@@ -75,6 +75,24 @@ void initOde() {
   if (!threadData) throw std::runtime_error("ode: dAllocateODEDataForThread failed");
 }
 
+/// Heaviest body ODE takes at time step dt, kg. The world CFM softens every contact: ODE solves it with
+/// 1/m + CFM/dt where F11 has 1/m, so a heavy body sinks into what it rests on (measured, a ball dropped 1.5 m at
+/// dt = 1e-3 s: 5 mm deeper at m CFM/dt = 1e-3, 0.45 m at 0.1). ODE takes m CFM/dt <= 1e-4.
+constexpr double kMaxMassCfmPerStep = 1e-4;
+
+bool checkMasses(const Scene& s, std::string* why) {
+  const double heaviest = kMaxMassCfmPerStep * s.timeStep / kWorldCfm;
+  for (const Body& b : s.bodies) {
+    if (b.mass <= heaviest) continue;
+    if (why)
+      *why = "body '" + b.name + "' of " + std::to_string(b.mass) + " kg is too heavy for ODE's world CFM = 1e-10 at dt = " +
+             std::to_string(s.timeStep) + " s: its contacts would give way (ODE takes m CFM / dt <= 1e-4, here m <= " +
+             std::to_string(heaviest) + " kg)";
+    return false;
+  }
+  return true;
+}
+
 struct WorldDeleter { void operator()(dxWorld* w) const { dWorldDestroy(w); } };
 struct GroupDeleter { void operator()(dxJointGroup* g) const { dJointGroupDestroy(g); } };
 
@@ -86,7 +104,7 @@ class OdeEngine final : public Engine {
   std::string name() const override { return textbook() ? "ode" : "ode-defaults"; }
   /// ODE fills the contact surface per contact, so any ε and μ per pair can be expressed.
   bool supports(const Scene& scene, std::string* whyNot) const override {
-    return checkSceneShapes(scene, whyNot);
+    return checkSceneShapes(scene, whyNot) && checkMasses(scene, whyNot);
   }
   void load(const Scene& scene) override;
   void step() override;
