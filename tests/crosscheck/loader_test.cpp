@@ -110,7 +110,7 @@ body = "dot"
 profiles = ["core"]
 reference = "analytic"
 expected = 1.0
-tolerance = "v_impact * dt + 0.002"
+tolerance = "g * dt + 0.002"
 why = "F4 is first order"
 dts = [0.004, 0.002, 0.001]
 )";
@@ -181,7 +181,7 @@ TEST(Loader, ValidSceneRoundTripsEveryCheckKey) {
   EXPECT_EQ(b.count, 0);
   EXPECT_EQ(b.reference, "analytic");
   EXPECT_EQ(b.expected, "1");
-  EXPECT_EQ(b.tolerance, "v_impact * dt + 0.002");
+  EXPECT_EQ(b.tolerance, "g * dt + 0.002");
   EXPECT_EQ(b.mode, CheckMode::Agree);
   EXPECT_EQ(b.dts, (std::vector<double>{0.004, 0.002, 0.001}));
   EXPECT_EQ(b.pos.line, 52);
