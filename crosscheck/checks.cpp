@@ -262,9 +262,13 @@ std::vector<Row> rowsAt(const SceneFile& file, std::size_t index, RunCache& runs
   if (!tr.ok() && !divergenceExpected) return base.verdict = statusVerdict(tr.status), base.note = tr.message, std::vector<Row>{base};
   std::string note = divergenceExpected ? tr.message : std::string(), failure;
   const std::vector<double> offset = offsetSamples(c, s, body, tr, &failure);
-  if (!failure.empty()) return base.verdict = informational ? "info" : "error", base.note = failure, std::vector<Row>{base};
+  if (!failure.empty()) {  // the offset is not a value: the check cannot be judged
+    base.verdict = informational ? "info" : "error", base.note = failure;
+    return {base};
+  }
   const std::vector<Item> meas = select(c, measure(c, runs, profile, body, offset, &note, &failure));
-  const std::vector<Item> ref = failure.empty() ? select(c, referenceItems(c, runs, body, meas, offset, &failure)) : meas;
+  const std::vector<Item> ref =
+      failure.empty() ? select(c, referenceItems(c, runs, body, meas, offset, &failure)) : meas;
   if (!failure.empty()) return base.verdict = "n/a", base.note = failure, std::vector<Row>{base};
   const std::size_t n = c.count > 0 ? static_cast<std::size_t>(c.count) : ref.size();
   if (n == 0) {  // nothing to compare is a failure of the check, never a silent pass

@@ -127,12 +127,6 @@ void readCheckPasses(const TableReader& r, CheckSpec& c) {
   c.passes = *passes;
 }
 
-std::string quantityMeaning(const std::string& name) {
-  for (const Quantity& q : knownQuantities())
-    if (name == q.name) return q.meaning;
-  return {};
-}
-
 std::string joinSet(const std::set<std::string>& a, const std::map<std::string, double>& b) {
   std::set<std::string> all = a;
   for (const auto& [name, value] : b) all.insert(name);
@@ -140,9 +134,10 @@ std::string joinSet(const std::set<std::string>& a, const std::map<std::string, 
 }
 
 void checkExpression(const Scene& s, const CheckSpec& c, std::size_t index, ExprField field, Problems& problems) {
-  const std::string& text = field == ExprField::Expected ? c.expected : field == ExprField::Offset ? c.offset : c.tolerance;
+  const bool expected = field == ExprField::Expected, offset = field == ExprField::Offset;
+  const std::string& text = expected ? c.expected : offset ? c.offset : c.tolerance;
   if (text.empty()) return;
-  const SourcePos at = field == ExprField::Expected ? c.expectedAt : field == ExprField::Offset ? c.offsetAt : c.toleranceAt;
+  const SourcePos at = expected ? c.expectedAt : offset ? c.offsetAt : c.toleranceAt;
   const std::string key = "checks[" + std::to_string(index) + "]." + fieldName(field);
   const QuantityScope scope = quantityScope(s, c, field);
   const Expr e = Expr::parse(text);
@@ -151,9 +146,10 @@ void checkExpression(const Scene& s, const CheckSpec& c, std::size_t index, Expr
     fixed = fixed && scope.fixed.count(name);
     if (scope.defines(name)) continue;
     const std::string on = c.body.empty() ? "" : " on '" + c.body + "'";
-    problems.add(at, key, "\"" + text + "\" uses " + name + " (" + quantityMeaning(name) + "), which the " + fieldName(field) +
-                              " of metric '" + c.metric + "'" + on + " does not define; it defines " +
-                              joinSet(scope.perItem, scope.fixed));
+    problems.add(at, key,
+                 "\"" + text + "\" uses " + name + " (" + quantityMeaning(name) + "), which the " + fieldName(field) +
+                     " of metric '" + c.metric + "'" + on + " does not define; it defines " +
+                     joinSet(scope.perItem, scope.fixed));
     return;
   }
   if (!fixed || e.variables().empty()) return;  // numbers alone were evaluated as they were read

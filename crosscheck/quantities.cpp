@@ -70,12 +70,13 @@ std::string number(double v) {
   return b;
 }
 
-std::string meaningOf(const std::string& name) {
+}  // namespace
+
+std::string quantityMeaning(const std::string& name) {
   for (const Quantity& q : knownQuantities())
     if (name == q.name) return q.meaning;
   return "unknown";
 }
-}  // namespace
 
 std::string valuesOf(const Expr& e, const std::map<std::string, double>& vars) {
   std::string out;
@@ -100,7 +101,7 @@ std::optional<double> evaluateField(const Expr& e, const std::map<std::string, d
   for (const std::string& name : e.variables()) {
     if (vars.count(name)) continue;
     // After checkExpressions only an item's quantity can be missing: the run did not produce that item.
-    *why = std::string(fieldName(field)) + " \"" + e.text() + "\" uses " + name + " (" + meaningOf(name) +
+    *why = std::string(fieldName(field)) + " \"" + e.text() + "\" uses " + name + " (" + quantityMeaning(name) +
            "), which is undefined: the run produced no such item" +
            (name == "v_impact" ? " (no impact happened: nothing moved, or nothing hit)" : "");
     return std::nullopt;

@@ -33,6 +33,8 @@ struct QuantityScope {
 QuantityScope quantityScope(const Scene& s, const CheckSpec& c, ExprField field);
 
 /// "evaluates to inf (\"1/0\"); a tolerance must be a finite number >= 0", or "" when `value` is one `field` takes.
+/// The meaning of a quantity, as knownQuantities() gives it.
+std::string quantityMeaning(const std::string& name);
 /// `with` lists the quantities' values ("g = 9.81, dt = 0.001"; valuesOf), if any.
 std::string valueProblem(ExprField field, const std::string& text, double value, const std::string& with = "");
 /// "g = 9.81, dt = 0.001": the values `vars` gives the quantities `e` uses.

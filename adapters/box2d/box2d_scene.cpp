@@ -88,7 +88,8 @@ std::string bodyProblem(const Body& b, double dt) {
   // Box2D keeps them in float: beyond its range b2Body's constructor asserts (bd->position.IsValid()).
   if (!inFloatRange(b.position) || !inFloatRange(b.velocity) || !inFloatRange(b.mass) ||
       !inFloatRange(b.radius + b.size.norm()))
-    return what + " has a position, velocity, mass or size beyond what Box2D's float holds here (|x| <= 1e30; float overflows at 3.4e38)";
+    return what + " has a position, velocity, mass or size beyond what Box2D's float holds here (|x| <= 1e30; "
+                  "float overflows at 3.4e38)";
   // Box2D clamps the motion of one step (b2_common.h:95,100), which would change the scene's physics silently.
   if (!(b.velocity.norm() * dt <= b2_maxTranslation))
     return what + " moves more than b2_maxTranslation = 2 m in one step; Box2D would clamp its speed";

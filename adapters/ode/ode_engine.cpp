@@ -85,8 +85,8 @@ bool checkMasses(const Scene& s, std::string* why) {
   for (const Body& b : s.bodies) {
     if (b.mass <= heaviest) continue;
     if (why)
-      *why = "body '" + b.name + "' of " + std::to_string(b.mass) + " kg is too heavy for ODE's world CFM = 1e-10 at dt = " +
-             std::to_string(s.timeStep) + " s: its contacts would give way (ODE takes m CFM / dt <= 1e-4, here m <= " +
+      *why = "body '" + b.name + "' of " + std::to_string(b.mass) +
+             " kg is too heavy for ODE's world CFM = 1e-10 at dt = " + std::to_string(s.timeStep) + " s: its contacts would give way (ODE takes m CFM / dt <= 1e-4, here m <= " +
              std::to_string(heaviest) + " kg)";
     return false;
   }

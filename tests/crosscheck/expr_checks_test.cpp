@@ -238,7 +238,8 @@ TEST(ValueRanges, ExtremeMassesAndLengthsAreRefusedWithTheRange) {
   for (const char* mass : {"1e-3", "1e3", "1e-9", "1e9"})
     EXPECT_TRUE(errorsOf(sphere("0.5", mass)).empty()) << mass;
   for (const char* radius : {"1e-2", "1e2"}) EXPECT_TRUE(errorsOf(sphere(radius, "1.0")).empty()) << radius;
-  EXPECT_TRUE(errorsOf(scene("shape = \"box\"\nsize = [100.0, 0.01]\nmass = 1000.0\n", "gravity = [0.0, 0.0, 0.0]\n")).empty());
+  const std::string plank = "shape = \"box\"\nsize = [100.0, 0.01]\nmass = 1000.0\n";
+  EXPECT_TRUE(errorsOf(scene(plank, "gravity = [0.0, 0.0, 0.0]\n")).empty());
 }
 
 // Oracle: the sliver of the issue (area 5e-201 m² over 1 m) and a 0.03 degree corner are refused; a 0.1 degree
