@@ -2,7 +2,6 @@
 #include "crosscheck/catalog.h"
 
 #include <algorithm>
-#include <map>
 
 namespace pba::crosscheck {
 const std::vector<std::string>& profileNames() {
@@ -13,42 +12,83 @@ const std::vector<std::string>& profileNames() {
                                                  "box2d-defaults", "core-midpoint", "core-rk4"};
   return names;
 }
-const std::vector<std::string>& metricNames() {
-  static const std::vector<std::string> names = {
-      "apex_heights", "impact_times", "rest_height", "max_depth", "time_to_rest", "trajectory", "energy_drift",
-      "convergence_order", "error_sign", "final_velocity", "final_direction", "rebound_velocity",
-      "angle", "rest_tilt", "displacement", "period", "amplitude_growth", "stability_limit",
-      "divergence_step",
+
+namespace {
+/// One metric: whether it is taken over all bodies, the labels of its items as a check's `quantities` names them
+/// (metrics*.cpp and checks.cpp give them these labels; a pattern ends in <n>: 1, 2, ...; <t>: a time; <dt>: a dt of
+/// the sweep), the labels it adds for a box or polygon only, and the quantities each item carries for the check's
+/// expressions (Item::vars, set in metrics*.cpp and checks.cpp; metrics_test checks that they set exactly these).
+struct MetricEntry {
+  std::string name;
+  bool sceneWide;
+  std::vector<std::string> itemLabels, rigidLabels, itemQuantities;
+};
+
+const std::vector<MetricEntry>& metricTable() {
+  static const std::vector<MetricEntry> table = {
+      {"apex_heights", false, {"apex_<n>"}, {}, {"t", "k", "v_impact"}},
+      {"impact_times", false, {"impact_<n>"}, {}, {"t", "k", "v_impact"}},
+      {"rest_height", false, {"rest_height"}, {}, {"t", "k"}},
+      {"max_depth", false, {"max_depth"}, {}, {"t", "k"}},
+      {"time_to_rest", false, {"time_to_rest"}, {}, {"t", "k", "v_rest"}},
+      {"trajectory", false, {"max_deviation", "rms_deviation"}, {}, {"t", "k"}},
+      {"energy_drift", false, {"energy_change"}, {}, {"t", "k", "m", "v_impact"}},
+      {"convergence_order", false, {"order"}, {}, {}},
+      {"error_sign", false, {"sign_dt_<dt>"}, {}, {"dt"}},
+      {"final_velocity", false, {"vx", "vy", "vz"}, {"omega"}, {"t"}},
+      {"final_direction", false, {"angle"}, {}, {"t"}},
+      {"rebound_velocity", false, {"vx", "vy", "vz", "speed"}, {"omega"}, {"t", "v_impact"}},
+      {"angle", false, {"max_angle_deviation"}, {}, {"t", "k"}},
+      {"rest_tilt", false, {"rest_tilt"}, {}, {"t", "k"}},
+      {"displacement", false, {"dx", "dy", "dz"}, {"d_angle"}, {"t"}},
+      {"period", false, {"period"}, {}, {"t", "k"}},
+      {"amplitude_growth", false, {"growth_per_step"}, {}, {"t", "k"}},
+      {"stability_limit", false, {"dt_max"}, {}, {"t", "omega"}},
+      {"divergence_step", false, {"step"}, {}, {}},
       // over all bodies (no `body` key):
-      "total_momentum_change", "total_energy_change", "max_penetration", "mean_height", "max_speed",
-      "kinetic_energy", "mass_center_drift"};
+      {"total_momentum_change", true, {"momentum_change"}, {}, {"t"}},
+      {"total_energy_change", true, {"relative_energy_change"}, {}, {"t"}},
+      {"max_penetration", true, {"max_penetration"}, {}, {"t"}},
+      {"mean_height", true, {"mean_height"}, {}, {"t"}},
+      {"max_speed", true, {"max_speed"}, {}, {"t"}},
+      {"kinetic_energy", true, {"ke_t<t>"}, {}, {"t"}},
+      {"mass_center_drift", true, {"mass_center_drift"}, {}, {"t"}},
+  };
+  return table;
+}
+
+const MetricEntry* findMetric(const std::string& metric) {
+  for (const MetricEntry& m : metricTable())
+    if (m.name == metric) return &m;
+  return nullptr;
+}
+}  // namespace
+
+const std::vector<std::string>& metricNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const MetricEntry& m : metricTable()) out.push_back(m.name);
+    return out;
+  }();
   return names;
 }
 
 bool isSceneWideMetric(const std::string& metric) {
-  static const std::vector<std::string> names = {"total_momentum_change", "total_energy_change", "max_penetration",
-                                                 "mean_height", "max_speed", "kinetic_energy", "mass_center_drift"};
-  return std::find(names.begin(), names.end(), metric) != names.end();
+  const MetricEntry* m = findMetric(metric);
+  return m && m->sceneWide;
+}
+
+const std::vector<std::string>& metricItemQuantities(const std::string& metric) {
+  static const std::vector<std::string> none;
+  const MetricEntry* m = findMetric(metric);
+  return m ? m->itemQuantities : none;
 }
 
 std::vector<std::string> metricQuantities(const std::string& metric, bool rigid) {
-  static const std::map<std::string, std::vector<std::string>> items = {
-      {"apex_heights", {"apex_<n>"}}, {"impact_times", {"impact_<n>"}}, {"rest_height", {"rest_height"}},
-      {"max_depth", {"max_depth"}}, {"time_to_rest", {"time_to_rest"}},
-      {"trajectory", {"max_deviation", "rms_deviation"}}, {"energy_drift", {"energy_change"}},
-      {"convergence_order", {"order"}}, {"error_sign", {"sign_dt_<dt>"}}, {"final_velocity", {"vx", "vy", "vz"}},
-      {"final_direction", {"angle"}}, {"rebound_velocity", {"vx", "vy", "vz", "speed"}},
-      {"angle", {"max_angle_deviation"}}, {"rest_tilt", {"rest_tilt"}}, {"displacement", {"dx", "dy", "dz"}},
-      {"period", {"period"}}, {"amplitude_growth", {"growth_per_step"}}, {"stability_limit", {"dt_max"}},
-      {"divergence_step", {"step"}}, {"total_momentum_change", {"momentum_change"}},
-      {"total_energy_change", {"relative_energy_change"}}, {"max_penetration", {"max_penetration"}},
-      {"mean_height", {"mean_height"}}, {"max_speed", {"max_speed"}}, {"kinetic_energy", {"ke_t<t>"}},
-      {"mass_center_drift", {"mass_center_drift"}}};
-  const auto found = items.find(metric);
-  if (found == items.end()) return {};
-  std::vector<std::string> out = found->second;
-  if (rigid && (metric == "final_velocity" || metric == "rebound_velocity")) out.push_back("omega");
-  if (rigid && metric == "displacement") out.push_back("d_angle");
+  const MetricEntry* m = findMetric(metric);
+  if (!m) return {};
+  std::vector<std::string> out = m->itemLabels;
+  if (rigid) out.insert(out.end(), m->rigidLabels.begin(), m->rigidLabels.end());
   return out;
 }
 }  // namespace pba::crosscheck

@@ -15,4 +15,7 @@ bool isSceneWideMetric(const std::string& metric);
 /// them these labels): a pattern ends in <n> (1, 2, …: apex_<n>), <t> (a time: ke_t<t>) or <dt> (a dt of the
 /// sweep: sign_dt_<dt>). `rigid`: the body is a box or polygon (omega, d_angle are measured for those only).
 std::vector<std::string> metricQuantities(const std::string& metric, bool rigid);
+/// The quantities every item of `metric` carries for its expressions (t, k, v_impact, ...): the one list of them.
+/// Empty for an unknown metric.
+const std::vector<std::string>& metricItemQuantities(const std::string& metric);
 }  // namespace pba::crosscheck
