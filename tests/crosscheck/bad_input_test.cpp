@@ -61,6 +61,7 @@ void makeUncommittableFixtures(const fs::path& dir) {
     fs::create_symlink("/dev/zero", dir / (std::string("zero") + ext));
     fs::create_directory(dir / (std::string("folder") + ext));
   }
+  fs::create_directory_symlink("user_folder", dir / "link_folder");  // --out through a link: never followed
   fs::create_directory(dir / "fifo_scenes");
   ASSERT_EQ(::mkfifo((dir / "fifo_scenes" / "x.toml").c_str(), 0600), 0);
 }
@@ -113,10 +114,10 @@ TEST(BadInputFiles, FifoAndDevZeroAreRefusedWithinASecond) {
   fs::remove_all(dir);
 }
 
-// The issue's floor: at least 20 kinds, numbered 1..n without a gap (a row the parser skipped would leave one).
-TEST(BadInputTable, HasAtLeastTwentyRowsNumberedInOrder) {
+// The floor: at least 80 kinds (issue 12), numbered 1..n without a gap (a row the parser skipped would leave one).
+TEST(BadInputTable, HasAtLeastEightyRowsNumberedInOrder) {
   const std::vector<BadInputRow> rows = readmeRows();
-  ASSERT_GE(rows.size(), 20u);
+  ASSERT_GE(rows.size(), 80u);
   for (std::size_t i = 0; i < rows.size(); ++i) EXPECT_EQ(rows[i].number, static_cast<int>(i + 1));
 }
 }  // namespace

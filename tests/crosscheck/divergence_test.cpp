@@ -8,6 +8,7 @@
 #include <complex>
 #include <string>
 
+#include "crosscheck/report.h"
 #include "crosscheck/runner.h"
 #include "crosscheck/suite.h"
 
@@ -51,9 +52,12 @@ TEST(Divergence, ADivergenceThatDoesNotHappenFailsTheCheck) {
   f.scene.stepCount = 400;
   const SceneResult r = runScene(f, {"core-symplectic"});
   ASSERT_EQ(r.rows.size(), 1u);
-  EXPECT_EQ(r.rows[0].verdict, "fail");
+  // The scene's predicted step has no value at this dt (the log of a negative number): the row is an error that
+  // says both (issue 12: an expected value that is not finite never passes), and it counts as failed.
+  EXPECT_EQ(r.rows[0].verdict, "error");
   EXPECT_TRUE(std::isnan(r.rows[0].measured));
-  EXPECT_EQ(r.rows[0].note, "did not diverge in 400 steps");
+  EXPECT_EQ(r.rows[0].note.rfind("did not diverge in 400 steps; expected: evaluates to nan", 0), 0u) << r.rows[0].note;
+  EXPECT_EQ(tally({r}).failed, 1);
 }
 
 TEST(Divergence, ADivergenceNoCheckExpectsIsTheVerdict) {
