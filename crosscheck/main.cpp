@@ -32,9 +32,9 @@ volatile std::sig_atomic_t gInterrupted = 0;
 void onStopSignal(int) { gInterrupted = 1; }
 
 int listCommand(const std::string& scenesDir) {
+  const std::vector<SceneFile> files = loadSuite({}, scenesDir);  // every problem of every file before any output
   std::cout << "scenes (" << scenesDir << "):\n";
-  for (const std::string& path : suiteFiles(scenesDir)) {
-    const SceneFile f = loadSceneFile(path);
+  for (const SceneFile& f : files) {
     std::string engines;
     for (const std::string& p : profileNames()) {
       const std::unique_ptr<pba::Engine> e = makeEngine(p);
