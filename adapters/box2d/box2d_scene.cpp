@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <unordered_set>
 
@@ -26,8 +27,10 @@ bool inFloatRange(const Vec3& v) { return v.cwiseAbs().maxCoeff() <= 1e30; }
 /// hull drop a vertex or degenerate (an assertion too).
 std::string areaProblem(const std::string& what, double area, double size) {
   const double least = 10.0 * b2_epsilon;
+  char shown[32];
+  std::snprintf(shown, sizeof shown, "%.3g", area);
   if (!(area >= least))
-    return what + " has an area of " + std::to_string(area) + " m^2; Box2D computes its mass in float and needs at "
+    return what + " has an area of " + shown + " m^2; Box2D computes its mass in float and needs at "
            "least 10 b2_epsilon = 1.2e-6 m^2 (it asserts area > b2_epsilon)";
   if (!(area >= 1e-4 * size * size))
     return what + " is a sliver (area below 1e-4 of its size squared): Box2D's float hull would degenerate";

@@ -80,14 +80,22 @@ void initOde() {
 /// dt = 1e-3 s: 5 mm deeper at m CFM/dt = 1e-3, 0.45 m at 0.1). ODE takes m CFM/dt <= 1e-4.
 constexpr double kMaxMassCfmPerStep = 1e-4;
 
+std::string shortest(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
 bool checkMasses(const Scene& s, std::string* why) {
+  // Without anything to touch there is no contact to give way: a heavy body in free flight or on springs is fine.
+  if (s.planes.empty() && s.staticSpheres.empty() && s.triangles.empty() && s.bodies.size() < 2) return true;
   const double heaviest = kMaxMassCfmPerStep * s.timeStep / kWorldCfm;
   for (const Body& b : s.bodies) {
     if (b.mass <= heaviest) continue;
     if (why)
-      *why = "body '" + b.name + "' of " + std::to_string(b.mass) +
-             " kg is too heavy for ODE's world CFM = 1e-10 at dt = " + std::to_string(s.timeStep) + " s: its contacts would give way (ODE takes m CFM / dt <= 1e-4, here m <= " +
-             std::to_string(heaviest) + " kg)";
+      *why = "body '" + b.name + "' of " + shortest(b.mass) + " kg is too heavy for ODE's world CFM = " +
+             shortest(kWorldCfm) + " at dt = " + shortest(s.timeStep) +
+             " s: its contacts would give way (ODE takes m CFM / dt <= 1e-4, here m <= " + shortest(heaviest) + " kg)";
     return false;
   }
   return true;

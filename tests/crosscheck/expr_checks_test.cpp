@@ -266,7 +266,8 @@ Scene oneBody(const Body& b, double dt) {
 }
 
 // Oracle: Box2D asserts area > b2_epsilon (1.19e-7 m²) in float: a box of 1e-4 m (1e-8 m²) is its profile's n/a
-// with the reason, as is a ball of 1e5 kg for ODE at dt = 1e-3 (world CFM 1e-10: m CFM/dt = 1e-2 > 1e-4).
+// with the reason, as is a ball of 1e5 kg on a plane for ODE at dt = 1e-3 (world CFM 1e-10: m CFM/dt = 1e-2 > 1e-4;
+// alone in flight it has no contact to give way, and runs).
 TEST(ValueRanges, AnEngineThatCannotTakeAValueRefusesTheScene) {
   Body box;
   box.name = "b";
@@ -286,6 +287,11 @@ TEST(ValueRanges, AnEngineThatCannotTakeAValueRefusesTheScene) {
   if (const auto e = makeEngine("ode")) {
     Scene s = oneBody(ball, 1e-3);
     s.dimension = 3;
+    EXPECT_TRUE(e->supports(s, &why)) << "nothing to touch, no contact to give way: " << why;
+    Plane ground;
+    ground.name = "ground";
+    ground.normal = Vec3(0, 1, 0);
+    s.planes = {ground};
     EXPECT_FALSE(e->supports(s, &why));
     EXPECT_NE(why.find("too heavy for ODE's world CFM"), std::string::npos) << why;
     s.bodies[0].mass = 10.0;
