@@ -24,7 +24,8 @@ target_link_libraries(crosscheck_tests PRIVATE pba_crosscheck GTest::gtest_main)
 target_compile_definitions(crosscheck_tests PRIVATE PBA_SCENES_DIR="${PBA_SCENES_DIR}"
                                                      PBA_CROSSCHECK_EXE="$<TARGET_FILE:crosscheck>"
                                                      PBA_BOUNCE_SOLVER_EXE="$<TARGET_FILE:bounce_solver>"
-                                                     PBA_README="${PROJECT_SOURCE_DIR}/README.md"
+                                                     PBA_BAD_INPUTS_DOC="${PROJECT_SOURCE_DIR}/docs/bad-inputs.md"
+                                                     PBA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                      PBA_BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs"
                                                      PBA_FUZZ_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions")
 gtest_discover_tests(crosscheck_tests DISCOVERY_TIMEOUT 60)

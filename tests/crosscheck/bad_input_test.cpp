@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The README's table of bad inputs, run row by row: every row is a test case (BadInput.Row/N), so the table a user
-// reads is exactly what the harness does. Each command runs in a fresh copy of tests/bad_inputs/.
+// The table of bad inputs of docs/bad-inputs.md, run row by row: every row is a test case (BadInput.Row/N), so the
+// table a user reads is exactly what the harness does. Each command runs in a fresh copy of tests/bad_inputs/.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
@@ -29,9 +29,9 @@ std::string unquote(std::string s) {
   return s;
 }
 
-// The rows between the README's bad-inputs markers: | # | bad input | command | exit | message |.
-std::vector<BadInputRow> readmeRows() {
-  std::ifstream f(PBA_README);
+// The rows between the bad-inputs markers of docs/bad-inputs.md: | # | bad input | command | exit | message |.
+std::vector<BadInputRow> documentedRows() {
+  std::ifstream f(PBA_BAD_INPUTS_DOC);
   std::vector<BadInputRow> rows;
   bool inside = false;
   for (std::string line; std::getline(f, line);) {
@@ -46,7 +46,9 @@ std::vector<BadInputRow> readmeRows() {
   return rows;
 }
 
-void PrintTo(const BadInputRow& r, std::ostream* os) { *os << "README row " << r.number << " (" << r.what << ")"; }
+void PrintTo(const BadInputRow& r, std::ostream* os) {
+  *os << "bad-inputs.md row " << r.number << " (" << r.what << ")";
+}
 
 // Fixtures that cannot be committed files: made in each fresh copy of tests/bad_inputs/.
 void makeUncommittableFixtures(const fs::path& dir) {
@@ -70,7 +72,7 @@ class BadInput : public ::testing::TestWithParam<BadInputRow> {};
 
 TEST_P(BadInput, Row) {
   const BadInputRow& row = GetParam();
-  SCOPED_TRACE("README row " + std::to_string(row.number) + ": " + row.what);
+  SCOPED_TRACE("bad-inputs.md row " + std::to_string(row.number) + ": " + row.what);
   ASSERT_EQ(row.command.rfind("crosscheck ", 0), 0u) << row.command;
   const fs::path dir = pba::testing::freshDir("bad_input_" + std::to_string(row.number));
   fs::copy(PBA_BAD_INPUTS_DIR, dir, fs::copy_options::recursive);  // sub-folders too (user_folder/: a folder of the user's)
@@ -90,7 +92,7 @@ TEST_P(BadInput, Row) {
   fs::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(Readme, BadInput, ::testing::ValuesIn(readmeRows()),
+INSTANTIATE_TEST_SUITE_P(BadInputsDoc, BadInput, ::testing::ValuesIn(documentedRows()),
                          [](const ::testing::TestParamInfo<BadInputRow>& i) { return std::to_string(i.param.number); });
 
 // Issue 12: a FIFO with no writer and a symlink to /dev/zero are refused at once (exit 4 within a second), as a
@@ -116,7 +118,7 @@ TEST(BadInputFiles, FifoAndDevZeroAreRefusedWithinASecond) {
 
 // The floor: at least 80 kinds (issue 12), numbered 1..n without a gap (a row the parser skipped would leave one).
 TEST(BadInputTable, HasAtLeastEightyRowsNumberedInOrder) {
-  const std::vector<BadInputRow> rows = readmeRows();
+  const std::vector<BadInputRow> rows = documentedRows();
   ASSERT_GE(rows.size(), 80u);
   for (std::size_t i = 0; i < rows.size(); ++i) EXPECT_EQ(rows[i].number, static_cast<int>(i + 1));
 }

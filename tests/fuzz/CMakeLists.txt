@@ -19,7 +19,8 @@ endif()
 
 set(PBA_FUZZERS scene_loader trajectory_csv)
 # Seeds (the same as scripts/fuzz's): the suite's own scene files and csv_seeds/ (valid and malformed CSVs of the
-# fuzzer's embedded scenes), plus the README's bad inputs of tests/bad_inputs/ (each must give an InputError).
+# fuzzer's embedded scenes), plus the bad inputs of tests/bad_inputs/ (docs/bad-inputs.md; each must give an
+# InputError).
 set(PBA_FUZZ_SEEDS_scene_loader ${PBA_SCENES_DIR}/*.toml ${PROJECT_SOURCE_DIR}/tests/bad_inputs/*.toml)
 set(PBA_FUZZ_SEEDS_trajectory_csv ${CMAKE_CURRENT_SOURCE_DIR}/csv_seeds/* ${PROJECT_SOURCE_DIR}/tests/bad_inputs/*.csv)
 
