@@ -70,13 +70,28 @@ void CoreEngine::load(const Scene& scene) {
   previousPositions_.resize(n);
 }
 
-// F5, in the course's order: forces and integration, then the collisions found at t+dt (the course reacts
-// on the state at t+dt, F12). Sampling after the response shows the corrected state.
+// F5, one line per phase. The course's loop reads: t += dt; resolve collisions; compute F/m; integrate; display.
+// The same cycle here starts at the forces, so that the state sampled after a step (the display) is the one
+// the collisions corrected; the course's first resolution, before any motion, has nothing to do (the loader
+// refuses bodies that start overlapping or behind a plane). No force here depends on t, so this world keeps no clock for t += dt.
 void CoreEngine::step() {
   if (rigid_) return rigid_->step();
+  rememberPositions();   // x(t), for the plane-crossing test of triangles (F10)
+  computeForces();       // F6–F9 at t (midpoint and RK4 evaluate them at each of their stages instead)
+  integrate();           // F4, semi-implicit Euler, midpoint or RK4: the state at t + dt
+  resolveCollisions();   // F16 passes of: detect (F29, F13, F10), respond (F14, F11), correct positions (F15, F12)
+}
+
+void CoreEngine::rememberPositions() {
   for (std::size_t i = 0; i < bodies_.size(); ++i) previousPositions_[i] = bodies_[i].position;
-  integrate();
-  resolveCollisions();
+}
+
+bool CoreEngine::usesStageForces() const {
+  return integrator_ == Integrator::Midpoint || integrator_ == Integrator::RungeKutta4;
+}
+
+void CoreEngine::computeForces() {
+  if (!usesStageForces()) forceField_.evaluate(bodies_, forces_);  // for every body, at the start of the step
 }
 
 void CoreEngine::integrate() {
@@ -87,7 +102,6 @@ void CoreEngine::integrate() {
   };
   if (integrator_ == Integrator::Midpoint) return stepMidpoint(bodies_, forces, dt, scratch_);
   if (integrator_ == Integrator::RungeKutta4) return stepRungeKutta4(bodies_, forces, dt, scratch_);
-  forceField_.evaluate(bodies_, forces_);  // F6–F9 at the start of the step, for every body
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     if (integrator_ == Integrator::ExplicitEuler) {
       stepExplicitEuler(bodies_[i], forces_[i], dt);
@@ -98,7 +112,8 @@ void CoreEngine::integrate() {
 }
 
 void CoreEngine::resolveCollisions() {
-  // F16: one pair at a time, repeated; a correction can open new overlaps that the next pass sees.
+  // F16: one pair at a time, repeated; a correction can open new overlaps that the next pass sees. So detection,
+  // response and correction alternate per contact, not phase by phase over all contacts.
   for (int pass = 0; pass < settings_.collisionPasses; ++pass) {
     if (bodies_.size() > 1) resolveBodyPairs();
     resolveStaticContacts();

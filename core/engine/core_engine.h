@@ -32,7 +32,10 @@ class CoreEngine final : public Engine {
   std::string settings() const override;
 
  private:
-  void integrate();                 // F6–F9 evaluated on the state, then F4, semi-implicit, midpoint or RK4
+  void rememberPositions();         // x(t) into previousPositions_
+  bool usesStageForces() const;     // midpoint and RK4 evaluate F6–F9 at their stages, not once per step
+  void computeForces();             // F6–F9 on the state at t into forces_ (Euler schemes)
+  void integrate();                 // F4, semi-implicit, midpoint or RK4
   void resolveCollisions();         // F16: settings_.collisionPasses sweeps of the two below
   void resolveBodyPairs();          // F29 broad phase, F13 test, F14 impulse, F15 correction
   void resolveStaticContacts();     // F10–F12 against planes, static spheres, triangles

@@ -89,42 +89,50 @@ double RigidWorld::pairRestitution(std::size_t i, std::size_t j) const {
   return it == explicitPairs_.end() ? scene_.defaultMaterial.restitution : it->second;
 }
 
-// F5 in the course's order, as for spheres: forces and integration, then the collisions found at t+dt.
+// F5, one line per phase, in the order of CoreEngine::step (the course's cycle started at the forces, so that
+// the sampled state is the corrected one).
 void RigidWorld::step() {
-  integrate();
-  for (int pass = 0; pass < settings_.collisionPasses; ++pass) {  // F16
-    if (bodies_.size() > 1) resolvePairs();
-    resolvePlanes();
-  }
-  ++steps_;
+  computeForces();       // F6 weight, F7 damping, point forces and their moments (F18), at t
+  integrate();           // F20, F21 with F4 or semi-implicit Euler: the state at t + dt
+  ++steps_;              // t += dt (t is steps_ dt: a product, no summed round-off)
+  resolveCollisions();   // F16 passes of: detect (F29, F24, F26, F22), respond (F27, F23), correct (F28, push out)
 }
 
-void RigidWorld::integrate() {
-  const double dt = scene_.timeStep;
+void RigidWorld::computeForces() {
   const std::size_t n = bodies_.size();
-  std::vector<Vec2>& force = force_;
-  std::vector<double>& torque = torque_;
-  force.assign(n, Vec2::Zero());
-  torque.assign(n, 0.0);
+  force_.assign(n, Vec2::Zero());
+  torque_.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     // F6 weight and F7 damping act at G: no moment.
-    force[i] = xy(scene_.gravity) / bodies_[i].invMass - damping_[i] * bodies_[i].velocity;
+    force_[i] = xy(scene_.gravity) / bodies_[i].invMass - damping_[i] * bodies_[i].velocity;
   }
-  const double t = static_cast<double>(steps_) * dt;  // start of this step (a product: no summed round-off)
+  const double t = static_cast<double>(steps_) * scene_.timeStep;  // start of this step
   for (const AppliedForce& f : forces_) {
     if (!(t < f.until)) continue;  // applied during the steps that start before `until`
     const rigid2d::RigidBody& b = bodies_[f.body];
     const Vec2 F = f.bodyFrame ? Vec2(rigid2d::rotation(b.angle) * f.force) : f.force;
     const Vec2 at = rigid2d::worldPoint(b, f.point);
-    force[f.body] += F;
-    torque[f.body] += rigid2d::moment(F, at, b.position);  // F18 about G
+    force_[f.body] += F;
+    torque_[f.body] += rigid2d::moment(F, at, b.position);  // F18 about G
   }
-  for (std::size_t i = 0; i < n; ++i) {
+}
+
+void RigidWorld::integrate() {
+  const double dt = scene_.timeStep;
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
     if (settings_.integrator == Integrator::ExplicitEuler)
-      rigid2d::stepExplicitEuler(bodies_[i], force[i], torque[i], dt);  // F20, F21, F4
+      rigid2d::stepExplicitEuler(bodies_[i], force_[i], torque_[i], dt);  // F20, F21, F4
     else
-      rigid2d::stepSymplecticEuler(bodies_[i], force[i], torque[i], dt);
+      rigid2d::stepSymplecticEuler(bodies_[i], force_[i], torque_[i], dt);
     refresh(i);
+  }
+}
+
+void RigidWorld::resolveCollisions() {
+  // One contact at a time, repeated (F16): a correction can open an overlap that the next pass sees.
+  for (int pass = 0; pass < settings_.collisionPasses; ++pass) {
+    if (bodies_.size() > 1) resolvePairs();
+    resolvePlanes();
   }
 }
 

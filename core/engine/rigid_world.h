@@ -32,9 +32,11 @@ class RigidWorld {
     bool bodyFrame;
     double until;       // s
   };
-  void integrate();
-  void resolvePairs();
-  void resolvePlanes();
+  void computeForces();      // F6, F7, F18 into force_ and torque_
+  void integrate();          // F20, F21
+  void resolveCollisions();  // F16 passes of the two below
+  void resolvePairs();       // F29, F24, F26, F27, F28
+  void resolvePlanes();      // F22, F23, push out
   void refresh(std::size_t i);  // world vertices and bounding box of body i after it moved
   double pairRestitution(std::size_t i, std::size_t j) const;
 
