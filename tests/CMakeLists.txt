@@ -15,6 +15,7 @@ if(PBA_ADAPTER_TESTS)
       target_link_libraries(adapter_tests PRIVATE pba_${a})
     endif()
   endforeach()
+  target_compile_definitions(adapter_tests PRIVATE PBA_ADAPTER_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/adapters")
   gtest_discover_tests(adapter_tests DISCOVERY_TIMEOUT 60)
 endif()
 

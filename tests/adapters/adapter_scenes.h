@@ -6,8 +6,11 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "core/api/engine.h"
 
@@ -201,6 +204,29 @@ inline Scene tiltedBoxDropScene(double dt) {
   s.planes.push_back(groundLine());
   s.materials.push_back({"box", "ground", 0.5, 0.0});
   return s;
+}
+
+/// A 1 × 1 box of mass 1 at the origin, g = 0 (I = m (l² + h²)/12 = 1/6).
+inline Scene freeBoxScene(double dt, double seconds) {
+  Scene s = scene2D(dt, seconds);
+  s.gravity = Vec3::Zero();
+  s.bodies.push_back(box2D("box", Vec2(1.0, 1.0), 1.0, Vec3::Zero()));
+  return s;
+}
+
+/// Runs `engine` on `s` for `steps` steps and returns the state of body 0.
+inline BodyState runSteps(Engine& engine, const Scene& s, int steps) {
+  engine.load(s);
+  for (int n = 0; n < steps; ++n) engine.step();
+  return engine.state()[0];
+}
+
+/// Expects `engine` to refuse `s` with a reason that contains `reason`, and load to throw.
+inline void expectRefused(Engine& engine, const Scene& s, const std::string& reason) {
+  std::string because;
+  EXPECT_FALSE(engine.supports(s, &because)) << reason;
+  EXPECT_NE(because.find(reason), std::string::npos) << because;
+  EXPECT_THROW(engine.load(s), std::invalid_argument) << reason;
 }
 
 }  // namespace pba::adapters::testing

@@ -3,22 +3,13 @@
 // each step, in both profiles, they give the semi-implicit recurrence (notes/engines.md §5, §7.10); Box2D refuses.
 #include <gtest/gtest.h>
 
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "core/api/engine.h"
 #include "tests/adapters/adapter_scenes.h"
-#ifdef PBA_HAVE_BULLET
-#include "adapters/bullet/bullet_engine.h"
-#endif
-#ifdef PBA_HAVE_ODE
-#include "adapters/ode/ode_engine.h"
-#endif
-#ifdef PBA_HAVE_BOX2D
-#include "adapters/box2d/box2d_engine.h"
-#endif
+#include "tests/adapters/engines_under_test.h"
 
 namespace {
 
@@ -64,30 +55,27 @@ std::vector<Vec3> expectedPositions(const Scene& s) {
   return x;
 }
 
-void expectRecurrence(const std::function<std::unique_ptr<pba::Engine>()>& make) {
+class PairForceEngine : public ::testing::TestWithParam<pba::adapters::testing::EngineUnderTest> {};
+
+// Oracle: expectedPositions, in both profiles (the Defaults do not sleep in 0.8 s).
+TEST_P(PairForceEngine, BothProfilesRunTheSemiImplicitRecurrence) {
   const Scene s = coupledScene();
-  const std::unique_ptr<pba::Engine> engine = make();
-  ASSERT_TRUE(engine->supports(s, nullptr)) << engine->name();
-  engine->load(s);
-  for (int n = 0; n < kSteps; ++n) engine->step();
   const std::vector<Vec3> want = expectedPositions(s);
-  for (std::size_t i = 0; i < 3; ++i)
-    EXPECT_LE((engine->state()[i].position - want[i]).norm(), kRoundoff) << engine->name() << " body " << i;
+  for (EngineProfile profile : {EngineProfile::Textbook, EngineProfile::Defaults}) {
+    const std::unique_ptr<pba::Engine> engine = GetParam().make(profile);
+    ASSERT_TRUE(engine->supports(s, nullptr)) << engine->name();
+    engine->load(s);
+    for (int n = 0; n < kSteps; ++n) engine->step();
+    for (std::size_t i = 0; i < 3; ++i)
+      EXPECT_LE((engine->state()[i].position - want[i]).norm(), kRoundoff) << engine->name() << " body " << i;
+  }
 }
 
-#ifdef PBA_HAVE_BULLET
-TEST(PairForces, BulletBothProfilesRunTheSemiImplicitRecurrence) {
-  expectRecurrence([] { return pba::adapters::makeBulletEngine(EngineProfile::Textbook); });
-  expectRecurrence([] { return pba::adapters::makeBulletEngine(EngineProfile::Defaults); });  // no sleep in 0.8 s
-}
-#endif
-
-#ifdef PBA_HAVE_ODE
-TEST(PairForces, OdeBothProfilesRunTheSemiImplicitRecurrence) {
-  expectRecurrence([] { return pba::adapters::makeOdeEngine(EngineProfile::Textbook); });
-  expectRecurrence([] { return pba::adapters::makeOdeEngine(EngineProfile::Defaults); });
-}
-#endif
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(PairForceEngine);
+INSTANTIATE_TEST_SUITE_P(Adapters, PairForceEngine,
+                         ::testing::ValuesIn(pba::adapters::testing::builtEngines(
+                             &pba::adapters::testing::EngineUnderTest::spheres3D)),
+                         pba::adapters::testing::EngineName());
 
 #ifdef PBA_HAVE_BOX2D
 // Oracle: the brief: Box2D has no F8 (b2DistanceJoint is a soft constraint) and no F9; it says so.

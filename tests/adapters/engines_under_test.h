@@ -1,0 +1,184 @@
+// SPDX-License-Identifier: MIT
+// The engine adapters that are built, as parameters of the tests that state one fact for several engines
+// (engine_facts_test.cpp, pair_forces_test.cpp). Where engines differ on a fact, the difference is data here,
+// next to its reason; a fact only one engine has stays in that engine's own test file.
+#pragma once
+#include <cmath>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "core/api/engine.h"
+#include "adapters/profile.h"
+#ifdef PBA_HAVE_BULLET
+#include "adapters/bullet/bullet_engine.h"
+#endif
+#ifdef PBA_HAVE_ODE
+#include "adapters/ode/ode_engine.h"
+#endif
+#ifdef PBA_HAVE_BOX2D
+#include "adapters/box2d/box2d_engine.h"
+#endif
+
+namespace pba::adapters::testing {
+
+inline constexpr double kG = 9.81;        ///< m/s^2
+inline constexpr double kH = 1.0 / 240.0;  ///< s, the notes' step
+
+/// A bound an engine meets on one fact, and why that engine needs that bound.
+struct Bound {
+  double value = 0.0;
+  const char* reason = "";
+};
+
+/// What the parameterized tests need to know about one engine.
+struct EngineUnderTest {
+  const char* name = "";  ///< the test parameter's name, as in the engine's own suite (Box2dEngine...)
+  const char* profile = "";  ///< name() of the Textbook profile; the Defaults profile's is this + "-defaults"
+  std::unique_ptr<Engine> (*make)(EngineProfile) = nullptr;
+  bool spheres3D = false;  ///< runs 3D spheres, particles, static spheres and triangles (Bullet, ODE)
+  bool planar = false;     ///< runs 2D boxes and polygons (Bullet's planar path, Box2D)
+  bool floatState = false;  ///< keeps its state in float (Box2D 2.4.1): bit-level oracles are float recurrences
+
+  Bound freeFall;          ///< m: free fall's height against the double semi-implicit recurrence, every step
+  Bound freeFallSpeed;     ///< m/s: its speed after 1 s
+  Bound dampingRel;        ///< relative: F7 as a force each step against v0 (1 - k h/m)^N
+  Bound defaultsDampingRel;  ///< relative: the Defaults profile against the engine's own damping law
+  /// m/s after 2 s at 1/240 from 10 m/s with k = 0.5, m = 1, in the Defaults profile (the engine's own law).
+  double (*defaultsDamped)() = nullptr;
+  const char* defaultsDampingLaw = "";
+  Bound apexSlack;         ///< m, on top of v_imp·dt: a first apex against e² h0 (F11)
+  Bound forceRel;          ///< relative: one step of F/m and τ/I (F18, F20)
+  Bound impactRel;         ///< relative: ω just after the tilted box's corner impact (F23)
+  Bound spinAngle;         ///< rad: free spin against its oracle (floatState: the float recurrence; else θ0 + ω t)
+  const char* defaultsApexReason = "";  ///< why the Defaults' first apex falls far short of e² h0 (spheres3D)
+  Bound restHeight;        ///< m: a resting sphere's centre at r, a particle's at 0 (spheres3D)
+
+  /// Where the tilted box comes to lie (planar): its angle within `restTilt` of a multiple of π/2, its centre
+  /// between `restLow` and `restHigh`, speed and spin at most `restSpeed`, `restSpin`.
+  Bound restTilt, restLow, restHigh, restSpeed, restSpin;
+
+  std::vector<std::string> textbookSettings, defaultsSettings;  ///< what each profile's settings() line names
+};
+
+#ifdef PBA_HAVE_BULLET
+inline EngineUnderTest bulletUnderTest() {
+  EngineUnderTest e;
+  e.name = "Bullet";
+  e.profile = "bullet";
+  e.make = makeBulletEngine;
+  e.spheres3D = e.planar = true;
+  e.freeFall = e.freeFallSpeed = {1e-12, "Bullet's free flight is the double recurrence (notes §7.1)"};
+  e.dampingRel = {1e-9, "F = -k v matches (1 - k h/m)^N (notes §5, §7.10)"};
+  e.defaultsDampingRel = e.dampingRel;
+  e.defaultsDamped = [] { return 10.0 * std::exp(-1.0); };
+  e.defaultsDampingLaw = "v *= (1-d)^h with d = 1 - exp(-k/m): the continuous 10 e^-1 (notes §5: 3.678794)";
+  e.apexSlack = {0.002, "measured ≤ 0.003 at e = 0.8 (notes §7.2)"};
+  e.forceRel = {1e-12, "one step of F/m and τ/I in double"};
+  e.impactRel = {0.01, "measured 0.43 %: Bullet's impulse also cancels this step's gravity, g h over 1.5 v_in"};
+  e.spinAngle = {1e-10, "the exponential map over 10 s (notes §4, §7.9: 2.5e-13)"};
+  e.defaultsApexReason = "Bullet's shipped contacts give apex 1 = 2.09 m instead of 6.4 m (notes §2)";
+  e.restHeight = {1e-9, "Bullet-fixed rest height (notes §7.7)"};
+  e.restTilt = {5e-3, "the scenes' rest_tilt; measured 1.7e-4"};
+  // A resting box sinks at most one step of gravity's travel, g h², before split impulse lifts it (measured
+  // 1.2e-4 at e = 0.5 in the textbook); the micro-bounces at ε 0.5 start from at most g h.
+  e.restLow = {0.5 - kG * kH * kH, "half the side, less g h² of sinking before split impulse lifts it"};
+  e.restHigh = {0.5, "half the side: no skin"};
+  e.restSpeed = {kG * kH, "micro-bounces start from at most g h"};
+  e.restSpin = {kG * kH / std::sqrt(0.5), "micro-bounces start from at most g h at a corner, √0.5 m from G "
+                                           "(measured 0.049 rad/s)"};
+  e.textbookSettings = e.defaultsSettings = {"stepSimulation(dt,1,dt)"};
+  return e;
+}
+#endif
+
+#ifdef PBA_HAVE_ODE
+inline EngineUnderTest odeUnderTest() {
+  EngineUnderTest e;
+  e.name = "Ode";
+  e.profile = "ode";
+  e.make = makeOdeEngine;
+  e.spheres3D = true;
+  e.freeFall = e.freeFallSpeed = {1e-12, "ODE's free flight is the double recurrence (notes §7.1)"};
+  e.dampingRel = {1e-9, "F = -k v matches (1 - k h/m)^N (notes §5, §7.10)"};
+  e.defaultsDampingRel = e.dampingRel;
+  e.defaultsDamped = [] { return 10.0 * std::pow(1.0 - 0.5 * kH, 480); };
+  e.defaultsDampingLaw = "v *= (1 - scale) per step with scale = k h/m: the same product as F7 (notes §5)";
+  e.apexSlack = {0.002, "ODE was 0.0022 low at e = 0.8 (notes §2)"};
+  e.defaultsApexReason = "demo_boxstack's soft_cfm = 0.01 makes the contact a soft spring (measured apex 1.33 m "
+                         "at e = 0.8, dt 1/1000), like the world CFM of 1e-3 that took 2.49 m to 0.40 m (notes §2)";
+  e.restHeight = {1e-9, "ODE rest height with CFM 1e-10 (notes §7.7)"};
+  e.textbookSettings = {"dWorldStep(w,dt)"};
+  e.defaultsSettings = {"dWorldQuickStep(w,dt)"};
+  return e;
+}
+#endif
+
+#ifdef PBA_HAVE_BOX2D
+inline EngineUnderTest box2dUnderTest() {
+  constexpr double kSkin = 0.02;   // m: b2_polygonRadius on the box plus on the edge (notes §7.4)
+  constexpr double kSlop = 0.005;  // m: b2_linearSlop, the overlap Box2D's position pass leaves (notes §5)
+  constexpr double kFloatRel = 1e-6;  // one float step of a quantity of order 1 (ulp 6e-8, a few)
+  EngineUnderTest e;
+  e.name = "Box2d";
+  e.profile = "box2d";
+  e.make = makeBox2dEngine;
+  e.planar = true;
+  e.floatState = true;
+  e.freeFall = {1e-5, "float positions against the double recurrence over 1 s (notes §7.9: ≤ 1.8e-6 m)"};
+  e.freeFallSpeed = {1e-4, "240 float additions of g h to a speed up to 9.81 m/s, ulp 9.5e-7 (measured 1.3e-5)"};
+  e.dampingRel = {1e-4, "480 float multiplications (measured 2.5e-5, notes §5)"};
+  e.defaultsDampingRel = e.dampingRel;
+  e.defaultsDamped = [] { return 10.0 * std::pow(1.0 + 0.5 * kH, -480); };
+  e.defaultsDampingLaw = "Box2D's own v *= 1/(1 + h c), c = k/m (notes §5: 3.682623), 0.2 % above F7";
+  e.apexSlack = {0.01, "the 0.01 m skin of a circle on the edge"};
+  e.forceRel = {kFloatRel, "one float step of a quantity of order 1"};
+  e.impactRel = {0.01, "the skin makes contact 2 cm early (notes §4: 0.35 %)"};
+  e.spinAngle = {0.0, "Box2D's own float recurrence a += h w (b2_island.cpp:304), bit for bit"};
+  e.restTilt = {1e-3, "a box lying flat (notes §4: within 8e-4)"};
+  e.restLow = {0.5 + kSkin - kSlop, "half the side on the skin, less at most the slop (notes §7.7)"};
+  // With the textbook's restitution threshold 0 the box keeps bouncing by g h per step (box2d_test.cpp).
+  e.restHigh = {0.5 + kSkin + kG * kH * kH, "on the skin, plus the g h² of a bounce that starts at g h"};
+  e.restSpeed = {kG * kH * (1.0 + kFloatRel), "the bounces by g h, in float"};
+  e.restSpin = {kFloatRel, "lying flat, float rounding only"};
+  e.textbookSettings = e.defaultsSettings = {"Step(dt,8,3)", "float"};
+  return e;
+}
+#endif
+
+/// gtest prints a parameter by its name.
+inline void PrintTo(const EngineUnderTest& e, std::ostream* os) { *os << e.name; }
+
+/// Every adapter that is built.
+inline std::vector<EngineUnderTest> builtEngines() {
+  std::vector<EngineUnderTest> engines;
+#ifdef PBA_HAVE_BULLET
+  engines.push_back(bulletUnderTest());
+#endif
+#ifdef PBA_HAVE_ODE
+  engines.push_back(odeUnderTest());
+#endif
+#ifdef PBA_HAVE_BOX2D
+  engines.push_back(box2dUnderTest());
+#endif
+  return engines;
+}
+
+/// The built engines that run 3D spheres (spheres3D) or 2D boxes and polygons (planar).
+inline std::vector<EngineUnderTest> builtEngines(bool EngineUnderTest::*runs) {
+  std::vector<EngineUnderTest> engines;
+  for (const EngineUnderTest& e : builtEngines())
+    if (e.*runs) engines.push_back(e);
+  return engines;
+}
+
+/// gtest's name of a test parameter (letters, digits and _ only).
+struct EngineName {
+  template <class Info>
+  std::string operator()(const Info& info) const {
+    return info.param.name;
+  }
+};
+
+}  // namespace pba::adapters::testing
