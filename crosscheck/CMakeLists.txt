@@ -1,32 +1,109 @@
-# pba_crosscheck: loader, analytic oracle, runner, metrics, checks, report writer. `crosscheck`: the CLI.
-add_library(pba_crosscheck STATIC
-  analytic.cpp analytic_events.cpp analytic_oscillator.cpp analytic_rigid.cpp bench.cpp errata.cpp catalog.cpp input_file.cpp checks.cpp expr.cpp loader.cpp loader_checks.cpp loader_fields.cpp loader_forces.cpp loader_start.cpp loader_values.cpp metrics.cpp metrics_oscillator.cpp metrics_scene.cpp plots.cpp profiles.cpp quantities.cpp report.cpp report_folder.cpp
-  html.cpp parallel.cpp result_codec.cpp runner.cpp suite.cpp summary.cpp trajectory_csv.cpp verify.cpp)
-target_link_libraries(pba_crosscheck PUBLIC pba_core nlohmann_json::nlohmann_json)
-# index.html's style sheet and script live in report_assets/ as files of their own and are compiled in as strings.
-set(PBA_ASSETS_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/crosscheck/report_assets.h)
-add_custom_command(OUTPUT ${PBA_ASSETS_HEADER}
-  COMMAND ${CMAKE_COMMAND} -DCSS=${CMAKE_CURRENT_SOURCE_DIR}/report_assets/report.css
-          -DJS=${CMAKE_CURRENT_SOURCE_DIR}/report_assets/replay.js -DOUT=${PBA_ASSETS_HEADER}
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/report_assets/embed.cmake
-  DEPENDS report_assets/report.css report_assets/replay.js report_assets/embed.cmake
-  COMMENT "Embedding index.html's style and script")
-target_sources(pba_crosscheck PRIVATE ${PBA_ASSETS_HEADER})
-target_include_directories(pba_crosscheck PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-if(TARGET tomlplusplus::tomlplusplus)
-  target_link_libraries(pba_crosscheck PUBLIC tomlplusplus::tomlplusplus)
-else()
-  target_link_libraries(pba_crosscheck PUBLIC PkgConfig::TOMLPP)
-endif()
+# crosscheck: the harness, in folders by pipeline stage. Each stage is a static library pba_cc_<stage> that may use
+# (include and link) only the stages defined above it; pba_crosscheck_stage() refuses a later one at configure
+# time, and the test Layout.* (tests/crosscheck/layout_test.cpp) fails on an #include from a stage to a later one.
+# scenes/ is the suite's data, not a stage.
+set_property(GLOBAL PROPERTY PBA_CROSSCHECK_STAGES "")
+
+# pba_crosscheck_stage(<stage> SOURCES <files of the folder <stage>/> [STAGES_PUBLIC <earlier stages>]
+#                      [STAGES_PRIVATE <earlier stages>] [LIBS_PUBLIC <targets>] [LIBS_PRIVATE <targets>])
+function(pba_crosscheck_stage stage)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;STAGES_PUBLIC;STAGES_PRIVATE;LIBS_PUBLIC;LIBS_PRIVATE")
+  get_property(earlier GLOBAL PROPERTY PBA_CROSSCHECK_STAGES)
+  add_library(pba_cc_${stage} STATIC)
+  foreach(source ${arg_SOURCES})
+    target_sources(pba_cc_${stage} PRIVATE ${stage}/${source})
+  endforeach()
+  foreach(scope PUBLIC PRIVATE)
+    foreach(used ${arg_STAGES_${scope}})
+      if(NOT used IN_LIST earlier)
+        message(FATAL_ERROR "crosscheck/${stage} uses crosscheck/${used}: a stage may use only the stages before it "
+                            "(${earlier})")
+      endif()
+      target_link_libraries(pba_cc_${stage} ${scope} pba_cc_${used})
+    endforeach()
+    target_link_libraries(pba_cc_${stage} ${scope} ${arg_LIBS_${scope}})
+  endforeach()
+  set_property(GLOBAL APPEND PROPERTY PBA_CROSSCHECK_STAGES ${stage})
+endfunction()
+
+set(PBA_ENGINES "")
 foreach(a bullet ode box2d)
   if(TARGET pba_${a})
-    target_link_libraries(pba_crosscheck PUBLIC pba_${a})
+    list(APPEND PBA_ENGINES pba_${a})
   endif()
 endforeach()
+if(TARGET tomlplusplus::tomlplusplus)
+  set(PBA_TOML tomlplusplus::tomlplusplus)
+else()
+  set(PBA_TOML PkgConfig::TOMLPP)
+endif()
 
-add_executable(crosscheck main.cpp)
-target_link_libraries(crosscheck PRIVATE pba_crosscheck CLI11::CLI11)
+# The analytic oracle: closed forms and event-exact motion of the course's scenes (the `analytic` profile).
+pba_crosscheck_stage(oracle
+  SOURCES analytic_engine.cpp analytic_events.cpp analytic_oscillator.cpp analytic_rigid.cpp
+  LIBS_PUBLIC pba_core)
+# What a check measures on a run (trajectory.h): apexes, impacts, rest, deviations, energy, oscillations.
+pba_crosscheck_stage(metrics
+  SOURCES metrics.cpp metrics_oscillator.cpp metrics_scene.cpp
+  STAGES_PRIVATE oracle
+  LIBS_PUBLIC pba_core)
+# Scene files: the format, the loader and its limits, check expressions and their quantities, the suite's files,
+# and a solver's trajectory CSV (verify). The loader evaluates expressions with the scene's physical quantities,
+# which the oracle and the metrics compute: hence those two stages come first.
+pba_crosscheck_stage(scene
+  SOURCES expr.cpp input_file.cpp loader.cpp loader_checks.cpp loader_fields.cpp loader_forces.cpp loader_values.cpp
+          names.cpp overlap_and_run_size.cpp quantities.cpp suite.cpp trajectory_csv.cpp
+  STAGES_PUBLIC metrics
+  STAGES_PRIVATE oracle
+  LIBS_PUBLIC pba_core ${PBA_TOML})
+# Engine runs: the profile registry (a name to an engine) and the runner (one run, the runs a scene's checks need).
+pba_crosscheck_stage(run
+  SOURCES profile_registry.cpp runner.cpp
+  STAGES_PUBLIC scene metrics
+  STAGES_PRIVATE oracle
+  LIBS_PUBLIC pba_core
+  LIBS_PRIVATE ${PBA_ENGINES})
+# Checks: each check of a scene judged on each profile (measured vs reference vs tolerance), as rows.
+pba_crosscheck_stage(checks
+  SOURCES checks.cpp
+  STAGES_PUBLIC run
+  STAGES_PRIVATE oracle metrics scene)
+# Workers: a suite's scenes in worker processes, their results sent back to the parent.
+pba_crosscheck_stage(workers
+  SOURCES parallel.cpp result_codec.cpp
+  STAGES_PUBLIC run
+  STAGES_PRIVATE scene)
+# The report: checks.csv, results.json, summary.md, plots, index.html, errata, the report folder.
+pba_crosscheck_stage(report
+  SOURCES errata.cpp html.cpp plots.cpp report.cpp report_folder.cpp summary.cpp
+  STAGES_PUBLIC run
+  STAGES_PRIVATE metrics scene
+  LIBS_PRIVATE nlohmann_json::nlohmann_json)
+# index.html's style sheet and script live in report/report_assets/ as files of their own and are compiled in as
+# strings (crosscheck/report/report_assets.h, generated).
+set(PBA_ASSETS_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/crosscheck/report/report_assets.h)
+set(PBA_ASSETS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/report/report_assets)
+add_custom_command(OUTPUT ${PBA_ASSETS_HEADER}
+  COMMAND ${CMAKE_COMMAND} -DCSS=${PBA_ASSETS_DIR}/report.css -DJS=${PBA_ASSETS_DIR}/replay.js -DOUT=${PBA_ASSETS_HEADER}
+          -P ${PBA_ASSETS_DIR}/embed.cmake
+  DEPENDS ${PBA_ASSETS_DIR}/report.css ${PBA_ASSETS_DIR}/replay.js ${PBA_ASSETS_DIR}/embed.cmake
+  COMMENT "Embedding index.html's style and script")
+target_sources(pba_cc_report PRIVATE ${PBA_ASSETS_HEADER})
+target_include_directories(pba_cc_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# The commands: run (main.cpp), bench, verify; the executable is `crosscheck`.
+pba_crosscheck_stage(cli
+  SOURCES bench.cpp verify.cpp
+  STAGES_PUBLIC report workers checks run scene
+  STAGES_PRIVATE metrics
+  LIBS_PUBLIC pba_core)
+
+# TEMPORARY (this commit only): the backward uses the next commit removes.
+target_link_libraries(pba_cc_run PRIVATE pba_cc_report pba_cc_checks)
+target_link_libraries(pba_cc_report PRIVATE pba_cc_cli)
+
+add_executable(crosscheck cli/main.cpp)
+target_link_libraries(crosscheck PRIVATE pba_cc_cli CLI11::CLI11)
 target_compile_definitions(crosscheck PRIVATE PBA_SCENES_DIR="${PBA_SCENES_DIR}")
 
 # The example solvers of the README's "Grading your own solver" (a student's particle code, with classic bugs).
-add_executable(bounce_solver examples/bounce_solver.cpp)
+add_executable(bounce_solver cli/examples/bounce_solver.cpp)

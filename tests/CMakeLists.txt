@@ -20,7 +20,8 @@ endif()
 
 file(GLOB PBA_CROSSCHECK_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/crosscheck/*.cpp)
 add_executable(crosscheck_tests ${PBA_CROSSCHECK_TESTS})
-target_link_libraries(crosscheck_tests PRIVATE pba_crosscheck GTest::gtest_main)
+# Every stage of crosscheck (crosscheck/CMakeLists.txt): cli uses all the others.
+target_link_libraries(crosscheck_tests PRIVATE pba_cc_cli nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(crosscheck_tests PRIVATE PBA_SCENES_DIR="${PBA_SCENES_DIR}"
                                                      PBA_CROSSCHECK_EXE="$<TARGET_FILE:crosscheck>"
                                                      PBA_BOUNCE_SOLVER_EXE="$<TARGET_FILE:bounce_solver>"

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "crosscheck/analytic.h"
-#include "crosscheck/expr.h"
+#include "crosscheck/oracle/analytic_engine.h"
+#include "crosscheck/scene/expr.h"
 
 namespace pba::crosscheck {
 namespace {

@@ -2,7 +2,7 @@
 // The CLI contract (DESIGN.md "Command line"): exit codes, the closing line, and bad input leaving the report alone.
 #include <gtest/gtest.h>
 
-#include "crosscheck/report_folder.h"
+#include "crosscheck/report/report_folder.h"
 #include "shell.h"
 #include <sys/wait.h>
 

@@ -8,9 +8,9 @@
 #include <complex>
 #include <string>
 
-#include "crosscheck/report.h"
-#include "crosscheck/runner.h"
-#include "crosscheck/suite.h"
+#include "crosscheck/report/report.h"
+#include "crosscheck/run/runner.h"
+#include "crosscheck/scene/suite.h"
 
 namespace {
 using namespace pba::crosscheck;

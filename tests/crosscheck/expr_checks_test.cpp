@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "crosscheck/catalog.h"
-#include "crosscheck/loader.h"
-#include "crosscheck/metrics.h"
-#include "crosscheck/metrics_scene.h"
-#include "crosscheck/profiles.h"
-#include "crosscheck/runner.h"
+#include "crosscheck/scene/names.h"
+#include "crosscheck/scene/loader.h"
+#include "crosscheck/metrics/metrics.h"
+#include "crosscheck/metrics/metrics_scene.h"
+#include "crosscheck/run/profile_registry.h"
+#include "crosscheck/run/runner.h"
 #include "loader_messages.h"
 
 namespace pba::crosscheck {

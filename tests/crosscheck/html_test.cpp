@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "crosscheck/report.h"
-#include "crosscheck/suite.h"
+#include "crosscheck/report/report.h"
+#include "crosscheck/scene/suite.h"
 
 namespace {
 using namespace pba::crosscheck;

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "crosscheck/loader.h"
+#include "crosscheck/scene/loader.h"
 
 namespace pba::crosscheck {
 namespace {

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "crosscheck/loader.h"
-#include "crosscheck/suite.h"
-#include "crosscheck/trajectory_csv.h"
+#include "crosscheck/scene/loader.h"
+#include "crosscheck/scene/suite.h"
+#include "crosscheck/scene/trajectory_csv.h"
 #include "loader_messages.h"
 
 namespace pba::crosscheck {

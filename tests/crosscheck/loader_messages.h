@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "crosscheck/loader.h"
+#include "crosscheck/scene/loader.h"
 
 namespace pba::testing {
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The scene loader: every key read back, every problem reported with file:line:col and its key (DESIGN.md "Errors").
-#include "crosscheck/loader.h"
+#include "crosscheck/scene/loader.h"
 
 #include <gtest/gtest.h>
 

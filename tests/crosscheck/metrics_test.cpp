@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "crosscheck/metrics.h"
-#include "crosscheck/runner.h"
+#include "crosscheck/metrics/metrics.h"
+#include "crosscheck/run/runner.h"
 
 namespace pba::crosscheck {
 namespace {

@@ -6,10 +6,10 @@
 #include <cmath>
 
 #include "core/engine/core_engine.h"
-#include "crosscheck/analytic.h"
-#include "crosscheck/metrics_oscillator.h"
-#include "crosscheck/metrics_scene.h"
-#include "crosscheck/runner.h"
+#include "crosscheck/oracle/analytic_engine.h"
+#include "crosscheck/metrics/metrics_oscillator.h"
+#include "crosscheck/metrics/metrics_scene.h"
+#include "crosscheck/run/runner.h"
 
 namespace pba::crosscheck {
 namespace {

@@ -15,7 +15,7 @@
 #include <set>
 #include <string>
 
-#include "crosscheck/report_folder.h"
+#include "crosscheck/report/report_folder.h"
 #include "shell.h"
 
 namespace fs = std::filesystem;

@@ -11,8 +11,8 @@
 #include <sstream>
 #include <string>
 
-#include "crosscheck/loader.h"
-#include "crosscheck/trajectory_csv.h"
+#include "crosscheck/scene/loader.h"
+#include "crosscheck/scene/trajectory_csv.h"
 #include "shell.h"
 
 namespace fs = std::filesystem;

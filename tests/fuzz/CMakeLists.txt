@@ -25,7 +25,7 @@ set(PBA_FUZZ_SEEDS_trajectory_csv ${CMAKE_CURRENT_SOURCE_DIR}/csv_seeds/* ${PROJ
 
 foreach(name ${PBA_FUZZERS})
   add_executable(fuzz_${name} fuzz_${name}.cpp)
-  target_link_libraries(fuzz_${name} PRIVATE pba_crosscheck)
+  target_link_libraries(fuzz_${name} PRIVATE pba_cc_scene)  # the loader and the trajectory CSV reader
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
 
   # Replay, each input run once: every crash once found (regressions/<fuzzer>/<short-name>: a ctest case of its

@@ -12,8 +12,8 @@
 #include <typeinfo>
 
 #include "core/rigid2d/polygon.h"
-#include "crosscheck/expr.h"
-#include "crosscheck/loader.h"
+#include "crosscheck/scene/expr.h"
+#include "crosscheck/scene/loader.h"
 
 namespace {
 using namespace pba;

@@ -13,8 +13,8 @@
 #include <string>
 #include <typeinfo>
 
-#include "crosscheck/loader.h"
-#include "crosscheck/trajectory_csv.h"
+#include "crosscheck/scene/loader.h"
+#include "crosscheck/scene/trajectory_csv.h"
 
 namespace {
 using namespace pba;

@@ -1,0 +1,328 @@
+// SPDX-License-Identifier: MIT
+// Checks: each item measured on a profile, against a reference profile or an expected value, within a
+// tolerance given as an expression of named quantities (or required to differ by more than it).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+
+#include "crosscheck/oracle/analytic_rigid.h"
+#include "crosscheck/scene/expr.h"
+#include "crosscheck/scene/names.h"
+#include "crosscheck/metrics/metrics.h"
+#include "crosscheck/metrics/metrics_oscillator.h"
+#include "crosscheck/metrics/metrics_scene.h"
+#include "crosscheck/run/profile_registry.h"
+#include "crosscheck/scene/quantities.h"
+#include "crosscheck/run/runner.h"
+
+namespace pba::crosscheck {
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::size_t bodyIndex(const Scene& s, const std::string& name) {
+  if (name.empty()) return 0;  // scene-wide metrics: body 0 only lends its quantities (m, h0) to expressions
+  for (std::size_t i = 0; i < s.bodies.size(); ++i) {
+    if (s.bodies[i].name == name) return i;
+  }
+  throw std::invalid_argument("unknown body '" + name + "'");
+}
+
+const char* statusVerdict(RunStatus st) {
+  switch (st) {
+    case RunStatus::Diverged: return "diverged";
+    case RunStatus::Error: return "error";
+    default: return "n/a";
+  }
+}
+
+// Final displacement error of `profile` against `reference` at each dt of the sweep: along ĝ, or without gravity
+// (no direction to project on) the length of the position error. error_sign needs the direction.
+std::vector<double> sweepErrors(const CheckSpec& c, RunCache& runs, const std::string& profile, std::size_t body,
+                                std::string* failure) {
+  const bool alongG = runs.scene().gravity.norm() > 0.0;
+  if (!alongG && c.metric == "error_sign") {
+    *failure = "error_sign is taken along g, and the scene has none";
+    return {};
+  }
+  const Vec3 down = alongG ? Vec3(runs.scene().gravity.normalized()) : Vec3::Zero();
+  std::vector<double> out;
+  for (double dt : c.dts) {
+    const Trajectory& m = runs.get(profile, dt);
+    const Trajectory& r = runs.get(c.reference, dt);
+    if (!m.ok() || !r.ok()) {
+      *failure = (!m.ok() ? m.message : r.message) + " (dt = " + std::to_string(dt) + ")";
+      return {};
+    }
+    const std::size_t last = m.sampleCount() - 1;
+    const Vec3 error = m.at(last, body).position - r.at(last, body).position;
+    out.push_back(alongG ? error.dot(down) : error.norm());
+  }
+  return out;
+}
+
+std::string sweepNote(const CheckSpec& c, const std::vector<double>& err, bool alongG) {
+  std::string s = alongG ? "final error along g:" : "final position error |x - x_ref| (no gravity):";
+  char buf[80];
+  for (std::size_t i = 0; i < err.size(); ++i) {
+    std::snprintf(buf, sizeof buf, " dt=%.6g: %+.6e m;", c.dts[i], err[i]);
+    s += buf;
+  }
+  return s;
+}
+}  // namespace
+
+namespace {
+// One step of `profile` from a scene's initial state (the stability limit's probe); nullopt if it cannot.
+std::optional<BodyState> stepOnce(const std::string& profile, const Scene& scene) {
+  std::unique_ptr<Engine> engine = makeEngine(profile);
+  if (!engine || !engine->supports(scene, nullptr)) return std::nullopt;
+  try {
+    engine->load(scene);
+    engine->step();
+    return engine->state().at(0);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+// F8, F9: period, amplitude growth and stability limit of the body's oscillator or orbit.
+std::vector<Item> measureOscillator(const CheckSpec& c, const Scene& s, const Trajectory& tr,
+                                    const std::string& profile, std::size_t body, std::string* failure) {
+  std::string why;
+  const std::optional<Oscillator> o = Oscillator::of(s, body, &why);
+  if (!o) return *failure = c.metric + ": " + why, std::vector<Item>{};
+  if (c.metric == "period") return period(tr, *o);
+  if (c.metric == "amplitude_growth") return amplitudeGrowth(tr, *o);
+  if (profile == "analytic") return *failure = "stability_limit: a closed form has no step map", std::vector<Item>{};
+  const OneStep step = [&profile](const Scene& scene) { return stepOnce(profile, scene); };
+  return stabilityLimit(s, *o, step, failure);
+}
+}  // namespace
+
+namespace {
+// The offset of a trajectory or angle check at each sample of `tr` (empty without one); *failure says why when it
+// is not a finite number at some sample (e.g. "1 / t" at t = 0).
+std::vector<double> offsetSamples(const CheckSpec& c, const Scene& s, std::size_t body, const Trajectory& tr,
+                                  std::string* failure) {
+  std::vector<double> offset;
+  if (c.offset.empty()) return offset;
+  const Expr e = Expr::parse(c.offset);
+  std::map<std::string, double> vars = sceneQuantities(s, body, s.timeStep);
+  for (std::size_t i = 0; i < tr.sampleCount(); ++i) {
+    vars["t"] = tr.time(i);
+    const std::optional<double> v = evaluateField(e, vars, ExprField::Offset, failure);
+    if (!v) return *failure += " at t = " + std::to_string(tr.time(i)) + " s", std::vector<double>{};
+    offset.push_back(*v);
+  }
+  return offset;
+}
+}  // namespace
+
+namespace {
+// The items of metric c.metric for `profile`; sweep and trajectory metrics also run the reference.
+std::vector<Item> measure(const CheckSpec& c, RunCache& runs, const std::string& profile, std::size_t body,
+                          const std::vector<double>& offset, std::string* note, std::string* failure) {
+  const Scene& s = runs.scene();
+  const Trajectory& tr = runs.get(profile);
+  const HeightFrame f = HeightFrame::of(s, body);
+  if (c.metric == "divergence_step") {  // the step k at which the run diverged; a run that did not fails the check
+    if (tr.status == RunStatus::Diverged) return {Item{"step", static_cast<double>(tr.sampleCount()), "step", {}}};
+    *note = "did not diverge in " + std::to_string(runs.scene().stepCount) + " steps";
+    return {Item{"step", kNaN, "step", {}}};
+  }
+  if (c.metric == "apex_heights") return apexHeights(tr, f, body);
+  if (c.metric == "impact_times") return impactTimes(tr, f, body);
+  if (c.metric == "rest_height") return restHeight(tr, f, body);
+  if (c.metric == "max_depth") return maxDepth(tr, f, body);
+  if (c.metric == "time_to_rest") return timeToRest(tr, body, restSpeed(s, body, s.timeStep));
+  if (c.metric == "energy_drift") return energyDrift(tr, s, body);
+  if (c.metric == "final_velocity") return finalVelocity(tr, body, isRigid2D(s.bodies[body]));
+  if (c.metric == "displacement") return displacement(tr, body, isRigid2D(s.bodies[body]));
+  if (c.metric == "mass_center_drift") return massCenterDrift(tr, s);
+  if (c.metric == "final_direction") return finalDirection(tr, body);
+  if (c.metric == "rebound_velocity") return reboundVelocity(tr, s.gravity, body, isRigid2D(s.bodies[body]));
+  if (c.metric == "rest_tilt") return restTilt(tr, s, body);
+  if (c.metric == "total_momentum_change") return totalMomentumChange(tr, s);
+  if (c.metric == "total_energy_change") return totalEnergyChange(tr, s);
+  if (c.metric == "max_penetration") return maxPenetration(tr, s);
+  if (c.metric == "mean_height") return meanHeight(tr, s);
+  if (c.metric == "max_speed") return maxSpeed(tr);
+  if (c.metric == "kinetic_energy") return kineticEnergy(tr, s);
+  if (c.metric == "period" || c.metric == "amplitude_growth" || c.metric == "stability_limit")
+    return measureOscillator(c, s, tr, profile, body, failure);
+  if (c.metric == "trajectory" || c.metric == "angle") {
+    const Trajectory& ref = runs.get(c.reference);
+    if (!ref.ok()) return *failure = "reference " + c.reference + ": " + ref.message, std::vector<Item>{};
+    if (c.metric == "angle") return angleDeviation(tr, ref, body, offset);
+    const Vec3 down = s.gravity.norm() > 0 ? Vec3(s.gravity.normalized()) : Vec3::Zero();
+    return trajectoryDeviation(tr, ref, body, down, offset);
+  }
+  const std::vector<double> err = sweepErrors(c, runs, profile, body, failure);
+  if (err.empty()) return {};
+  *note = sweepNote(c, err, s.gravity.norm() > 0.0);
+  if (c.metric == "convergence_order") {
+    std::vector<double> mag;
+    for (double e : err) mag.push_back(std::fabs(e));
+    return {Item{"order", fitOrder(c.dts, mag), "1", {}}};
+  }
+  std::vector<Item> signs;  // error_sign
+  for (std::size_t i = 0; i < err.size(); ++i) {
+    char label[48];
+    std::snprintf(label, sizeof label, "sign_dt_%.6g", c.dts[i]);
+    signs.push_back(Item{label, err[i] > 0 ? 1.0 : (err[i] < 0 ? -1.0 : 0.0), "1", {{"dt", c.dts[i]}}});
+  }
+  return signs;
+}
+
+// Reference items: the reference profile's own measurement, or zeros for a deviation metric.
+std::vector<Item> referenceItems(const CheckSpec& c, RunCache& runs, std::size_t body, const std::vector<Item>& measured,
+                                 const std::vector<double>& offset, std::string* failure) {
+  if (!c.expected.empty() || c.metric == "trajectory" || c.metric == "angle") {
+    std::vector<Item> ref = measured;
+    for (Item& it : ref) it.value = c.expected.empty() ? 0.0 : kNaN;  // expected is evaluated per item
+    return ref;
+  }
+  const Trajectory& r = runs.get(c.reference);
+  if (!r.ok()) return *failure = "reference " + c.reference + ": " + r.message, std::vector<Item>{};
+  std::string note;
+  return measure(c, runs, c.reference, body, offset, &note, failure);
+}
+}  // namespace
+
+namespace {
+// The items named by the check's `quantities` (all when it names none), in the metric's order.
+std::vector<Item> select(const CheckSpec& c, std::vector<Item> items) {
+  if (c.quantities.empty()) return items;
+  std::vector<Item> out;
+  for (Item& it : items)
+    if (std::find(c.quantities.begin(), c.quantities.end(), it.label) != c.quantities.end()) out.push_back(std::move(it));
+  return out;
+}
+
+Row baseRow(const SceneFile& file, const CheckSpec& c, std::size_t index, const std::string& profile) {
+  Row row;
+  row.scene = file.scene.name;
+  row.engine = profile;
+  row.check = c.metric + (c.body.empty() ? std::string(" ") : "(" + c.body + ") ") + (c.mode == CheckMode::Differ ? "differs from " : "vs ") +
+              (c.reference.empty() ? "expected" : c.reference);
+  row.checkIndex = index;
+  row.measured = row.reference = row.deviation = row.tolerance = kNaN;
+  return row;
+}
+
+void judge(Row& row, const CheckSpec& c, bool informational) {
+  const bool inside = std::fabs(row.deviation) <= row.tolerance;
+  bool pass = c.mode == CheckMode::Agree ? inside : !inside;
+  if (std::isnan(row.measured)) pass = false, row.note = row.note.empty() ? "not measured" : row.note;
+  // A reference that measured nothing is no comparison either (NaN is never "outside" a tolerance in differ mode).
+  if (std::isnan(row.reference)) pass = false, row.note = row.note.empty() ? "reference not measured" : row.note;
+  row.verdict = informational ? "info" : (pass ? "pass" : "fail");
+}
+
+void addNote(Row& row, const std::string& text) { row.note += (row.note.empty() ? "" : "; ") + text; }
+
+// The expected value and the tolerance of one item. One that cannot be evaluated (a quantity of an item the run did
+// not produce) or is not a value it may take (inf, nan, a negative tolerance) makes the row an error, never a pass.
+void judgeItem(Row& row, const CheckSpec& c, const Item* m, const Item* r, std::map<std::string, double> vars,
+               bool informational) {
+  for (const Item* it : {m, r}) {  // the reference's quantities win (v_impact of the exact motion)
+    if (it) for (const auto& [key, value] : it->vars) vars[key] = value;
+  }
+  std::string why;
+  if (r && c.expected.empty()) row.reference = r->value;
+  if (r && !c.expected.empty()) {
+    if (const std::optional<double> v = evaluateField(Expr::parse(c.expected), vars, ExprField::Expected, &why))
+      row.reference = *v;
+  }
+  if (r && why.empty()) vars["expected"] = row.reference;
+  if (m) row.measured = m->value, row.unit = m->unit;
+  row.deviation = row.measured - row.reference;
+  if (why.empty()) {
+    if (const std::optional<double> v = evaluateField(Expr::parse(c.tolerance), vars, ExprField::Tolerance, &why))
+      row.tolerance = *v;
+  }
+  judge(row, c, informational);
+  if (!r && !informational) row.verdict = "fail";
+  if (why.empty()) return;
+  addNote(row, why);
+  if (!informational) row.verdict = "error";
+}
+
+std::vector<Row> rowsAt(const SceneFile& file, std::size_t index, RunCache& runs, const std::string& profile,
+                        bool informational) {
+  const CheckSpec& c = file.checks[index];
+  const Scene& s = file.scene;
+  const std::size_t body = bodyIndex(s, c.body);
+  Row base = baseRow(file, c, index, profile);
+  const Trajectory& tr = runs.get(profile);
+  const bool divergenceExpected = c.metric == "divergence_step" && tr.status == RunStatus::Diverged;
+  if (!tr.ok() && !divergenceExpected) return base.verdict = statusVerdict(tr.status), base.note = tr.message, std::vector<Row>{base};
+  std::string note = divergenceExpected ? tr.message : std::string(), failure;
+  const std::vector<double> offset = offsetSamples(c, s, body, tr, &failure);
+  if (!failure.empty()) {  // the offset is not a value: the check cannot be judged
+    base.verdict = informational ? "info" : "error", base.note = failure;
+    return {base};
+  }
+  const std::vector<Item> meas = select(c, measure(c, runs, profile, body, offset, &note, &failure));
+  const std::vector<Item> ref =
+      failure.empty() ? select(c, referenceItems(c, runs, body, meas, offset, &failure)) : meas;
+  if (!failure.empty()) return base.verdict = "n/a", base.note = failure, std::vector<Row>{base};
+  const std::size_t n = c.count > 0 ? static_cast<std::size_t>(c.count) : ref.size();
+  if (n == 0) {  // nothing to compare is a failure of the check, never a silent pass
+    base.verdict = informational ? "info" : "fail";
+    base.note = "the metric found nothing to measure (" + std::to_string(meas.size()) + " measured item(s), " +
+                std::to_string(ref.size()) + " reference item(s)" + (c.until > 0 ? ", window until " + std::to_string(c.until) + " s" : "") + ")";
+    return {base};
+  }
+  const std::map<std::string, double> vars = sceneQuantities(s, body, s.timeStep);
+  std::vector<Row> rows;
+  for (std::size_t k = 0; k < n; ++k) {
+    Row row = base;
+    row.note = note;
+    const Item* r = k < ref.size() ? &ref[k] : nullptr;
+    const Item* m = k < meas.size() ? &meas[k] : nullptr;
+    row.quantity = r ? r->label : (m ? m->label : "item_" + std::to_string(k + 1));
+    if (!m) row.note = "the profile produced " + std::to_string(meas.size()) + " item(s), the check needs " + std::to_string(n);
+    if (!r) row.note = "the reference produced " + std::to_string(ref.size()) + " item(s), the check needs " + std::to_string(n);
+    judgeItem(row, c, m, r, vars, informational);
+    rows.push_back(row);
+  }
+  return rows;
+}
+// F16 sweeps: a check with `passes` is evaluated for core at each collision-pass count.
+std::vector<Row> rowsFor(const SceneFile& file, std::size_t index, RunCache& runs, const std::string& profile,
+                         bool informational) {
+  const CheckSpec& c = file.checks[index];
+  if (c.passes.empty() || profile.rfind("core", 0) != 0) return rowsAt(file, index, runs, profile, informational);
+  std::vector<Row> rows;
+  for (int n : c.passes) {
+    runs.setCorePasses(n);
+    std::vector<Row> r = rowsAt(file, index, runs, profile, informational);
+    for (Row& row : r) row.quantity += "@passes=" + std::to_string(n);
+    rows.insert(rows.end(), r.begin(), r.end());
+  }
+  runs.setCorePasses(0);
+  return rows;
+}
+}  // namespace
+
+std::vector<Row> evaluateCheck(const SceneFile& file, std::size_t index, RunCache& runs,
+                               const std::vector<std::string>& selected) {
+  const CheckSpec& c = file.checks[index];
+  std::vector<Row> rows;
+  runs.setWindow(c.until);
+  for (const auto* list : {&c.profiles, &c.info}) {
+    for (const std::string& p : *list) {
+      if (std::find(selected.begin(), selected.end(), p) == selected.end()) continue;
+      std::vector<Row> r = rowsFor(file, index, runs, p, list == &c.info);
+      rows.insert(rows.end(), r.begin(), r.end());
+    }
+  }
+  runs.setWindow(0.0);
+  return rows;
+}
+
+}  // namespace pba::crosscheck

@@ -1,0 +1,167 @@
+// SPDX-License-Identifier: MIT
+// The `crosscheck` command line (DESIGN.md "Command line"): list, run. Exit codes 0 1 2 3 4.
+// `run -j N` runs each scene in a worker process of its own, N at a time (parallel.h); --in-process runs them here.
+// `run` exits with the first that applies: 4 bad input (nothing run or written); 2 interrupted (SIGINT, SIGTERM or
+// SIGHUP; the report is not written); 3 internal error (an engine crashed: the rows of its run are verdict error;
+// or a scene's worker failed otherwise: its rows are check "internal"; the report is written either way; or an
+// exception, and no report); 1 a check failed; 0.
+#include <algorithm>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <thread>
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+
+#include "crosscheck/cli/bench.h"
+#include "crosscheck/scene/names.h"
+#include "crosscheck/scene/loader.h"
+#include "crosscheck/workers/parallel.h"
+#include "crosscheck/run/profile_registry.h"
+#include "crosscheck/report/report.h"
+#include "crosscheck/report/report_folder.h"
+#include "crosscheck/scene/suite.h"
+#include "crosscheck/cli/verify.h"
+
+using namespace pba::crosscheck;
+
+namespace {
+volatile std::sig_atomic_t gInterrupted = 0;
+void onStopSignal(int) { gInterrupted = 1; }
+
+int listCommand(const std::string& scenesDir) {
+  const std::vector<SceneFile> files = loadSuite({}, scenesDir);  // every problem of every file before any output
+  std::cout << "scenes (" << scenesDir << "):\n";
+  for (const SceneFile& f : files) {
+    std::string engines;
+    for (const std::string& p : profileNames()) {
+      const std::unique_ptr<pba::Engine> e = makeEngine(p);
+      if (e && e->supports(f.scene, nullptr)) engines += (engines.empty() ? "" : " ") + p;
+    }
+    std::cout << "  " << f.scene.name << "  " << f.scene.title << "\n      engines: " << engines << "\n";
+  }
+  std::cout << "profiles:\n";
+  for (const std::string& p : profileNames()) {
+    std::cout << "  " << p << (profileBuilt(p) ? "" : "  (not built)") << (profileInfo(p).informational ? "  [informational]" : "")
+              << "\n";
+  }
+  return 0;
+}
+
+void printFailures(const SceneResult& r) {
+  for (const Row& w : r.rows) {
+    if (w.verdict != "fail" && w.verdict != "error" && w.verdict != "diverged") continue;
+    std::cout << w.verdict << ": " << w.scene << " " << w.engine << " " << w.check << " " << w.quantity
+              << " measured=" << formatNumber(w.measured) << " reference=" << formatNumber(w.reference)
+              << " tolerance=" << formatNumber(w.tolerance) << (w.note.empty() ? "" : " (" + w.note + ")") << "\n";
+  }
+}
+
+int runCommand(const std::vector<std::string>& targets, const std::vector<std::string>& engines, const std::string& out,
+               const std::string& scenesDir, RunOptions opt) {
+  checkOutputFolder(out);
+  for (const std::string& e : engines) {
+    const auto& names = profileNames();
+    if (std::find(names.begin(), names.end(), e) == names.end())
+      throw InputError({"(command line):1:1: --engine: unknown profile '" + e + "'; run `crosscheck list`"});
+  }
+  const std::vector<SceneFile> files = loadSuite(targets, scenesDir);  // all input errors before any run
+  removeLeftovers(out);
+  Progress progress(stderr, ::isatty(2) != 0);
+  opt.interrupted = &gInterrupted;
+  opt.onFinished = [&](const CaseDone& d) { progress.update(d, files[d.index].scene.name); };
+  opt.onInOrder = [](std::size_t, const SceneResult& r) { printFailures(r); };  // stdout the same for any -j
+  RunOutcome outcome;
+  const std::vector<SceneResult> results = runCases(files, engines, opt, &outcome);
+  progress.finish();
+  if (outcome.interrupted || gInterrupted) {
+    std::cout << "crosscheck: interrupted; the previous report in " << out << " was left as it was\n";
+    return 2;
+  }
+  writeReport(results, out);
+  const Tally t = tally(results);
+  if (outcome.internalErrors) {
+    std::cerr << "crosscheck: internal error in " << outcome.internalErrors << " scene(s): an engine crashed or a"
+              << " worker failed; the rows it cost are verdict error, with the reason\n";
+  }
+  std::cout << "crosscheck: " << t.passed << " passed, " << t.failed << " failed, " << t.skipped << " skipped\n";
+  return outcome.internalErrors ? 3 : t.failed ? 1 : 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"crosscheck: runs the course's scenes in core, the analytic oracle, Bullet and ODE, and compares them"};
+  app.require_subcommand(1);
+  std::string scenesDir = PBA_SCENES_DIR;
+  app.add_option("--scenes", scenesDir, "folder of the suite's scene files")->capture_default_str();
+  CLI::App* list = app.add_subcommand("list", "scenes and engine profiles");
+  CLI::App* run = app.add_subcommand("run", "run scenes (all by default) and write the report");
+  std::vector<std::string> targets, engines;
+  std::string out = "reports";
+  run->add_option("scenes", targets, "scene names or paths to .toml files");
+  run->add_option("--engine", engines, "only these profiles (repeatable), plus the references their checks need");
+  run->add_option("--out", out, "report folder")->capture_default_str();
+  RunOptions runOptions;
+  runOptions.jobs = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  run->add_option("-j,--jobs", runOptions.jobs, "cases run at once, each in its own worker process")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            return v.find_first_not_of("0123456789") == std::string::npos && v.find_first_not_of('0') != std::string::npos
+                       ? std::string()
+                       : "must be at least 1, found " + v;
+          },
+          "N >= 1"))
+      ->capture_default_str();
+  run->add_flag("--in-process", runOptions.inProcess,
+                "run the cases in this process, one after the other (for gdb; no crash isolation)");
+  CLI::App* bench = app.add_subcommand("bench", "cost per body per step of each engine on N spheres in a box, or N 2D boxes in a container");
+  BenchOptions benchOptions;
+  // Their values are checked by checkBenchOptions (plain messages, every problem at once), not by CLI11.
+  bench->add_option("--sizes", benchOptions.sizes, "numbers of bodies, 1 to 1000000")->delimiter(',')->capture_default_str();
+  bench->add_option("--engines", benchOptions.engines, "core:grid core:sap core:brute bullet ode box2d")->delimiter(',');
+  bench->add_option("--steps", benchOptions.steps, "measured steps per phase, 1 to 100000")->capture_default_str();
+  bench->add_option("--out", benchOptions.out, "folder for bench.md and bench.csv (bench_boxes.* for boxes)")
+      ->capture_default_str();
+  bench->add_option("--scenario", benchOptions.scenario, "spheres (3D, against Bullet) or boxes (2D, against Box2D)")
+      ->capture_default_str();
+  CLI::App* verify = app.add_subcommand("verify", "grade a trajectory CSV written by your own solver against a scene's checks");
+  VerifyOptions verifyOptions;
+  verify->add_option("--scene", verifyOptions.scene, "scene name or path to a .toml file")->required();
+  verify->add_option("--trajectory", verifyOptions.trajectory, "CSV with columns t,body,x,y (optional z,vx,vy,vz,angle,omega)")
+      ->required();
+  verify->add_option("--as", verifyOptions.as, "the scheme your solver implements: core (F4, explicit) or core-symplectic")
+      ->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    const std::vector<std::string> rest = app.remaining();
+    if (app.get_subcommands().empty() && !rest.empty() && rest.front().rfind("-", 0) != 0)
+      std::cerr << "(command line):1:1: unknown command '" << rest.front() << "'; the commands are list, run, bench and verify\n";
+    else
+      std::cerr << "(command line):1:1: " << e.what() << "\n";
+    std::cerr << "crosscheck: bad input, nothing was run or written\n";
+    return 4;
+  }
+  for (int sig : kStopSignals) std::signal(sig, onStopSignal);
+  std::signal(SIGXFSZ, SIG_IGN);  // a file size limit (ulimit -f) is then EFBIG from write(), reported, not a kill
+  try {
+    if (*list) return listCommand(scenesDir);
+    if (*bench) return runBench(benchOptions);
+    if (*verify) {
+      verifyOptions.scenesDir = scenesDir;
+      return runVerify(verifyOptions, std::cout);
+    }
+    return runCommand(targets, engines, out, scenesDir, runOptions);
+  } catch (const InputError& e) {
+    for (const std::string& m : e.messages()) std::cerr << m << "\n";
+    std::cerr << "crosscheck: bad input, nothing was run or written\n";
+    return 4;
+  } catch (const std::exception& e) {
+    std::cerr << "crosscheck: internal error: " << e.what() << "\n";
+    return 3;
+  }
+}

@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: MIT
+// The teaching oracle (see verify.h).
+#include "crosscheck/cli/verify.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "crosscheck/scene/names.h"
+#include "crosscheck/scene/loader.h"
+#include "crosscheck/report/report.h"
+#include "crosscheck/scene/suite.h"
+#include "crosscheck/scene/trajectory_csv.h"
+
+namespace pba::crosscheck {
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string other(const std::string& as) { return as == "core" ? "core-symplectic" : "core"; }
+
+// What a failed check of this metric usually means when no model explains the trajectory better.
+std::string metricHint(const std::string& metric) {
+  if (metric == "apex_heights" || metric == "rebound_velocity")
+    return "look at the bounce: F11 reverses only the normal part of the velocity and scales it by e "
+           "(v_new = v_T - e v_N), and F12 puts the point back on the free side by (1 + e) times its depth";
+  if (metric == "rest_height" || metric == "time_to_rest" || metric == "max_penetration")
+    return "look at the position correction (F12, F15, F28): after the impulse the body must be back on the free "
+           "side, or it sinks a little every step";
+  if (metric == "trajectory" || metric == "energy_drift" || metric == "angle")
+    return "look at the integration step (F4: v += F/m dt and x += v_old dt; forces F6, F7 summed first) and at "
+           "the time step";
+  if (metric == "final_velocity" || metric == "total_momentum_change" || metric == "total_energy_change")
+    return "look at the pair impulse (F14, F27): equal and opposite, along the unit normal, only while approaching";
+  return "compare your trajectory with reports/trajectories/<scene>/" + std::string("core.csv") + " step by step";
+}
+
+std::string formatDistance(double d) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", d);
+  return b;
+}
+}  // namespace
+
+std::vector<HintModel> hintModels(const std::string& as) {
+  const std::string o = other(as);
+  return {
+      {as, "your trajectory follows the course's scheme (" + as + ") closely; the difference is in a detail"},
+      {o, as == "core" ? "your positions move with the NEW velocity (x += v_new dt, semi-implicit Euler); the "
+                         "course's F4 moves them with the old one: x += v_old dt, then v += F/m dt (or grade it "
+                         "with --as core-symplectic)"
+                       : "your positions move with the OLD velocity (F4, explicit Euler: x += v_old dt); "
+                         "semi-implicit Euler updates v first and moves x with the new v (or grade it with --as core)"},
+      {"core-printed", "you used a formula as printed where FORMULAS.md corrects it (F14 applied to separating "
+                       "spheres, F15 along N/(N.N), F23/F27 omega += PG x jN, F28's mass weights swapped)"},
+      {as + "+no-correction", "no position correction after the impulse (F12 for planes, F15 or F28 for pairs): the "
+                              "body stays behind the plane, or inside the other body, until its velocity carries it out"},
+      {as + "+whole-restitution", "restitution on the wrong component: F11 reverses and scales only the normal "
+                                  "velocity, v_new = v_T - e v_N; reversing the whole velocity also turns the "
+                                  "tangential motion back"},
+  };
+}
+
+double rmsDistance(const Trajectory& a, const Trajectory& b) {
+  if (!a.ok() || !b.ok() || a.bodyCount != b.bodyCount) return kNaN;
+  const std::size_t n = std::min(a.sampleCount(), b.sampleCount());
+  double sum = 0.0;
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t i = 0; i < a.bodyCount; ++i) sum += (a.at(k, i).position - b.at(k, i).position).squaredNorm();
+  return n ? std::sqrt(sum / static_cast<double>(n * a.bodyCount)) : kNaN;
+}
+
+int runVerify(const VerifyOptions& o, std::ostream& out) {
+  if (o.as != "core" && o.as != "core-symplectic")
+    throw InputError({"(command line):1:1: --as: expected core or core-symplectic, found '" + o.as + "'"});
+  const std::vector<SceneFile> files = loadSuite({o.scene}, o.scenesDir);
+  const SceneFile& file = files.front();
+  const Scene& scene = file.scene;
+  const Trajectory mine = readTrajectoryCsv(o.trajectory, scene, o.as);
+
+  RunCache runs(scene);
+  runs.inject(o.as, mine);
+  out << "verify: " << o.trajectory << " as '" << o.as << "' on scene " << scene.name << " (" << scene.title
+      << "), dt = " << formatNumber(scene.timeStep) << " s, " << scene.stepCount << " steps\n";
+
+  // The nearest model of the whole run: the hint for the failures of checks on trajectories.
+  std::string nearest, nearestCause;
+  double best = std::numeric_limits<double>::infinity(), asDistance = kNaN;
+  std::vector<std::pair<std::string, double>> distances;
+  for (const HintModel& m : hintModels(o.as)) {
+    const Trajectory model = runProfile(scene, m.engine);
+    const double d = rmsDistance(mine, model);
+    distances.emplace_back(m.engine, d);
+    if (m.engine == o.as) asDistance = d;
+    if (d < best) best = d, nearest = m.engine, nearestCause = m.cause;
+  }
+
+  int judged = 0, failed = 0, skipped = 0;
+  const std::vector<std::string> selected = {o.as};
+  for (std::size_t i = 0; i < file.checks.size(); ++i) {
+    const CheckSpec& c = file.checks[i];
+    const bool judges = std::find(c.profiles.begin(), c.profiles.end(), o.as) != c.profiles.end();
+    const bool shows = std::find(c.info.begin(), c.info.end(), o.as) != c.info.end();
+    if (!judges && !shows) continue;
+    const std::vector<Row> rows = evaluateCheck(file, i, runs, selected);
+    out << "\ncheck " << i + 1 << ": " << c.metric << (c.body.empty() ? "" : " of " + c.body) << " "
+        << (c.mode == CheckMode::Differ ? "must differ from " : "against ")
+        << (c.reference.empty() ? c.expected : c.reference) << (c.until > 0 ? " (up to t = " + formatNumber(c.until) + " s)" : "")
+        << ", tolerance " << c.tolerance << (shows ? " [shown, not judged]" : "") << "\n  why: " << c.why << "\n";
+    bool checkFailed = false;
+    for (const Row& r : rows) {
+      out << "  " << r.verdict << "  " << r.quantity << ": measured " << formatNumber(r.measured) << ", reference "
+          << formatNumber(r.reference) << ", deviation " << formatNumber(r.deviation) << ", tolerance "
+          << formatNumber(r.tolerance) << (r.unit.empty() ? "" : " " + r.unit) << (r.note.empty() ? "" : " (" + r.note + ")")
+          << "\n";
+      if (r.verdict == "fail" || r.verdict == "error" || r.verdict == "diverged") checkFailed = true;
+      if (r.verdict == "n/a") ++skipped;
+    }
+    if (!judges) continue;
+    ++judged;
+    if (!checkFailed) continue;
+    ++failed;
+    // The hint: the nearest model, when it explains the run better than the scheme the check expects.
+    if (nearest != o.as && best < 0.5 * asDistance)
+      out << "  hint: " << nearestCause << " (your run is " << formatDistance(best) << " m RMS from " << nearest
+          << ", " << formatDistance(asDistance) << " m from " << o.as << ")\n";
+    else
+      out << "  hint: " << metricHint(c.metric) << "\n";
+  }
+  out << "\nnearest models (RMS distance of positions over the run):";
+  for (const auto& [engine, d] : distances) out << " " << engine << " " << formatDistance(d) << " m;";
+  out << "\nverify: " << judged - failed << " passed, " << failed << " failed, " << skipped << " n/a\n";
+  return failed ? 1 : 0;
+}
+
+}  // namespace pba::crosscheck

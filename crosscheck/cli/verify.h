@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: MIT
+// `crosscheck verify`: the teaching oracle. Grades a trajectory written by someone else's solver against a
+// scene's checks, as if it were one of the core profiles, and names the most likely cause of each failure.
+#pragma once
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "crosscheck/run/runner.h"
+
+namespace pba::crosscheck {
+
+struct VerifyOptions {
+  std::string scene;              ///< a scene name of the suite, or a path to a .toml file
+  std::string trajectory;         ///< the CSV written by the solver under test (trajectory_csv.h)
+  std::string as = "core";        ///< the profile whose checks judge it: core (F4) or core-symplectic
+  std::string scenesDir;
+};
+
+/// A model of what the solver under test may have done: a core profile, or core with a classic mistake.
+struct HintModel {
+  std::string engine;             ///< makeCoreEngine name, e.g. "core-symplectic", "core+no-correction"
+  std::string cause;              ///< the hint printed when the trajectory is closest to this model
+};
+
+/// The models compared with the trajectory when `as` is the profile it should match.
+std::vector<HintModel> hintModels(const std::string& as);
+
+/// RMS distance between the positions of two runs over their common samples, m (NaN if either did not run).
+double rmsDistance(const Trajectory& a, const Trajectory& b);
+
+/// Runs verify; writes the report to `out`. Returns 0 (every check passes), 1 (a check failed); throws
+/// InputError for bad input (exit 4).
+int runVerify(const VerifyOptions& options, std::ostream& out);
+
+}  // namespace pba::crosscheck

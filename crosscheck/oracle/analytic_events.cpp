@@ -1,0 +1,167 @@
+// SPDX-License-Identifier: MIT
+// Contact instants from closed forms: pairs (relative motion is linear: gravity cancels), planes (a
+// quadratic), triangles (the plane's roots, then the inside test), static spheres (a quartic, bracketed on a
+// fine grid then bisected to rounding).
+#include "crosscheck/oracle/analytic_events.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "core/collision/sphere_sphere.h"
+
+namespace pba::crosscheck {
+namespace {
+constexpr double kNone = std::numeric_limits<double>::infinity();
+enum Kind { kPair = 0, kPlane = 1, kSphere = 2, kTriangle = 3 };
+
+Vec3 ballistic(const BodyState& s, const Vec3& g, double tau) { return s.position + s.velocity * tau + 0.5 * tau * tau * g; }
+
+// First τ ≥ 0 with s0 + u τ + ½ a τ² = 0 while moving to s < 0; kNone if none (touching and approaching is 0).
+double quadraticContact(double s0, double u, double a) {
+  if (s0 <= 0.0) return u < 0.0 ? 0.0 : kNone;
+  std::vector<double> roots;
+  if (a == 0.0) {
+    if (u != 0.0) roots.push_back(-s0 / u);
+  } else {
+    const double disc = u * u - 2.0 * a * s0;
+    if (disc < 0.0) return kNone;
+    const double q = -(u + std::copysign(std::sqrt(disc), u));
+    roots = {q / a, q != 0.0 ? 2.0 * s0 / q : q / a};
+  }
+  double best = kNone;
+  for (double r : roots)
+    if (r >= 0.0 && u + a * r < 0.0) best = std::min(best, r);
+  return best;
+}
+
+// Pair: |d0 + w τ| = R with d0·w < 0; relative motion is linear because both fall alike.
+double pairContact(const Vec3& d0, const Vec3& w, double R) {
+  const double b = d0.dot(w), c = d0.squaredNorm() - R * R, a = w.squaredNorm();
+  if (b >= 0.0) return kNone;
+  if (c <= 0.0) return 0.0;
+  const double disc = b * b - a * c;
+  if (disc < 0.0) return kNone;
+  return c / (-b + std::sqrt(disc));  // the smaller root, in its stable form
+}
+}  // namespace
+
+bool EventSimulation::fits(const Scene& scene, std::string* why) {
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+    if (scene.dampingOf(i) > 0.0) return *why = "no closed form for contacts under F7 drag", false;
+  }
+  if (scene.bodies.size() > kMaxBodies)
+    return *why = "the event-exact oracle follows at most " + std::to_string(kMaxBodies) + " bodies", false;
+  return true;
+}
+
+void EventSimulation::build(const Scene& scene, double horizon) {
+  scene_ = scene;
+  Snapshot s{0.0, {}};
+  for (const Body& b : scene.bodies) s.bodies.push_back({b.position, b.velocity, 0.0, 0.0});
+  snapshots_ = {s};
+  while (true) {
+    int kind = 0;
+    std::size_t a = 0, b = 0;
+    const double tau = nextEvent(snapshots_.back(), horizon - snapshots_.back().t, &kind, &a, &b);
+    if (tau == kNone) return;
+    if (snapshots_.size() > kMaxEvents)
+      throw std::invalid_argument("more than " + std::to_string(kMaxEvents) + " contact events before t = " +
+                                  std::to_string(snapshots_.back().t) + " s (Zeno bounces?): no event-exact answer");
+    Snapshot next{snapshots_.back().t + tau, snapshots_.back().bodies};
+    for (BodyState& st : next.bodies) {
+      st.position = ballistic(st, scene.gravity, tau);
+      st.velocity += scene.gravity * tau;
+    }
+    apply(next, kind, a, b);
+    snapshots_.push_back(std::move(next));
+  }
+}
+
+double EventSimulation::nextEvent(const Snapshot& s, double horizon, int* kind, std::size_t* a, std::size_t* b) const {
+  const Scene& sc = scene_;
+  double best = kNone;
+  auto consider = [&](double tau, int k, std::size_t i, std::size_t j) {
+    if (tau <= horizon && tau < best) best = tau, *kind = k, *a = i, *b = j;
+  };
+  for (std::size_t i = 0; i < s.bodies.size(); ++i) {
+    const BodyState& bi = s.bodies[i];
+    const double r = sc.bodies[i].radius;
+    for (std::size_t j = i + 1; j < s.bodies.size(); ++j) {
+      if (r == 0.0 && sc.bodies[j].radius == 0.0) continue;  // two points never meet
+      consider(pairContact(s.bodies[j].position - bi.position, s.bodies[j].velocity - bi.velocity, r + sc.bodies[j].radius),
+               kPair, i, j);
+    }
+    for (std::size_t k = 0; k < sc.planes.size(); ++k) {
+      const Plane& p = sc.planes[k];
+      consider(quadraticContact((bi.position - p.point).dot(p.normal) - r, bi.velocity.dot(p.normal), sc.gravity.dot(p.normal)),
+               kPlane, i, k);
+    }
+    for (std::size_t k = 0; k < sc.triangles.size(); ++k) {  // the plane's crossing, then the inside test
+      const Triangle& t = sc.triangles[k];
+      const Vec3 n = t.normal();
+      const double tau = quadraticContact((bi.position - t.a).dot(n) - r, bi.velocity.dot(n), sc.gravity.dot(n));
+      if (tau != kNone && projectsInsideTriangle(ballistic(bi, sc.gravity, tau), t.a, t.b, t.c)) consider(tau, kTriangle, i, k);
+    }
+    for (std::size_t k = 0; k < sc.staticSpheres.size(); ++k) {
+      const StaticSphere& ss = sc.staticSpheres[k];
+      auto f = [&](double tau) { return (ballistic(bi, sc.gravity, tau) - ss.center).norm() - ss.radius - r; };
+      const Vec3 d = bi.position - ss.center;
+      if (f(0.0) <= 0.0) {
+        if (d.dot(bi.velocity) < 0.0) consider(0.0, kSphere, i, k);
+        continue;
+      }
+      // Bracket the first sign change on a grid finer than a step, then bisect to rounding.
+      const double h = sc.timeStep / 8.0, end = std::min(horizon, best);
+      for (double t0 = 0.0; t0 < end; t0 += h) {
+        if (f(std::min(t0 + h, end)) > 0.0) continue;
+        double lo = t0, hi = std::min(t0 + h, end);
+        for (int it = 0; it < 200 && hi - lo > 0.0; ++it) {
+          const double mid = 0.5 * (lo + hi);
+          if (mid <= lo || mid >= hi) break;
+          (f(mid) > 0.0 ? lo : hi) = mid;
+        }
+        consider(hi, kSphere, i, k);
+        break;
+      }
+    }
+  }
+  return best;
+}
+
+void EventSimulation::apply(Snapshot& s, int kind, std::size_t a, std::size_t b) const {
+  const Scene& sc = scene_;
+  BodyState& p = s.bodies[a];
+  if (kind == kPair) {
+    // F14 along the unit normal at the contact instant (the printed N, normalised): exact for spheres.
+    BodyState& q = s.bodies[b];
+    const Vec3 n = (q.position - p.position).normalized();
+    const double ia = 1.0 / sc.bodies[a].mass, ib = 1.0 / sc.bodies[b].mass;
+    const double e = sc.material(sc.bodies[a].name, sc.bodies[b].name).restitution;
+    const double j = -(1.0 + e) * (q.velocity - p.velocity).dot(n) / (ia + ib);
+    p.velocity -= j * ia * n;
+    q.velocity += j * ib * n;
+    return;
+  }
+  const bool plane = kind == kPlane, triangle = kind == kTriangle;
+  const Vec3 n = plane ? sc.planes[b].normal
+                       : (triangle ? sc.triangles[b].normal() : Vec3((p.position - sc.staticSpheres[b].center).normalized()));
+  const std::string& other = plane ? sc.planes[b].name : (triangle ? sc.triangles[b].name : sc.staticSpheres[b].name);
+  const double e = sc.material(sc.bodies[a].name, other).restitution;
+  p.velocity -= (1.0 + e) * p.velocity.dot(n) * n;  // F11 at the exact instant
+}
+
+std::vector<BodyState> EventSimulation::at(double t) const {
+  auto it = std::upper_bound(snapshots_.begin(), snapshots_.end(), t, [](double v, const Snapshot& s) { return v < s.t; });
+  const Snapshot& s = *(it == snapshots_.begin() ? it : it - 1);
+  std::vector<BodyState> out = s.bodies;
+  const double tau = t - s.t;
+  for (BodyState& st : out) {
+    st.position = ballistic(st, scene_.gravity, tau);
+    st.velocity += scene_.gravity * tau;
+  }
+  return out;
+}
+
+}  // namespace pba::crosscheck

@@ -1,0 +1,375 @@
+// SPDX-License-Identifier: MIT
+// index.html: the report as one self-contained page (DESIGN.md "Reports"). Every text that comes from a file is
+// escaped; the replay data is sampled to a fixed budget so the page stays small; no network is needed to open it.
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <set>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "crosscheck/scene/names.h"
+#include "crosscheck/report/errata.h"
+#include "crosscheck/run/profile_registry.h"
+#include "crosscheck/report/report.h"
+#include "crosscheck/report/report_assets.h"  // generated from report_assets/: kReportCss, kReportJs
+
+namespace pba::crosscheck {
+namespace {
+using Json = nlohmann::ordered_json;
+
+std::string esc(const std::string& s) {
+  std::string o;
+  o.reserve(s.size());
+  for (char c : s) {
+    switch (c) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      case '\'': o += "&#39;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
+// Class of a verdict's cell: colour plus the verdict's own text, never colour alone.
+std::string verdictClass(const std::string& v) {
+  if (v == "pass") return "v-pass";
+  if (v == "fail") return "v-fail";
+  if (v == "info") return "v-info";
+  if (v == "diverged" || v == "error") return "v-error";
+  return "v-na";
+}
+
+// ---- Replay data -------------------------------------------------------------------------------------------------
+
+// Numbers of the replay data for one scene, all profiles together (about 3 characters each once delta-encoded):
+// frames are dropped evenly until the scene fits. A scene of many bodies keeps at least kMinFrames frames.
+constexpr double kReplayBudget = 24000;
+constexpr int kMaxFrames = 600;       // 60 frames per simulated second, up to 10 s
+constexpr int kMinFrames = 30;
+// Canvas width: up to six views on a row of a 1400 px page, 180 to 300 px each.
+double canvasWidth(std::size_t views) { return std::clamp(1300.0 / static_cast<double>(std::min<std::size_t>(views, 6)) - 14.0, 180.0, 300.0); }
+constexpr double kQuanta = 2000;      // positions in units of the view's size / kQuanta (0.15 px)
+constexpr double kAngleQuantum = 0.002;  // rad
+
+double boundingRadius(const Body& b) {
+  if (b.shape == Shape::Sphere) return b.radius;
+  double r = 0.0;
+  for (const Vec2& v : outline(b)) r = std::max(r, v.norm());
+  return r;
+}
+
+std::string shortNumber(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", std::fabs(v) < 1e-12 ? 0.0 : v);
+  return b;
+}
+Json num(double v) { return std::strtod(shortNumber(v).c_str(), nullptr); }  // dumped as its 6 digits
+
+struct View {
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  void add(double x, double y, double r) {
+    x0 = std::min(x0, x - r), x1 = std::max(x1, x + r), y0 = std::min(y0, y - r), y1 = std::max(y1, y + r);
+  }
+};
+
+struct Replay {
+  Json data;
+  int frames = 0, stride = 1, width = 0, height = 0;
+  std::vector<const Trajectory*> runs;
+};
+
+Replay buildReplay(const SceneResult& r) {
+  Replay rp;
+  const Scene& sc = r.file.scene;
+  for (const Trajectory& tr : r.runs)
+    if (tr.ok() && tr.sampleCount() > 0 && tr.bodyCount == sc.bodies.size()) rp.runs.push_back(&tr);
+  if (rp.runs.empty() || sc.bodies.empty()) return rp;
+  const std::size_t n = sc.bodies.size(), k = sc.hasRigid2D() ? 3 : 2;
+  std::size_t steps = rp.runs.front()->sampleCount() - 1;
+  for (const Trajectory* tr : rp.runs) steps = std::min(steps, tr->sampleCount() - 1);
+  const double perFrame = static_cast<double>(rp.runs.size() * n * k);
+  const int wanted = std::min<int>(kMaxFrames, static_cast<int>(std::ceil(sc.duration() * 60.0)) + 1);
+  const int frames = std::max(kMinFrames, std::min(wanted, static_cast<int>(kReplayBudget / perFrame)));
+  rp.stride = std::max<int>(1, static_cast<int>(std::ceil(static_cast<double>(steps) / std::max(1, frames - 1))));
+  rp.frames = static_cast<int>(steps / static_cast<std::size_t>(rp.stride)) + 1;
+
+  // The view: everything that moves or stands, over every sampled frame of every run.
+  View v;
+  for (const Trajectory* tr : rp.runs)
+    for (int f = 0; f < rp.frames; ++f)
+      for (std::size_t b = 0; b < n; ++b) {
+        const BodyState& s = tr->at(static_cast<std::size_t>(f * rp.stride), b);
+        v.add(s.position.x(), s.position.y(), boundingRadius(sc.bodies[b]));
+      }
+  for (const StaticSphere& s : sc.staticSpheres) v.add(s.center.x(), s.center.y(), s.radius);
+  for (const Triangle& t : sc.triangles)
+    for (const Vec3& p : {t.a, t.b, t.c}) v.add(p.x(), p.y(), 0.0);
+  for (const Spring& s : sc.springs)
+    if (s.anchored()) v.add(s.anchor.x(), s.anchor.y(), 0.0);
+  double w = v.x1 - v.x0, h = v.y1 - v.y0;
+  const double extent = std::max({w, h, 1e-3});
+  v.x0 -= 0.06 * extent, v.x1 += 0.06 * extent, v.y0 -= 0.06 * extent, v.y1 += 0.06 * extent;
+  w = v.x1 - v.x0, h = v.y1 - v.y0;
+  // One scale on both axes; a flat or tall view is widened about its middle to a canvas of sensible shape.
+  const double aspect = std::clamp(h / w, 0.3, 1.6);
+  if (h < aspect * w) v.y0 -= (aspect * w - h) / 2, v.y1 += (aspect * w - h) / 2, h = aspect * w;
+  if (w < h / aspect) v.x0 -= (h / aspect - w) / 2, v.x1 += (h / aspect - w) / 2, w = h / aspect;
+  rp.width = static_cast<int>(canvasWidth(rp.runs.size()));
+  rp.height = static_cast<int>(std::lround(rp.width * h / w));
+  const double q = num(std::max(w, h) / kQuanta).get<double>();  // as the page reads it
+
+  Json& d = rp.data;
+  d["scene"] = sc.name;
+  d["frames"] = rp.frames;
+  d["frameDt"] = num(rp.stride * sc.timeStep);
+  d["view"] = {num(v.x0), num(v.y0), num(v.x1), num(v.y1)};
+  d["q"] = num(q);
+  d["aq"] = kAngleQuantum;
+  d["k"] = k;
+  d["bodies"] = Json::array();
+  for (const Body& b : sc.bodies) {
+    if (b.shape == Shape::Particle) d["bodies"].push_back({{"s", "dot"}});
+    else if (b.shape == Shape::Sphere) d["bodies"].push_back({{"s", "circle"}, {"r", num(b.radius)}});
+    else {
+      Json vs = Json::array();
+      for (const Vec2& p : outline(b)) vs.push_back(num(p.x())), vs.push_back(num(p.y()));
+      d["bodies"].push_back({{"s", "poly"}, {"v", vs}});
+    }
+  }
+  d["planes"] = Json::array();
+  for (const Plane& p : sc.planes) {
+    const double nx = p.normal.x(), ny = p.normal.y(), len = std::hypot(nx, ny);
+    if (len < 1e-9) continue;  // parallel to the view (a front or back wall)
+    d["planes"].push_back({num(p.point.x()), num(p.point.y()), num(nx / len), num(ny / len)});
+  }
+  d["spheres"] = Json::array();
+  for (const StaticSphere& s : sc.staticSpheres) d["spheres"].push_back({num(s.center.x()), num(s.center.y()), num(s.radius)});
+  d["triangles"] = Json::array();
+  for (const Triangle& t : sc.triangles)
+    d["triangles"].push_back({num(t.a.x()), num(t.a.y()), num(t.b.x()), num(t.b.y()), num(t.c.x()), num(t.c.y())});
+  auto bodyIndex = [&](const std::string& name) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (sc.bodies[i].name == name) return static_cast<int>(i);
+    return -1;
+  };
+  d["springs"] = Json::array();
+  for (const Spring& s : sc.springs) {
+    if (s.anchored()) d["springs"].push_back({bodyIndex(s.first), -1, num(s.anchor.x()), num(s.anchor.y())});
+    else d["springs"].push_back({bodyIndex(s.first), bodyIndex(s.second)});
+  }
+  d["runs"] = Json::array();
+  for (const Trajectory* tr : rp.runs) {
+    // Frame-major, k channels per body (x, y, angle), each the change since the previous frame in quanta.
+    Json values = Json::array();
+    std::vector<long long> last(n * k, 0);
+    for (int f = 0; f < rp.frames; ++f)
+      for (std::size_t b = 0; b < n; ++b) {
+        const BodyState& s = tr->at(static_cast<std::size_t>(f * rp.stride), b);
+        const double channel[3] = {s.position.x() / q, s.position.y() / q, s.angle / kAngleQuantum};
+        for (std::size_t j = 0; j < k; ++j) {
+          const long long now = std::llround(channel[j]);
+          values.push_back(now - last[b * k + j]);
+          last[b * k + j] = now;
+        }
+      }
+    d["runs"].push_back({{"profile", tr->profile}, {"colour", profileColour(tr->profile)}, {"d", std::move(values)}});
+  }
+  return rp;
+}
+
+// ---- Page sections -----------------------------------------------------------------------------------------------
+
+std::string headerHtml(const std::vector<SceneResult>& results) {
+  const Tally t = tally(results);
+  std::string s = "<header><h1>Crosscheck report</h1>\n<p>Generated by <code>crosscheck run</code>; never edited by "
+                  "hand. Formula ids (F1–F29) refer to the course's <code>FORMULAS.md</code>. The same results as "
+                  "<code>summary.md</code>, <code>checks.csv</code> and <code>results.json</code> beside this file.</p>\n";
+  s += "<p class=\"tally\"><code>crosscheck: " + std::to_string(t.passed) + " passed, " + std::to_string(t.failed) +
+       " failed, " + std::to_string(t.skipped) +
+       " skipped</code> (counted per check and profile; <em>info</em> rows are reported, not judged).</p>\n"
+       "<p>How to read it: the matrix gives each scene's verdict per engine profile; a scene's section then says what it "
+       "teaches, replays every profile side by side, plots the trajectories, and lists every check with the reason for "
+       "its tolerance. After the scenes: <a href=\"#errata\">the errata</a> (the course's printed formulas against the "
+       "corrected ones, measured) and <a href=\"#profiles\">the profiles and their settings</a>.</p>\n</header>\n";
+  return s;
+}
+
+std::string profilesHtml(const std::vector<SceneResult>& results) {
+  std::string s = "<section id=\"profiles\"><h2>Profiles and their settings</h2>\n<table class=\"profiles\"><thead><tr><th>profile</th>"
+       "<th>what it is</th><th>settings</th></tr></thead><tbody>\n";
+  for (const auto& [p, settings] : profileSettings(results)) {
+    s += "<tr><td><span class=\"swatch\" style=\"background:" + std::string(profileColour(p)) + "\"></span><code>" +
+         esc(p) + "</code></td><td>" + esc(profileInfo(p).description) + "</td><td><details><summary>settings</summary>" +
+         esc(settings) + "</details></td></tr>\n";
+  }
+  return s + "</tbody></table></section>\n";
+}
+
+std::string matrixHtml(const std::vector<SceneResult>& results) {
+  const std::vector<std::string> shown = shownProfiles(results);
+  std::string s = "<section id=\"matrix-section\"><h2>Scene × profile</h2>\n<p>Each cell: the worst verdict of the "
+                  "profile's checks in that scene and, in brackets, its worst |deviation| / tolerance (1.00 = at the "
+                  "edge of the tolerance). <span class=\"v-pass key\">pass</span> <span class=\"v-fail key\">FAIL</span> "
+                  "<span class=\"v-info key\">info: reported, not judged</span> <span class=\"v-error key\">diverged / "
+                  "error</span> <span class=\"v-na key\">n/a: the engine cannot express the scene</span></p>\n"
+                  "<div class=\"scroll\"><table id=\"matrix\"><thead><tr><th>scene</th>";
+  for (const std::string& p : shown) s += "<th>" + esc(p) + "</th>";
+  s += "</tr></thead><tbody>\n";
+  for (const SceneResult& r : results) {
+    const std::string& name = r.file.scene.name;
+    s += "<tr data-scene=\"" + esc(name) + "\"><th><a href=\"#" + esc(name) + "\">" + esc(name) + "</a></th>";
+    for (const std::string& p : shown) {
+      const MatrixCell c = matrixCell(r, p);
+      s += "<td class=\"" + verdictClass(c.verdict) + "\">" + esc(c.label()) + "</td>";
+    }
+    s += "</tr>\n";
+  }
+  return s + "</tbody></table></div></section>\n";
+}
+
+std::string errataHtml(const std::vector<SceneResult>& results) {
+  std::string s = "<section id=\"errata\"><h2>Errata: the printed formulas against the corrected ones</h2>\n<p>Where "
+                  "<code>FORMULAS.md</code> corrects the course, <code>core-printed</code> runs the formula as printed "
+                  "and a <em>differ</em> check pins the difference as a fact; the corrected form runs in "
+                  "<code>core</code> (<code>core-rk4</code> for the spring and the orbit, whose explicit-Euler errors "
+                  "are its own).</p>\n<div class=\"scroll\"><table class=\"errata\"><thead><tr><th>id</th><th>what</th>"
+                  "<th>as printed</th><th>corrected</th><th>scene</th><th>printed form (core-printed)</th><th>corrected "
+                  "form</th></tr></thead><tbody>\n";
+  for (const Erratum& e : errata()) {
+    s += "<tr><td>" + esc(e.id) + "</td><td>" + esc(e.what) + "</td><td><code>" + esc(e.printed) + "</code></td><td><code>" +
+         esc(e.corrected) + "</code></td><td><a href=\"#" + esc(e.scene) + "\">" + esc(e.scene) + "</a></td><td>" +
+         esc(erratumMeasured(results, e, true)) + "</td><td>" + esc(erratumMeasured(results, e, false)) + "</td></tr>\n";
+  }
+  return s + "</tbody></table></div></section>\n";
+}
+
+std::string replayHtml(const SceneResult& r, const Replay& rp) {
+  const Scene& sc = r.file.scene;
+  std::string s;
+  if (rp.runs.empty()) return "<p class=\"sampling\">No replay: no profile ran this scene to the end.</p>\n";
+  s += "<div class=\"replay\" data-scene=\"" + esc(sc.name) + "\" data-frame=\"0\" data-frames=\"" +
+       std::to_string(rp.frames) + "\">\n<div class=\"controls\"><button type=\"button\" class=\"play\">Play</button> "
+       "<input type=\"range\" class=\"time\" min=\"0\" max=\"" + std::to_string(rp.frames - 1) +
+       "\" value=\"0\" step=\"1\" aria-label=\"time\"> <label>speed <select class=\"speed\">";
+  for (const char* speed : {"0.1", "0.25", "0.5", "1", "2", "4"})
+    s += std::string("<option value=\"") + speed + "\"" + (std::string(speed) == "1" ? " selected" : "") + ">" + speed + "×</option>";
+  s += "</select></label> <span class=\"clock\">t = 0 s</span></div>\n<div class=\"views\">";
+  for (const Trajectory* tr : rp.runs) {
+    const MatrixCell c = matrixCell(r, tr->profile);
+    s += "<figure><canvas width=\"" + std::to_string(rp.width) + "\" height=\"" + std::to_string(rp.height) +
+         "\" aria-label=\"replay of " + esc(tr->profile) + "\"></canvas><figcaption><span class=\"swatch\" style=\"background:" +
+         profileColour(tr->profile) + "\"></span>" + esc(tr->profile) + " <span class=\"" + verdictClass(c.verdict) +
+         " key\">" + esc(c.label()) + "</span></figcaption></figure>";
+  }
+  s += "</div>\n<p class=\"sampling\">Seen along −z, the same scale in every view. One frame every " +
+       shortNumber(rp.stride * sc.timeStep) + " s (" + std::to_string(rp.stride) + " step" + (rp.stride > 1 ? "s" : "") +
+       "), " + std::to_string(rp.frames) + " frames, positions to " + shortNumber(100.0 / kQuanta) +
+       " % of the view: a replay to look at; the checks use every step.";
+  s += "</p>\n";
+  std::string failed, cannot;
+  std::size_t cannotCount = 0;
+  for (const Trajectory& tr : r.runs) {
+    if (tr.ok()) continue;
+    const std::string item = "<li><code>" + esc(tr.profile) + "</code>: " + esc(tr.message) + "</li>";
+    if (tr.status == RunStatus::Diverged || tr.status == RunStatus::Error) failed += item;
+    else cannot += item, ++cannotCount;
+  }
+  if (!failed.empty()) s += "<ul class=\"notes\">" + failed + "</ul>\n";
+  if (cannotCount)
+    s += "<details class=\"sampling\"><summary>Not shown: " + std::to_string(cannotCount) + " profile" +
+         (cannotCount > 1 ? "s" : "") + " did not run this scene (why)</summary><ul>" + cannot + "</ul></details>\n";
+  return s + "</div>\n";
+}
+
+std::string checkHtml(const SceneResult& r, std::size_t i) {
+  const CheckSpec& c = r.file.checks[i];
+  std::string head = "Check " + std::to_string(i + 1) + ": <code>" + esc(c.metric) + "</code> of " +
+                     (c.body.empty() ? std::string("all bodies") : "<code>" + esc(c.body) + "</code>") + " " +
+                     (c.mode == CheckMode::Differ ? "must <strong>differ</strong> from " : "against ") +
+                     (c.reference.empty() ? "<code>" + esc(c.expected) + "</code>"
+                                          : "<code>" + esc(c.reference) + "</code>" +
+                                                (c.expected.empty() ? "" : " (expected <code>" + esc(c.expected) + "</code>)")) +
+                     (c.offset.empty() ? "" : ", expected offset <code>" + esc(c.offset) + "</code>" + (c.metric == "angle" ? " rad" : " m along g")) +
+                     (c.until > 0.0 ? ", on the runs up to t = " + formatNumber(c.until) + " s" : "") +
+                     ", tolerance <code>" + esc(c.tolerance) + "</code>";
+  std::string s = "<div class=\"check\"><h3>" + head + "</h3>\n<p class=\"why\">Why this tolerance: " + esc(c.why) + "</p>\n";
+  s += "<div class=\"scroll\"><table class=\"checks\"><thead><tr><th>profile</th><th>quantity</th><th>measured</th><th>reference"
+       "</th><th>deviation</th><th>tolerance</th><th>unit</th><th>verdict</th></tr></thead><tbody>\n";
+  std::set<std::string> notes;
+  for (const Row& w : r.rows) {
+    if (w.checkIndex != i) continue;
+    s += "<tr><td>" + esc(w.engine) + "</td><td>" + esc(w.quantity) + "</td><td>" + formatNumber(w.measured) + "</td><td>" +
+         formatNumber(w.reference) + "</td><td>" + formatNumber(w.deviation) + "</td><td>" + formatNumber(w.tolerance) +
+         "</td><td>" + esc(w.unit) + "</td><td class=\"" + verdictClass(w.verdict) + "\">" +
+         esc(w.verdict == "fail" ? std::string("FAIL") : w.verdict) + "</td></tr>\n";
+    if (!w.note.empty()) notes.insert(w.engine + ": " + w.note);
+    if (w.verdict == "info") notes.insert(w.engine + " is informational, not judged: " + profileInfo(w.engine).description + ".");
+  }
+  s += "</tbody></table></div>\n";
+  if (!notes.empty()) {
+    s += "<ul class=\"notes\">";
+    for (const std::string& n : notes) s += "<li>" + esc(n) + "</li>";
+    s += "</ul>\n";
+  }
+  return s + "</div>\n";
+}
+
+std::string figure(const std::string& svg, const std::string& caption) {
+  return "<figure class=\"plot\">" + svg + "<figcaption>" + caption + "</figcaption></figure>\n";
+}
+
+std::string sceneHtml(const SceneResult& r, const Replay& rp) {
+  const Scene& sc = r.file.scene;
+  std::string s = "<section class=\"scene\" id=\"" + esc(sc.name) + "\"><h2>" + esc(sc.name) + ": " + esc(sc.title) +
+                  " <a class=\"top\" href=\"#matrix-section\">matrix ↑</a></h2>\n<p class=\"note\">" + esc(sc.note) + "</p>\n";
+  s += "<p class=\"facts\">dt = " + formatNumber(sc.timeStep) + " s, " + std::to_string(sc.stepCount) + " steps (" +
+       formatNumber(sc.duration()) + " s), " + std::to_string(sc.bodies.size()) + " bodies, " +
+       std::to_string(sc.planes.size()) + " planes.</p>\n";
+  s += replayHtml(r, rp);
+  s += "<div class=\"plots\">" +
+       figure(trajectorySvg(r), sc.gravity.norm() == 0.0 ? "x against time, every profile" : "height of the lowest point against time, every profile");
+  if (sc.hasRigid2D()) s += figure(angleSvg(r), "angle θ(t) of every box and polygon");
+  if (hasApexPlot(r)) {
+    s += figure(apexSvg(r), "apex heights; grey: reference ± tolerance");
+    s += figure(apexDeviationSvg(r), "apex − reference for the judged profiles; grey: ± tolerance");
+  }
+  s += "</div>\n";
+  for (std::size_t i = 0; i < r.file.checks.size(); ++i) s += checkHtml(r, i);
+  return s + "</section>\n";
+}
+
+// JSON inside <script>: "<" never appears outside strings in JSON, and inside them \u003c means the same, so no
+// "</script>" or "<!--" from a file can end the block.
+std::string scriptJson(const Json& j) {
+  const std::string raw = j.dump(-1, ' ', true);
+  std::string o;
+  o.reserve(raw.size());
+  for (char c : raw) o += c == '<' ? std::string("\\u003c") : std::string(1, c);
+  return o;
+}
+}  // namespace
+
+std::string indexHtml(const std::vector<SceneResult>& results) {
+  std::string sections;
+  Json replays = Json::array();
+  for (const SceneResult& r : results) {
+    Replay rp = buildReplay(r);
+    sections += sceneHtml(r, rp);
+    if (!rp.runs.empty()) replays.push_back(std::move(rp.data));
+  }
+  std::string s = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<meta name=\"viewport\" "
+                  "content=\"width=device-width, initial-scale=1\">\n<title>Crosscheck report</title>\n<style>\n";
+  s += kReportCss;
+  s += "</style></head>\n<body>\n" + headerHtml(results) + matrixHtml(results) + sections + errataHtml(results) + profilesHtml(results);
+  s += "<script type=\"application/json\" id=\"replay-data\">" + scriptJson(replays) + "</script>\n<script>\n";
+  s += kReportJs;
+  return s + "</script>\n</body></html>\n";
+}
+
+}  // namespace pba::crosscheck

@@ -1,0 +1,272 @@
+// SPDX-License-Identifier: MIT
+// Small deterministic SVG plots for the report (no dependency: polylines, axes, a legend).
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "crosscheck/scene/names.h"
+#include "crosscheck/metrics/metrics.h"
+#include "crosscheck/report/report.h"
+
+namespace pba::crosscheck {
+namespace {
+// Okabe–Ito palette: distinguishable with the common colour-vision deficiencies.
+const char* kColours[] = {"#000000", "#E69F00", "#56B4E9", "#009E73", "#D55E00", "#0072B2", "#CC79A7", "#F0E442"};
+constexpr double kW = 680, kH = 300, kL = 78, kR = 170, kT = 20, kB = 40;
+
+struct Axes {
+  double x0, x1, y0, y1;
+  double px(double x) const { return kL + (x - x0) / (x1 - x0) * (kW - kL - kR); }
+  double py(double y) const { return kT + (y1 - y) / (y1 - y0) * (kH - kT - kB); }
+};
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", v);
+  return b;
+}
+
+// Tick step of 1, 2 or 5 × 10^n giving about 5 intervals over `span`.
+double niceStep(double span) {
+  const double raw = span / 5.0, p = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0}) {
+    if (m * p >= raw) return m * p;
+  }
+  return 10.0 * p;
+}
+
+std::string tick(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", std::fabs(v) < 1e-12 ? 0.0 : v);
+  return b;
+}
+
+std::string frame(const Axes& a, const std::string& xLabel, const std::string& yLabel, double xStep = 0.0) {
+  std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(kW) + "\" height=\"" + num(kH) +
+                  "\" font-family=\"sans-serif\" font-size=\"11\">\n<rect width=\"" + num(kW) + "\" height=\"" + num(kH) +
+                  "\" fill=\"white\"/>\n";
+  s += "<rect x=\"" + num(kL) + "\" y=\"" + num(kT) + "\" width=\"" + num(kW - kL - kR) + "\" height=\"" +
+       num(kH - kT - kB) + "\" fill=\"none\" stroke=\"#888\"/>\n";
+  const double dx = xStep > 0.0 ? xStep : niceStep(a.x1 - a.x0), dy = niceStep(a.y1 - a.y0);
+  for (double x = std::ceil(a.x0 / dx - 1e-9) * dx; x <= a.x1 + 1e-9 * dx; x += dx)
+    s += "<text x=\"" + num(a.px(x)) + "\" y=\"" + num(kH - kB + 14) + "\" text-anchor=\"middle\">" + tick(x) + "</text>\n";
+  for (double y = std::ceil(a.y0 / dy - 1e-9) * dy; y <= a.y1 + 1e-9 * dy; y += dy) {
+    s += "<text x=\"" + num(kL - 4) + "\" y=\"" + num(a.py(y) + 4) + "\" text-anchor=\"end\">" + tick(y) + "</text>\n";
+    s += "<line x1=\"" + num(kL) + "\" x2=\"" + num(kW - kR) + "\" y1=\"" + num(a.py(y)) + "\" y2=\"" + num(a.py(y)) +
+         "\" stroke=\"#eee\"/>\n";
+  }
+  s += "<text x=\"" + num((kL + kW - kR) / 2) + "\" y=\"" + num(kH - 6) + "\" text-anchor=\"middle\">" + xLabel + "</text>\n";
+  s += "<text x=\"12\" y=\"" + num(kH / 2) + "\" transform=\"rotate(-90 12 " + num(kH / 2) + ")\" text-anchor=\"middle\">" +
+       yLabel + "</text>\n";
+  return s;
+}
+
+std::string legend(std::size_t slot, const std::string& name, const char* colour, const char* dash) {
+  const double y = kT + 10 + 16 * static_cast<double>(slot);
+  return "<line x1=\"" + num(kW - kR + 10) + "\" y1=\"" + num(y) + "\" x2=\"" + num(kW - kR + 30) + "\" y2=\"" + num(y) +
+         "\" stroke=\"" + colour + "\" stroke-width=\"2\" stroke-dasharray=\"" + dash + "\"/><text x=\"" +
+         num(kW - kR + 34) + "\" y=\"" + num(y + 4) + "\">" + name + "</text>\n";
+}
+const char* kDashes[] = {"", "6 3", "2 2", "8 3 2 3"};
+
+// The same colour and dash for a profile in every plot: its place in the catalog.
+std::size_t styleIndex(const std::string& profile) {
+  const std::vector<std::string>& names = profileNames();
+  return static_cast<std::size_t>(std::find(names.begin(), names.end(), profile) - names.begin());
+}
+
+// Ramer–Douglas–Peucker on pixel coordinates: keeps the points that a polyline within `eps` px of every dropped
+// one needs. Rest phases and straight flights shrink to their ends; the drawing moves by at most eps.
+void simplify(const std::vector<std::pair<double, double>>& p, std::size_t a, std::size_t b, double eps,
+              std::vector<bool>& keep) {
+  if (b <= a + 1) return;
+  const double dx = p[b].first - p[a].first, dy = p[b].second - p[a].second, len = std::hypot(dx, dy);
+  double worst = -1.0;
+  std::size_t at = a;
+  for (std::size_t i = a + 1; i < b; ++i) {
+    const double ex = p[i].first - p[a].first, ey = p[i].second - p[a].second;
+    const double d = len > 0.0 ? std::fabs(dx * ey - dy * ex) / len : std::hypot(ex, ey);
+    if (d > worst) worst = d, at = i;
+  }
+  if (worst <= eps) return;
+  keep[at] = true;
+  simplify(p, a, at, eps, keep);
+  simplify(p, at, b, eps, keep);
+}
+
+std::string polylinePoints(const std::vector<std::pair<double, double>>& p) {
+  constexpr double kEps = 0.2;  // px: below what a 1.2 px stroke shows
+  std::vector<bool> keep(p.size(), false);
+  if (!p.empty()) keep.front() = keep.back() = true;
+  if (p.size() > 2) simplify(p, 0, p.size() - 1, kEps, keep);
+  std::string s;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (keep[i]) s += num(p[i].first) + "," + num(p[i].second) + " ";
+  return s;
+}
+}  // namespace
+
+const char* profileColour(const std::string& profile) { return kColours[styleIndex(profile) % 8]; }
+const char* profileDash(const std::string& profile) { return kDashes[styleIndex(profile) % 4]; }
+
+namespace {
+constexpr std::size_t kMaxPlottedBodies = 8;  // above this, one curve per profile: the mean height
+
+constexpr std::size_t kPointsPerCurve = 400;
+
+
+// What a curve shows of body b at sample i.
+using Extract = double (*)(const Scene&, const HeightFrame&, const BodyState&);
+
+// The plotted curves of a run: one per body, or their mean for a many-body scene.
+std::vector<std::vector<double>> plottedCurves(const Scene& s, const Trajectory& tr, Extract value) {
+  const std::size_t stride = std::max<std::size_t>(1, tr.sampleCount() / kPointsPerCurve);
+  const bool mean = tr.bodyCount > kMaxPlottedBodies;
+  std::vector<std::vector<double>> curves(mean ? 1 : tr.bodyCount);
+  std::vector<HeightFrame> frames;
+  for (std::size_t b = 0; b < tr.bodyCount; ++b) frames.push_back(HeightFrame::of(s, b));
+  for (std::size_t i = 0; i < tr.sampleCount(); i += stride) {
+    double sum = 0.0;
+    for (std::size_t b = 0; b < tr.bodyCount; ++b) {
+      const double h = value(s, frames[b], tr.at(i, b));
+      if (mean) sum += h;
+      else curves[b].push_back(h);
+    }
+    if (mean) curves[0].push_back(sum / static_cast<double>(tr.bodyCount));
+  }
+  return curves;
+}
+
+// Every profile's curves on one time axis.
+std::string curvesSvg(const SceneResult& r, Extract value, const std::string& what) {
+  const Scene& s = r.file.scene;
+  Axes a{0.0, s.duration(), 1e300, -1e300};
+  std::vector<std::vector<std::vector<double>>> curves;  // per run, per curve, per plotted sample
+  for (const Trajectory& tr : r.runs) {
+    curves.push_back(tr.ok() ? plottedCurves(s, tr, value) : std::vector<std::vector<double>>{});
+    for (const auto& c : curves.back())
+      for (double h : c) a.y0 = std::min(a.y0, h), a.y1 = std::max(a.y1, h);
+  }
+  if (a.y0 > a.y1) a.y0 = 0.0, a.y1 = 1.0;  // nothing ran
+  if (a.y1 - a.y0 < 1e-9) a.y1 = a.y0 + 1.0;
+  const bool mean = s.bodies.size() > kMaxPlottedBodies;
+  std::string svg = frame(a, "t (s)", mean ? "mean of " + what : what);
+  std::size_t slot = 0;
+  for (std::size_t p = 0; p < r.runs.size(); ++p) {
+    const Trajectory& tr = r.runs[p];
+    if (!tr.ok()) continue;
+    const char* colour = profileColour(tr.profile);
+    const char* dash = profileDash(tr.profile);
+    const std::size_t stride = std::max<std::size_t>(1, tr.sampleCount() / kPointsPerCurve);
+    for (const std::vector<double>& c : curves[p]) {
+      svg += "<polyline fill=\"none\" stroke=\"" + std::string(colour) + "\" stroke-width=\"1.2\" stroke-dasharray=\"" + dash + "\" points=\"";
+      std::vector<std::pair<double, double>> points;
+      for (std::size_t k = 0; k < c.size(); ++k) points.emplace_back(a.px(tr.time(k * stride)), a.py(c[k]));
+      svg += polylinePoints(points) + "\"/>\n";
+    }
+    svg += legend(slot++, tr.profile, colour, dash);
+  }
+  return svg + "</svg>\n";
+}
+
+// The height of the lowest point, or x when there is no gravity.
+double heightOrX(const Scene& s, const HeightFrame& f, const BodyState& b) {
+  return s.gravity.norm() == 0.0 ? b.position.x() : f.height(b);
+}
+double angleOf(const Scene&, const HeightFrame&, const BodyState& b) { return b.angle; }
+}  // namespace
+
+std::string trajectorySvg(const SceneResult& r) {
+  return curvesSvg(r, heightOrX, r.file.scene.gravity.norm() == 0.0 ? "x (m)" : "height of lowest point (m)");
+}
+
+std::string angleSvg(const SceneResult& r) {
+  return r.file.scene.hasRigid2D() ? curvesSvg(r, angleOf, "angle theta (rad)") : std::string();
+}
+
+namespace {
+// Rows of the scene's first apex_heights check, in row order.
+std::vector<const Row*> apexRows(const SceneResult& r) {
+  std::vector<const Row*> rows;
+  for (const Row& row : r.rows) {
+    if (row.check.rfind("apex_heights", 0) == 0 && row.check.find("differs") == std::string::npos &&
+        !std::isnan(row.reference) && row.checkIndex == r.rows.front().checkIndex)
+      rows.push_back(&row);
+  }
+  for (const Row& row : r.rows) {  // the first apex check may not be the first check
+    if (rows.empty() && row.check.rfind("apex_heights", 0) == 0 && !std::isnan(row.reference)) {
+      for (const Row& w : r.rows)
+        if (w.checkIndex == row.checkIndex) rows.push_back(&w);
+    }
+  }
+  return rows;
+}
+
+double apexIndex(const Row& row) { return std::stod(row.quantity.substr(5)); }
+
+std::vector<std::string> enginesOf(const std::vector<const Row*>& rows) {
+  std::vector<std::string> engines;
+  for (const Row* row : rows)
+    if (std::find(engines.begin(), engines.end(), row->engine) == engines.end()) engines.push_back(row->engine);
+  return engines;
+}
+
+// One panel: per apex k, the band [lo, hi] of the reference, then a dot per profile.
+template <class Band, class Value>
+std::string apexPanel(const std::vector<const Row*>& rows, const std::string& yLabel, Band band, Value value,
+                      bool judgedOnly) {
+  Axes a{0.5, 0.5, 0.0, 0.0};
+  for (const Row* row : rows) {
+    if (judgedOnly && row->verdict == "info") continue;
+    a.x1 = std::max(a.x1, apexIndex(*row) + 0.5);
+    const auto [lo, hi] = band(*row);
+    a.y0 = std::min({a.y0, lo, std::isnan(row->measured) ? 0.0 : value(*row)});
+    a.y1 = std::max({a.y1, hi, std::isnan(row->measured) ? 0.0 : value(*row)});
+  }
+  const double pad = 0.08 * (a.y1 - a.y0 > 0 ? a.y1 - a.y0 : 1.0);
+  a.y0 -= pad, a.y1 += pad;
+  std::string svg = frame(a, "apex k", yLabel, 1.0);
+  for (const Row* row : rows) {
+    if (row->engine != rows.front()->engine) continue;
+    const double k = apexIndex(*row);
+    const auto [lo, hi] = band(*row);
+    svg += "<rect x=\"" + num(a.px(k - 0.35)) + "\" y=\"" + num(a.py(hi)) + "\" width=\"" + num(a.px(k + 0.35) - a.px(k - 0.35)) +
+           "\" height=\"" + num(std::max(1.0, a.py(lo) - a.py(hi))) + "\" fill=\"#cccccc\"/>\n";
+  }
+  svg += legend(0, "reference ± tolerance", "#cccccc", "");
+  std::vector<std::string> engines = enginesOf(rows);
+  std::size_t slot = 1;
+  for (std::size_t e = 0; e < engines.size(); ++e) {
+    const char* colour = profileColour(engines[e]);
+    bool shown = false;
+    for (const Row* row : rows) {
+      if (row->engine != engines[e] || std::isnan(row->measured) || (judgedOnly && row->verdict == "info")) continue;
+      const double k = apexIndex(*row) - 0.25 + 0.5 * static_cast<double>(e) / static_cast<double>(engines.size());
+      svg += "<circle cx=\"" + num(a.px(k)) + "\" cy=\"" + num(a.py(value(*row))) + "\" r=\"3.5\" fill=\"" + colour + "\"/>\n";
+      shown = true;
+    }
+    if (shown) svg += legend(slot++, engines[e], colour, "");
+  }
+  return svg + "</svg>\n";
+}
+}  // namespace
+
+bool hasApexPlot(const SceneResult& r) { return !apexRows(r).empty(); }
+
+std::string apexSvg(const SceneResult& r) {
+  const std::vector<const Row*> rows = apexRows(r);
+  if (rows.empty()) return "";
+  return apexPanel(
+      rows, "apex height (m)", [](const Row& w) { return std::make_pair(w.reference - w.tolerance, w.reference + w.tolerance); },
+      [](const Row& w) { return w.measured; }, false);
+}
+
+std::string apexDeviationSvg(const SceneResult& r) {
+  const std::vector<const Row*> rows = apexRows(r);
+  if (rows.empty()) return "";
+  return apexPanel(
+      rows, "apex - reference (m)", [](const Row& w) { return std::make_pair(-w.tolerance, w.tolerance); },
+      [](const Row& w) { return w.deviation; }, true);
+}
+
+}  // namespace pba::crosscheck

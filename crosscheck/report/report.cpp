@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: MIT
+// Report files. Deterministic: rows in suite order, fixed number formatting, no timestamps.
+//
+// The report folder (report_folder.cpp), designed so that `--out` never deletes or overwrites a file crosscheck did
+// not write:
+// - Every report folder carries a marker, `.crosscheck-report`: a fixed header line, then the relative path of every
+//   file crosscheck wrote there, sorted (no time, no pid: reports/ stays byte-identical from run to run). `bench`
+//   adds its files to it.
+// - `--out D` is checked before anything runs (bad input, exit 4): D absent or an empty folder is fine; a folder whose
+//   marker lists every file in it (and whose sub-folders all lead to one) is a report, which may be replaced.
+//   Anything else is refused naming one file that is not crosscheck's (a report from before the marker too): a
+//   folder of the user's, a report the user added a file to (we refuse rather than merge: a merge could not be one
+//   rename), a file, or a link (links are never followed: D a link is refused, a link inside is an entry of its own).
+// - The new report is written completely into `.crosscheck-tmp-PID` next to D, each write checked (close included;
+//   SIGXFSZ is ignored so a file size limit is EFBIG). Only then D is checked again, renamed `.crosscheck-old-PID`,
+//   the new folder renamed D, and of the old one only the files it lists are removed, then the folders that leaves
+//   empty. A failure before the swap removes the temporary folder and leaves D as it was (exit 3).
+// - bench's files of an old report are carried over as they are: a file copied, a link recreated as the same link.
+// - A run starts by removing the `.crosscheck-tmp-PID` and `.crosscheck-old-PID` folders next to D whose process is
+//   gone (kill(PID, 0) fails with ESRCH); those of a live process (a concurrent run) are left alone, and an old
+//   report loses only its own files.
+#include "crosscheck/report/report.h"
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "crosscheck/cli/bench.h"
+#include "crosscheck/run/profile_registry.h"
+#include "crosscheck/report/report_folder.h"
+
+namespace fs = std::filesystem;
+
+namespace pba::crosscheck {
+
+std::string formatNumber(double v) {
+  if (std::isnan(v)) return "";
+  char b[40];
+  std::snprintf(b, sizeof b, "%.9g", v);
+  return b;
+}
+
+namespace {
+// Worst verdict of a (check, profile) group: error > diverged > fail > n/a > info > pass.
+int rank(const std::string& v) {
+  static const std::map<std::string, int> r = {{"pass", 0}, {"info", 1}, {"n/a", 2}, {"fail", 3}, {"diverged", 4}, {"error", 5}};
+  return r.at(v);
+}
+
+std::map<std::pair<std::size_t, std::string>, std::string> groupVerdicts(const SceneResult& r) {
+  std::map<std::pair<std::size_t, std::string>, std::string> g;
+  for (const Row& row : r.rows) {
+    auto key = std::make_pair(row.checkIndex, row.engine);
+    auto it = g.find(key);
+    if (it == g.end() || rank(row.verdict) > rank(it->second)) g[key] = row.verdict;
+  }
+  return g;
+}
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += (c == '"') ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::string checksCsv(const std::vector<SceneResult>& results) {
+  std::string s = "scene,engine,check,quantity,measured,reference,deviation,tolerance,unit,verdict\n";
+  for (const SceneResult& r : results) {
+    for (const Row& w : r.rows) {
+      s += csvField(w.scene) + "," + w.engine + "," + csvField(w.check) + "," + w.quantity + "," + formatNumber(w.measured) +
+           "," + formatNumber(w.reference) + "," + formatNumber(w.deviation) + "," + formatNumber(w.tolerance) + "," +
+           w.unit + "," + w.verdict + "\n";
+    }
+  }
+  return s;
+}
+
+std::string trajectoryCsv(const Trajectory& tr, int every) {
+  std::string s = "step,t,body,x,y,z,angle,vx,vy,vz,omega\n";
+  for (std::size_t i = 0; i < tr.sampleCount(); i += static_cast<std::size_t>(every)) {
+    for (std::size_t b = 0; b < tr.bodyCount; ++b) {
+      const BodyState& st = tr.at(i, b);
+      s += std::to_string(i) + "," + formatNumber(tr.time(i)) + "," + std::to_string(b);
+      for (double v : {st.position.x(), st.position.y(), st.position.z(), st.angle, st.velocity.x(), st.velocity.y(),
+                       st.velocity.z(), st.angularVelocity}) {
+        s += "," + formatNumber(v);
+      }
+      s += "\n";
+    }
+  }
+  return s;
+}
+
+nlohmann::ordered_json resultsJson(const std::vector<SceneResult>& results) {
+  nlohmann::ordered_json j;
+  j["scenes"] = nlohmann::ordered_json::array();
+  for (const SceneResult& r : results) {
+    nlohmann::ordered_json sc = {{"name", r.file.scene.name}, {"title", r.file.scene.title}};
+    for (const Trajectory& tr : r.runs) sc["runs"][tr.profile] = {{"status", static_cast<int>(tr.status)}, {"message", tr.message}};
+    for (const Row& w : r.rows) {
+      sc["rows"].push_back({{"engine", w.engine}, {"check", w.check}, {"quantity", w.quantity},
+                            {"measured", formatNumber(w.measured)}, {"reference", formatNumber(w.reference)},
+                            {"deviation", formatNumber(w.deviation)}, {"tolerance", formatNumber(w.tolerance)},
+                            {"unit", w.unit}, {"verdict", w.verdict}, {"note", w.note}});
+    }
+    j["scenes"].push_back(sc);
+  }
+  return j;
+}
+}  // namespace
+
+Tally tally(const std::vector<SceneResult>& results) {
+  Tally t;
+  for (const SceneResult& r : results) {
+    for (const auto& [key, verdict] : groupVerdicts(r)) {
+      if (verdict == "pass") ++t.passed;
+      else if (verdict == "n/a") ++t.skipped;
+      else if (verdict != "info") ++t.failed;
+    }
+  }
+  return t;
+}
+
+std::string summaryMarkdown(const std::vector<SceneResult>& results);  // summary.cpp
+
+void writeReport(const std::vector<SceneResult>& results, const std::string& outDir) {
+  StagedReport staged(outDir);
+  staged.write("checks.csv", checksCsv(results));
+  staged.write("results.json", resultsJson(results).dump(1) + "\n");
+  staged.write("summary.md", summaryMarkdown(results));
+  staged.write("index.html", indexHtml(results));
+  for (const SceneResult& r : results) {
+    const std::string& name = r.file.scene.name;
+    staged.write("plots/" + name + "_trajectory.svg", trajectorySvg(r));
+    if (r.file.scene.hasRigid2D()) staged.write("plots/" + name + "_angle.svg", angleSvg(r));
+    if (hasApexPlot(r)) {
+      staged.write("plots/" + name + "_apex.svg", apexSvg(r));
+      staged.write("plots/" + name + "_apex_deviation.svg", apexDeviationSvg(r));
+    }
+    for (const Trajectory& tr : r.runs) {
+      if (tr.ok()) staged.write("trajectories/" + name + "/" + tr.profile + ".csv", trajectoryCsv(tr, r.file.scene.sampleEvery));
+    }
+  }
+  staged.replace(benchFiles());  // bench's files are written by `crosscheck bench`, not by the suite: carried over
+}
+
+}  // namespace pba::crosscheck

@@ -1,0 +1,175 @@
+// SPDX-License-Identifier: MIT
+// Runs profiles on scenes; divergence and engine errors become statuses, never crashes of the suite.
+#include "crosscheck/run/runner.h"
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <cmath>
+#include <csignal>
+#include <cstdlib>
+#include <exception>
+
+#include "crosscheck/scene/names.h"
+#include "crosscheck/run/profile_registry.h"
+#include "crosscheck/report/report.h"
+
+namespace pba::crosscheck {
+namespace {
+bool finite(const BodyState& s) {
+  return s.position.allFinite() && s.velocity.allFinite() && std::isfinite(s.angle) && std::isfinite(s.angularVelocity);
+}
+// A state past these bounds has exploded: no scene of the course goes that far (1e12 m is 7 astronomical units),
+// and an engine fed such numbers may overflow its broad phase or assert before it ever reaches a non-finite value.
+bool bounded(const BodyState& s) {
+  return s.position.lpNorm<Eigen::Infinity>() <= kExplosionBound && s.velocity.lpNorm<Eigen::Infinity>() <= kExplosionBound &&
+         std::fabs(s.angularVelocity) <= kExplosionBound;
+}
+
+std::string vec(const Vec3& v) { return "(" + formatNumber(v.x()) + ", " + formatNumber(v.y()) + ", " + formatNumber(v.z()) + ")"; }
+
+// "diverged at step k (t = …): body 'b' became non-finite; its last finite state (step k - 1): x = …, v = …".
+std::string divergence(const Scene& scene, int k, const std::vector<BodyState>& now, const Trajectory& tr) {
+  std::size_t b = 0;
+  while (b + 1 < now.size() && finite(now[b]) && bounded(now[b])) ++b;
+  std::string s = "diverged at step " + std::to_string(k) + " (t = " + formatNumber(k * scene.timeStep) + " s): body '" +
+                  scene.bodies[b].name + "' " +
+                  (finite(now[b]) ? "left the bounds (a coordinate of x or v beyond 1e12)" : "became non-finite");
+  if (tr.sampleCount() == 0) return s + " at its first state";
+  const BodyState& last = tr.at(tr.sampleCount() - 1, b);
+  s += "; its last finite state (step " + std::to_string(k - 1) + "): x = " + vec(last.position) + " m, v = " +
+       vec(last.velocity) + " m/s";
+  if (isRigid2D(scene.bodies[b])) s += ", theta = " + formatNumber(last.angle) + " rad, omega = " + formatNumber(last.angularVelocity) + " rad/s";
+  return s;
+}
+// CROSSCHECK_TEST_CRASH (runner.h): a crash of this run, as if inside the engine's step (or of the harness itself,
+// when `profile` is "harness").
+void testCrashHook(const Scene& scene, const std::string& profile) {
+  const char* hook = std::getenv("CROSSCHECK_TEST_CRASH");
+  if (!hook) return;
+  const std::string h = hook, run = scene.name + ":" + profile + ":";
+  if (h != run + "abort" && h != run + "segv") return;
+  const rlimit noCore{0, 0};
+  ::setrlimit(RLIMIT_CORE, &noCore);
+  if (h == run + "abort") std::abort();
+  std::signal(SIGSEGV, SIG_DFL);
+  std::raise(SIGSEGV);
+}
+}  // namespace
+
+Trajectory runProfile(const Scene& scene, const std::string& profile, const std::function<void(int)>& stepping) {
+  Trajectory tr;
+  tr.profile = profile;
+  tr.dt = scene.timeStep;
+  tr.bodyCount = scene.bodies.size();
+  std::unique_ptr<Engine> engine = makeEngine(profile);
+  if (!engine) {
+    tr.status = RunStatus::NotBuilt;
+    tr.message = "not built (its Debian package was not found when configuring)";
+    return tr;
+  }
+  tr.settings = engine->settings();
+  if (!engine->supports(scene, &tr.message)) {
+    tr.status = RunStatus::NotApplicable;
+    return tr;
+  }
+  try {
+    if (stepping) stepping(0);
+    engine->load(scene);
+    tr.states.reserve((static_cast<std::size_t>(scene.stepCount) + 1) * tr.bodyCount);
+    for (int k = 0; k <= scene.stepCount; ++k) {
+      if (k > 0 && stepping) stepping(k);
+      if (k > 0) engine->step();
+      if (k == 1) testCrashHook(scene, profile);
+      const std::vector<BodyState> s = engine->state();
+      if (!std::all_of(s.begin(), s.end(), [](const BodyState& b) { return finite(b) && bounded(b); })) {
+        tr.status = RunStatus::Diverged;  // the states kept are steps 0 .. k-1: sampleCount() is k
+        tr.message = divergence(scene, k, s, tr);
+        return tr;
+      }
+      tr.states.insert(tr.states.end(), s.begin(), s.end());
+    }
+  } catch (const std::exception& e) {
+    tr.status = RunStatus::Error;
+    tr.message = std::string("engine error: ") + e.what();
+  }
+  return tr;
+}
+
+const Trajectory& RunCache::get(const std::string& profile) { return get(profile, scene_.timeStep); }
+
+Scene RunCache::windowed(double dt) const {
+  Scene s = scene_;
+  const double duration = until_ > 0.0 ? std::min(until_, scene_.duration()) : scene_.duration();
+  s.timeStep = dt;
+  s.stepCount = dt == scene_.timeStep && !(until_ > 0.0) ? scene_.stepCount
+                                                          : static_cast<int>(std::llround(duration / dt));
+  return s;
+}
+
+void RunCache::inject(const std::string& profile, Trajectory tr) {
+  injected_[profile] = std::move(tr);
+  for (auto it = runs_.begin(); it != runs_.end();) it = std::get<0>(it->first) == profile ? runs_.erase(it) : std::next(it);
+}
+
+const Trajectory& RunCache::get(const std::string& profile, double dt) {
+  const auto injected = injected_.find(profile);
+  const int passes = profile.rfind("core", 0) == 0 && injected == injected_.end() ? passes_ : 0;
+  Scene s = windowed(dt);
+  if (injected != injected_.end()) {
+    const auto key = std::make_tuple(profile, dt, 0, s.stepCount);
+    auto it = runs_.find(key);
+    if (it != runs_.end()) return it->second;
+    Trajectory tr = injected->second;
+    if (dt != scene_.timeStep) {
+      tr.states.clear();
+      tr.status = RunStatus::NotApplicable;
+      tr.message = "a trajectory read from a file has one time step; this check runs the scene at other time steps";
+    } else {
+      tr.states.resize(std::min(tr.states.size(), (static_cast<std::size_t>(s.stepCount) + 1) * tr.bodyCount));
+    }
+    return runs_.emplace(key, std::move(tr)).first->second;
+  }
+  const auto key = std::make_tuple(profile, dt, passes, s.stepCount);
+  auto it = runs_.find(key);
+  if (it != runs_.end()) return it->second;
+  if (passes > 0) s.core.collisionPasses = passes;
+  return runs_.emplace(key, run(s, {profile, dt, passes, s.stepCount})).first->second;
+}
+
+Trajectory RunCache::run(const Scene& s, const RunKey& key) const {
+  if (!watch_) return runProfile(s, key.profile);
+  const auto crashed = watch_->crashed.find(key);
+  if (crashed != watch_->crashed.end()) {  // it killed an earlier worker: the same run would crash this one too
+    Trajectory tr;
+    tr.profile = key.profile;
+    tr.dt = s.timeStep;
+    tr.bodyCount = s.bodies.size();
+    if (const std::unique_ptr<Engine> engine = makeEngine(key.profile)) tr.settings = engine->settings();
+    tr.status = RunStatus::Error;
+    tr.message = crashed->second;
+    return tr;
+  }
+  if (watch_->starting) watch_->starting(key);
+  Trajectory tr = runProfile(s, key.profile, watch_->stepping);
+  if (watch_->finished) watch_->finished();
+  return tr;
+}
+
+SceneResult runScene(const SceneFile& file, const std::vector<std::string>& engines, const RunWatch* watch) {
+  SceneResult r;
+  r.file = file;
+  for (const std::string& p : profileNames()) {
+    if (engines.empty() || std::find(engines.begin(), engines.end(), p) != engines.end()) r.profiles.push_back(p);
+  }
+  RunCache cache(file.scene, watch);
+  for (const std::string& p : r.profiles) r.runs.push_back(cache.get(p));
+  testCrashHook(file.scene, "harness");
+  for (std::size_t i = 0; i < file.checks.size(); ++i) {
+    std::vector<Row> rows = evaluateCheck(file, i, cache, r.profiles);
+    r.rows.insert(r.rows.end(), rows.begin(), rows.end());
+  }
+  return r;
+}
+
+}  // namespace pba::crosscheck

@@ -1,0 +1,105 @@
+// SPDX-License-Identifier: MIT
+// The runner: every selected profile on a scene, then its checks (measured vs reference vs tolerance).
+#pragma once
+#include <functional>
+#include <map>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "crosscheck/scene/scene_file.h"
+#include "crosscheck/metrics/trajectory.h"
+
+namespace pba::crosscheck {
+
+/// One line of checks.csv: one item of one check on one profile.
+struct Row {
+  std::string scene, engine, check, quantity;
+  double measured = 0.0, reference = 0.0, deviation = 0.0, tolerance = 0.0;  ///< NaN when not measured
+  std::string unit;
+  std::string verdict;   ///< pass | fail | info | n/a | error | diverged
+  std::string note;      ///< why n/a, the error, or extra detail
+  std::size_t checkIndex = 0;
+};
+
+/// m, m/s, rad/s: a state with a coordinate of x or v (or omega) beyond this has exploded (diverged).
+constexpr double kExplosionBound = 1e12;
+
+/// One engine run of a scene, as RunCache tells them apart: the profile, the time step, core's collision passes
+/// (0: the scene's own) and the number of steps.
+struct RunKey {
+  std::string profile;
+  double dt = 0.0;
+  int passes = 0;
+  int steps = 0;
+  bool operator<(const RunKey& o) const {
+    return std::tie(profile, dt, passes, steps) < std::tie(o.profile, o.dt, o.passes, o.steps);
+  }
+};
+
+/// Crash isolation inside a worker (parallel.h). RunCache notes each engine run before it starts and its step as it
+/// goes, so that the parent of a worker killed by a signal knows which run it was in; a run that killed an earlier
+/// worker of the scene is in `crashed` and is not run again: its trajectory is an Error with that message.
+struct RunWatch {
+  std::function<void(const RunKey&)> starting;  ///< before an engine run
+  std::function<void(int)> stepping;            ///< before step k of it (0: loading and the initial state)
+  std::function<void()> finished;               ///< after it
+  std::map<RunKey, std::string> crashed;        ///< runs that crashed, with the message their trajectory gets
+};
+
+/// Runs a profile for scene.stepCount steps; every state is kept. Never throws. A state that becomes non-finite or
+/// explodes (kExplosionBound) stops the run: status Diverged, the states up to the step before (sampleCount() is
+/// the step k that diverged), and the message "diverged at step k (t = …): …" with the last finite state.
+///
+/// Test only: when the environment variable CROSSCHECK_TEST_CRASH is `<scene>:<profile>:abort` or
+/// `<scene>:<profile>:segv`, that run calls std::abort() or raises SIGSEGV right after the engine's first step (no
+/// core dump): a crash inside an engine, which `crosscheck run` isolates to that run (parallel.h). With
+/// `<scene>:harness:abort` (or segv) runScene() crashes after the scene's runs, outside any engine run.
+/// `stepping`, if given, is called before each step k (0: loading and the initial state).
+Trajectory runProfile(const Scene& scene, const std::string& profile, const std::function<void(int)>& stepping = {});
+
+/// Runs on demand and remembers them: (profile, dt) → trajectory.
+class RunCache {
+ public:
+  explicit RunCache(const Scene& scene, const RunWatch* watch = nullptr) : scene_(scene), watch_(watch) {}
+  const Trajectory& get(const std::string& profile);             ///< at the scene's dt
+  const Trajectory& get(const std::string& profile, double dt);  ///< duration kept, dt changed
+  const Scene& scene() const { return scene_; }
+  /// F16: collision passes for the core profiles of later get() calls (0: the scene's own).
+  void setCorePasses(int passes) { passes_ = passes; }
+  /// Time window of later get() calls: runs end at `until` seconds (0: the scene's duration).
+  void setWindow(double until) { until_ = until; }
+  /// The scene as later get() calls run it at `dt` (duration cut to the window).
+  Scene windowed(double dt) const;
+  /// Uses `tr` (a whole run at the scene's dt, e.g. read from a file) as the run of `profile`: get() returns it,
+  /// cut to the window; at another dt it is "n/a" (a file has one time step).
+  void inject(const std::string& profile, Trajectory tr);
+
+ private:
+  Trajectory run(const Scene& s, const RunKey& key) const;  ///< runProfile() under the watch, if any
+
+  Scene scene_;
+  const RunWatch* watch_ = nullptr;
+  int passes_ = 0;
+  double until_ = 0.0;
+  std::map<std::tuple<std::string, double, int, int>, Trajectory> runs_;
+  std::map<std::string, Trajectory> injected_;
+};
+
+struct SceneResult {
+  SceneFile file;
+  std::vector<std::string> profiles;  ///< the profiles shown for this scene, in report order
+  std::vector<Trajectory> runs;       ///< same order as profiles, at the scene's dt
+  std::vector<Row> rows;
+};
+
+/// Runs the scene in `engines` (empty: every profile) plus the references its checks need; its engine runs under
+/// `watch` if given (RunWatch).
+SceneResult runScene(const SceneFile& file, const std::vector<std::string>& engines, const RunWatch* watch = nullptr);
+
+/// Evaluates one check of the scene for each of its profiles in `selected`.
+std::vector<Row> evaluateCheck(const SceneFile& file, std::size_t index, RunCache& runs,
+                               const std::vector<std::string>& selected);
+
+}  // namespace pba::crosscheck
