@@ -56,28 +56,30 @@ pba_crosscheck_stage(scene
   STAGES_PUBLIC metrics
   STAGES_PRIVATE oracle
   LIBS_PUBLIC pba_core ${PBA_TOML})
-# Engine runs: the profile registry (a name to an engine) and the runner (one run, the runs a scene's checks need).
+# Engine runs: the profile registry (a name to an engine), the runner (one run, the runs a scene's checks need) and
+# the formatting of numbers that messages and the report share.
 pba_crosscheck_stage(run
-  SOURCES profile_registry.cpp runner.cpp
+  SOURCES number_format.cpp profile_registry.cpp runner.cpp
   STAGES_PUBLIC scene metrics
   STAGES_PRIVATE oracle
   LIBS_PUBLIC pba_core
   LIBS_PRIVATE ${PBA_ENGINES})
-# Checks: each check of a scene judged on each profile (measured vs reference vs tolerance), as rows.
+# Checks: each check of a scene judged on each profile (measured vs reference vs tolerance), as rows; a scene's
+# result (its runs, then its checks).
 pba_crosscheck_stage(checks
-  SOURCES checks.cpp
-  STAGES_PUBLIC run
+  SOURCES checks.cpp scene_result.cpp
+  STAGES_PUBLIC run scene metrics
   STAGES_PRIVATE oracle metrics scene)
 # Workers: a suite's scenes in worker processes, their results sent back to the parent.
 pba_crosscheck_stage(workers
   SOURCES parallel.cpp result_codec.cpp
-  STAGES_PUBLIC run
+  STAGES_PUBLIC checks
   STAGES_PRIVATE scene)
 # The report: checks.csv, results.json, summary.md, plots, index.html, errata, the report folder.
 pba_crosscheck_stage(report
   SOURCES errata.cpp html.cpp plots.cpp report.cpp report_folder.cpp summary.cpp
-  STAGES_PUBLIC run
-  STAGES_PRIVATE metrics scene
+  STAGES_PUBLIC checks
+  STAGES_PRIVATE run metrics scene
   LIBS_PRIVATE nlohmann_json::nlohmann_json)
 # index.html's style sheet and script live in report/report_assets/ as files of their own and are compiled in as
 # strings (crosscheck/report/report_assets.h, generated).
@@ -96,10 +98,6 @@ pba_crosscheck_stage(cli
   STAGES_PUBLIC report workers checks run scene
   STAGES_PRIVATE metrics
   LIBS_PUBLIC pba_core)
-
-# TEMPORARY (this commit only): the backward uses the next commit removes.
-target_link_libraries(pba_cc_run PRIVATE pba_cc_report pba_cc_checks)
-target_link_libraries(pba_cc_report PRIVATE pba_cc_cli)
 
 add_executable(crosscheck cli/main.cpp)
 target_link_libraries(crosscheck PRIVATE pba_cc_cli CLI11::CLI11)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Checks: each item measured on a profile, against a reference profile or an expected value, within a
 // tolerance given as an expression of named quantities (or required to differ by more than it).
+#include "crosscheck/checks/checks.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -8,15 +10,15 @@
 #include <optional>
 #include <stdexcept>
 
-#include "crosscheck/oracle/analytic_rigid.h"
-#include "crosscheck/scene/expr.h"
-#include "crosscheck/scene/names.h"
 #include "crosscheck/metrics/metrics.h"
 #include "crosscheck/metrics/metrics_oscillator.h"
 #include "crosscheck/metrics/metrics_scene.h"
+#include "crosscheck/oracle/analytic_rigid.h"
 #include "crosscheck/run/profile_registry.h"
-#include "crosscheck/scene/quantities.h"
 #include "crosscheck/run/runner.h"
+#include "crosscheck/scene/expr.h"
+#include "crosscheck/scene/names.h"
+#include "crosscheck/scene/quantities.h"
 
 namespace pba::crosscheck {
 namespace {

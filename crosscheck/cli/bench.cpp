@@ -15,9 +15,9 @@
 #include <memory>
 #include <random>
 
-#include "crosscheck/scene/loader.h"
-#include "crosscheck/run/profile_registry.h"
 #include "crosscheck/report/report_folder.h"
+#include "crosscheck/run/profile_registry.h"
+#include "crosscheck/scene/loader.h"
 
 namespace pba::crosscheck {
 namespace {
@@ -163,11 +163,6 @@ std::string cell(double v, const char* fmt) {
   return b;
 }
 }  // namespace
-
-const std::vector<std::string>& benchFiles() {
-  static const std::vector<std::string> files = {"bench.md", "bench.csv", "bench_boxes.md", "bench_boxes.csv"};
-  return files;
-}
 
 void checkBenchOptions(const BenchOptions& o) {
   std::vector<std::string> problems;

@@ -28,10 +28,6 @@ Scene benchBoxScene(int n, bool settled);
 /// (active) or resting as a touching simple-cubic pile (settled), ε = 0.3, μ = 0, dt = 1/240 s.
 Scene benchScene(int n, bool settled);
 
-/// The files bench writes in a report folder (bench.md, bench.csv, bench_boxes.md, bench_boxes.csv): a suite run
-/// keeps them.
-const std::vector<std::string>& benchFiles();
-
 /// Bad input (InputError, exit 4: nothing is run or written) unless every option is one bench can run: the engines
 /// known, sizes and steps in their ranges, a known scenario, and an --out a report may be written in (as for run).
 void checkBenchOptions(const BenchOptions& options);

@@ -16,14 +16,15 @@
 #include <CLI/CLI.hpp>
 
 #include "crosscheck/cli/bench.h"
-#include "crosscheck/scene/names.h"
-#include "crosscheck/scene/loader.h"
-#include "crosscheck/workers/parallel.h"
-#include "crosscheck/run/profile_registry.h"
+#include "crosscheck/cli/verify.h"
 #include "crosscheck/report/report.h"
 #include "crosscheck/report/report_folder.h"
+#include "crosscheck/run/number_format.h"
+#include "crosscheck/run/profile_registry.h"
+#include "crosscheck/scene/loader.h"
+#include "crosscheck/scene/names.h"
 #include "crosscheck/scene/suite.h"
-#include "crosscheck/cli/verify.h"
+#include "crosscheck/workers/parallel.h"
 
 using namespace pba::crosscheck;
 

@@ -6,9 +6,10 @@
 #include <cmath>
 #include <limits>
 
-#include "crosscheck/scene/names.h"
+#include "crosscheck/checks/checks.h"
+#include "crosscheck/run/number_format.h"
 #include "crosscheck/scene/loader.h"
-#include "crosscheck/report/report.h"
+#include "crosscheck/scene/names.h"
 #include "crosscheck/scene/suite.h"
 #include "crosscheck/scene/trajectory_csv.h"
 

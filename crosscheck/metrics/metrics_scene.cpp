@@ -8,8 +8,8 @@
 #include "core/broadphase/broadphase.h"
 #include "core/collision/polygon_contact.h"
 #include "core/rigid2d/rigid_body.h"
-#include "crosscheck/oracle/analytic_rigid.h"
 #include "crosscheck/metrics/metrics_oscillator.h"
+#include "crosscheck/oracle/analytic_rigid.h"
 
 namespace pba::crosscheck {
 namespace {

@@ -2,7 +2,7 @@
 // The errata report (see errata.h).
 #include "crosscheck/report/errata.h"
 
-#include "crosscheck/report/report.h"
+#include "crosscheck/run/number_format.h"
 
 namespace pba::crosscheck {
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // index.html: the report as one self-contained page (DESIGN.md "Reports"). Every text that comes from a file is
 // escaped; the replay data is sampled to a fixed budget so the page stays small; no network is needed to open it.
+#include "crosscheck/report/html.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -10,10 +12,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "crosscheck/scene/names.h"
 #include "crosscheck/report/errata.h"
-#include "crosscheck/run/profile_registry.h"
+#include "crosscheck/report/plots.h"
 #include "crosscheck/report/report.h"
+#include "crosscheck/report/summary.h"
+#include "crosscheck/run/number_format.h"
+#include "crosscheck/run/profile_registry.h"
+#include "crosscheck/scene/names.h"
 #include "crosscheck/report/report_assets.h"  // generated from report_assets/: kReportCss, kReportJs
 
 namespace pba::crosscheck {

@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: MIT
 // Small deterministic SVG plots for the report (no dependency: polylines, axes, a legend).
+#include "crosscheck/report/plots.h"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "crosscheck/scene/names.h"
 #include "crosscheck/metrics/metrics.h"
-#include "crosscheck/report/report.h"
+#include "crosscheck/scene/names.h"
 
 namespace pba::crosscheck {
 namespace {

@@ -29,20 +29,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "crosscheck/cli/bench.h"
-#include "crosscheck/run/profile_registry.h"
+#include "crosscheck/report/html.h"
+#include "crosscheck/report/plots.h"
 #include "crosscheck/report/report_folder.h"
+#include "crosscheck/report/summary.h"
+#include "crosscheck/run/number_format.h"
+#include "crosscheck/run/profile_registry.h"
 
 namespace fs = std::filesystem;
 
 namespace pba::crosscheck {
-
-std::string formatNumber(double v) {
-  if (std::isnan(v)) return "";
-  char b[40];
-  std::snprintf(b, sizeof b, "%.9g", v);
-  return b;
-}
 
 namespace {
 // Worst verdict of a (check, profile) group: error > diverged > fail > n/a > info > pass.
@@ -126,7 +122,6 @@ Tally tally(const std::vector<SceneResult>& results) {
   return t;
 }
 
-std::string summaryMarkdown(const std::vector<SceneResult>& results);  // summary.cpp
 
 void writeReport(const std::vector<SceneResult>& results, const std::string& outDir) {
   StagedReport staged(outDir);

@@ -17,12 +17,16 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "crosscheck/cli/bench.h"
 #include "crosscheck/scene/loader.h"
 
 namespace fs = std::filesystem;
 
 namespace pba::crosscheck {
+
+const std::vector<std::string>& benchFiles() {
+  static const std::vector<std::string> files = {"bench.md", "bench.csv", "bench_boxes.md", "bench_boxes.csv"};
+  return files;
+}
 
 const char* const kReportMarker = ".crosscheck-report";
 

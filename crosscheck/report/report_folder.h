@@ -9,6 +9,10 @@
 
 namespace pba::crosscheck {
 
+/// The files `crosscheck bench` writes in a report folder (bench.md, bench.csv, bench_boxes.md, bench_boxes.csv): a
+/// suite run carries them over.
+const std::vector<std::string>& benchFiles();
+
 /// The marker crosscheck writes in every report folder: the list of the files it wrote there.
 extern const char* const kReportMarker;
 /// The marker's text for these files (relative paths): a header line, then one path a line, sorted.

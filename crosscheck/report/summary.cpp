@@ -1,16 +1,20 @@
 // SPDX-License-Identifier: MIT
 // summary.md: the scene × profile matrix, then per scene its note, plots and every check with its reason.
+#include "crosscheck/report/summary.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
 #include <string>
 
-#include "crosscheck/scene/names.h"
-#include "crosscheck/scene/expr.h"
-#include "crosscheck/run/profile_registry.h"
 #include "crosscheck/report/errata.h"
+#include "crosscheck/report/plots.h"
 #include "crosscheck/report/report.h"
+#include "crosscheck/run/number_format.h"
+#include "crosscheck/run/profile_registry.h"
+#include "crosscheck/scene/expr.h"
+#include "crosscheck/scene/names.h"
 
 namespace pba::crosscheck {
 namespace {

@@ -10,9 +10,8 @@
 #include <cstdlib>
 #include <exception>
 
-#include "crosscheck/scene/names.h"
+#include "crosscheck/run/number_format.h"
 #include "crosscheck/run/profile_registry.h"
-#include "crosscheck/report/report.h"
 
 namespace pba::crosscheck {
 namespace {
@@ -42,6 +41,8 @@ std::string divergence(const Scene& scene, int k, const std::vector<BodyState>& 
   if (isRigid2D(scene.bodies[b])) s += ", theta = " + formatNumber(last.angle) + " rad, omega = " + formatNumber(last.angularVelocity) + " rad/s";
   return s;
 }
+}  // namespace
+
 // CROSSCHECK_TEST_CRASH (runner.h): a crash of this run, as if inside the engine's step (or of the harness itself,
 // when `profile` is "harness").
 void testCrashHook(const Scene& scene, const std::string& profile) {
@@ -55,7 +56,6 @@ void testCrashHook(const Scene& scene, const std::string& profile) {
   std::signal(SIGSEGV, SIG_DFL);
   std::raise(SIGSEGV);
 }
-}  // namespace
 
 Trajectory runProfile(const Scene& scene, const std::string& profile, const std::function<void(int)>& stepping) {
   Trajectory tr;
@@ -154,22 +154,6 @@ Trajectory RunCache::run(const Scene& s, const RunKey& key) const {
   Trajectory tr = runProfile(s, key.profile, watch_->stepping);
   if (watch_->finished) watch_->finished();
   return tr;
-}
-
-SceneResult runScene(const SceneFile& file, const std::vector<std::string>& engines, const RunWatch* watch) {
-  SceneResult r;
-  r.file = file;
-  for (const std::string& p : profileNames()) {
-    if (engines.empty() || std::find(engines.begin(), engines.end(), p) != engines.end()) r.profiles.push_back(p);
-  }
-  RunCache cache(file.scene, watch);
-  for (const std::string& p : r.profiles) r.runs.push_back(cache.get(p));
-  testCrashHook(file.scene, "harness");
-  for (std::size_t i = 0; i < file.checks.size(); ++i) {
-    std::vector<Row> rows = evaluateCheck(file, i, cache, r.profiles);
-    r.rows.insert(r.rows.end(), rows.begin(), rows.end());
-  }
-  return r;
 }
 
 }  // namespace pba::crosscheck

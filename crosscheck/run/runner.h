@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The runner: every selected profile on a scene, then its checks (measured vs reference vs tolerance).
+// The runner: a profile's engine run on a scene, and the runs of one scene that its checks ask for.
 #pragma once
 #include <functional>
 #include <map>
@@ -8,20 +8,10 @@
 #include <utility>
 #include <vector>
 
-#include "crosscheck/scene/scene_file.h"
 #include "crosscheck/metrics/trajectory.h"
+#include "crosscheck/scene/scene_file.h"
 
 namespace pba::crosscheck {
-
-/// One line of checks.csv: one item of one check on one profile.
-struct Row {
-  std::string scene, engine, check, quantity;
-  double measured = 0.0, reference = 0.0, deviation = 0.0, tolerance = 0.0;  ///< NaN when not measured
-  std::string unit;
-  std::string verdict;   ///< pass | fail | info | n/a | error | diverged
-  std::string note;      ///< why n/a, the error, or extra detail
-  std::size_t checkIndex = 0;
-};
 
 /// m, m/s, rad/s: a state with a coordinate of x or v (or omega) beyond this has exploded (diverged).
 constexpr double kExplosionBound = 1e12;
@@ -58,6 +48,9 @@ struct RunWatch {
 /// `<scene>:harness:abort` (or segv) runScene() crashes after the scene's runs, outside any engine run.
 /// `stepping`, if given, is called before each step k (0: loading and the initial state).
 Trajectory runProfile(const Scene& scene, const std::string& profile, const std::function<void(int)>& stepping = {});
+/// The test hook of CROSSCHECK_TEST_CRASH: crashes here when it names this scene and `profile` ("harness": the
+/// scene's harness, outside any engine run; runScene() calls it after the runs).
+void testCrashHook(const Scene& scene, const std::string& profile);
 
 /// Runs on demand and remembers them: (profile, dt) → trajectory.
 class RunCache {
@@ -86,20 +79,5 @@ class RunCache {
   std::map<std::tuple<std::string, double, int, int>, Trajectory> runs_;
   std::map<std::string, Trajectory> injected_;
 };
-
-struct SceneResult {
-  SceneFile file;
-  std::vector<std::string> profiles;  ///< the profiles shown for this scene, in report order
-  std::vector<Trajectory> runs;       ///< same order as profiles, at the scene's dt
-  std::vector<Row> rows;
-};
-
-/// Runs the scene in `engines` (empty: every profile) plus the references its checks need; its engine runs under
-/// `watch` if given (RunWatch).
-SceneResult runScene(const SceneFile& file, const std::vector<std::string>& engines, const RunWatch* watch = nullptr);
-
-/// Evaluates one check of the scene for each of its profiles in `selected`.
-std::vector<Row> evaluateCheck(const SceneFile& file, std::size_t index, RunCache& runs,
-                               const std::vector<std::string>& selected);
 
 }  // namespace pba::crosscheck

@@ -13,10 +13,10 @@
 #include <utility>
 
 #include "core/rigid2d/polygon.h"
-#include "crosscheck/scene/names.h"
 #include "crosscheck/scene/input_file.h"
 #include "crosscheck/scene/loader_fields.h"
 #include "crosscheck/scene/loader_forces.h"
+#include "crosscheck/scene/names.h"
 
 namespace pba::crosscheck {
 

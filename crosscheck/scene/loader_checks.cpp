@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "core/api/engine.h"
-#include "crosscheck/scene/names.h"
 #include "crosscheck/scene/loader_fields.h"
+#include "crosscheck/scene/names.h"
 
 namespace pba::crosscheck::detail {
 

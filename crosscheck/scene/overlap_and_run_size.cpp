@@ -12,8 +12,8 @@
 #include "core/broadphase/broadphase.h"
 #include "core/collision/polygon_contact.h"
 #include "core/rigid2d/rigid_body.h"
-#include "crosscheck/scene/names.h"
 #include "crosscheck/scene/loader_fields.h"
+#include "crosscheck/scene/names.h"
 
 namespace pba::crosscheck::detail {
 namespace {

@@ -3,8 +3,8 @@
 #pragma once
 #include <string>
 
-#include "crosscheck/metrics/trajectory.h"
 #include "core/api/scene.h"
+#include "crosscheck/metrics/trajectory.h"
 
 namespace pba::crosscheck {
 

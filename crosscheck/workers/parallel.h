@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "crosscheck/run/runner.h"
+#include "crosscheck/checks/scene_result.h"
 
 namespace pba::crosscheck {
 

@@ -5,7 +5,7 @@
 #include <functional>
 #include <string>
 
-#include "crosscheck/run/runner.h"
+#include "crosscheck/checks/scene_result.h"
 
 namespace pba::crosscheck {
 

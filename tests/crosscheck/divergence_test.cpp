@@ -8,6 +8,7 @@
 #include <complex>
 #include <string>
 
+#include "crosscheck/checks/scene_result.h"
 #include "crosscheck/report/report.h"
 #include "crosscheck/run/runner.h"
 #include "crosscheck/scene/suite.h"

@@ -9,12 +9,13 @@
 #include <string>
 #include <vector>
 
-#include "crosscheck/scene/names.h"
-#include "crosscheck/scene/loader.h"
+#include "crosscheck/checks/scene_result.h"
 #include "crosscheck/metrics/metrics.h"
 #include "crosscheck/metrics/metrics_scene.h"
 #include "crosscheck/run/profile_registry.h"
 #include "crosscheck/run/runner.h"
+#include "crosscheck/scene/loader.h"
+#include "crosscheck/scene/names.h"
 #include "loader_messages.h"
 
 namespace pba::crosscheck {

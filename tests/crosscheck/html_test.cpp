@@ -8,7 +8,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "crosscheck/report/report.h"
+#include "crosscheck/checks/scene_result.h"
+#include "crosscheck/report/html.h"
+#include "crosscheck/report/plots.h"
+#include "crosscheck/report/summary.h"
 #include "crosscheck/scene/suite.h"
 
 namespace {

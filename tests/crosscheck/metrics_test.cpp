@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "crosscheck/checks/checks.h"
 #include "crosscheck/metrics/metrics.h"
 #include "crosscheck/run/runner.h"
 

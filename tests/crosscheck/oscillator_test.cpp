@@ -6,9 +6,10 @@
 #include <cmath>
 
 #include "core/engine/core_engine.h"
-#include "crosscheck/oracle/analytic_engine.h"
+#include "crosscheck/checks/scene_result.h"
 #include "crosscheck/metrics/metrics_oscillator.h"
 #include "crosscheck/metrics/metrics_scene.h"
+#include "crosscheck/oracle/analytic_engine.h"
 #include "crosscheck/run/runner.h"
 
 namespace pba::crosscheck {

@@ -25,10 +25,10 @@
 #include <tuple>
 #include <vector>
 
-#include "crosscheck/workers/parallel.h"
 #include "crosscheck/report/report_folder.h"
-#include "crosscheck/workers/result_codec.h"
 #include "crosscheck/scene/suite.h"
+#include "crosscheck/workers/parallel.h"
+#include "crosscheck/workers/result_codec.h"
 #include "shell.h"
 
 extern char** environ;

@@ -5,10 +5,10 @@
 
 #include <cmath>
 
-#include "crosscheck/oracle/analytic_engine.h"
-#include "crosscheck/oracle/analytic_rigid.h"
 #include "crosscheck/metrics/metrics.h"
 #include "crosscheck/metrics/metrics_scene.h"
+#include "crosscheck/oracle/analytic_engine.h"
+#include "crosscheck/oracle/analytic_rigid.h"
 
 namespace pba::crosscheck {
 namespace {
