@@ -28,6 +28,12 @@ target_compile_definitions(crosscheck_tests PRIVATE PBA_SCENES_DIR="${PBA_SCENES
                                                      PBA_README="${PROJECT_SOURCE_DIR}/README.md"
                                                      PBA_BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs"
                                                      PBA_FUZZ_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions")
+# Layout.*: the stages of crosscheck/ in their order (crosscheck/CMakeLists.txt) as "oracle,metrics,...", and the
+# sources whose includes it checks.
+get_property(PBA_STAGE_LIST GLOBAL PROPERTY PBA_CROSSCHECK_STAGES)
+string(REPLACE ";" "," PBA_STAGE_LIST "${PBA_STAGE_LIST}")
+set_property(SOURCE crosscheck/layout_test.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             PBA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PBA_CROSSCHECK_STAGES="${PBA_STAGE_LIST}")
 gtest_discover_tests(crosscheck_tests DISCOVERY_TIMEOUT 60)
 
 # The suite: every scene x profile is a ctest case (label `suite`). A profile the scene cannot express

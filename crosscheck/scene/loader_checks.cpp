@@ -182,7 +182,7 @@ void readCheckPasses(const TableReader& r, CheckSpec& c) {
   }
   c.passes = *passes;
 }
-/// True if `label` is an item `pattern` names (catalog.h: apex_<n>, ke_t<t>, sign_dt_<dt>, or a plain label).
+/// True if `label` is an item `pattern` names (names.h: apex_<n>, ke_t<t>, sign_dt_<dt>, or a plain label).
 bool matches(const std::string& label, const std::string& pattern, const CheckSpec& c) {
   const std::size_t open = pattern.find('<');
   if (open == std::string::npos) return label == pattern;

@@ -226,7 +226,7 @@ struct StartPositions {
 /// Bytes of states one run may keep (every body at every step, for the checks): every profile of a scene is held
 /// at once, twelve of them at this size are 3 GB, within a 2-core CI machine's 24 GiB at -j 2.
 constexpr double kMaxTrajectoryBytes = 2.5e8;
-/// Bodies that overlap one another, a plane or a static sphere at t = 0 (loader_start.cpp), unless allowed.
+/// Bodies that overlap one another, a plane or a static sphere at t = 0 (overlap_and_run_size.cpp), unless allowed.
 void checkStart(const Scene& s, const StartPositions& at, bool allowOverlap, Problems& problems);
 /// Bytes of states all the runs of one scene may keep together: every profile at the limit of one run.
 constexpr double kMaxSceneRunBytes = 12 * kMaxTrajectoryBytes;

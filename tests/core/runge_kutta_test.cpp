@@ -95,7 +95,7 @@ TEST(CoreEngine, EulerSchemesAreBitIdenticalToTheDirectLoop) {
   }
 }
 
-// Oracle: profileNames (crosscheck/catalog.cpp) and the hint models of `crosscheck verify`.
+// Oracle: profileNames (crosscheck/scene/names.cpp) and the hint models of `crosscheck verify`.
 TEST(CoreEngine, ProfileAndHintModelNames) {
   for (const char* name : {"core", "core-symplectic", "core-printed", "core-midpoint", "core-rk4",
                            "core+no-correction", "core+whole-restitution", "core-symplectic+no-correction",
