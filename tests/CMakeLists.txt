@@ -21,7 +21,8 @@ endif()
 
 file(GLOB PBA_CROSSCHECK_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/crosscheck/*.cpp)
 add_executable(crosscheck_tests ${PBA_CROSSCHECK_TESTS})
-target_link_libraries(crosscheck_tests PRIVATE pba_crosscheck GTest::gtest_main)
+# Every stage of crosscheck (crosscheck/CMakeLists.txt): cli uses all the others.
+target_link_libraries(crosscheck_tests PRIVATE pba_cc_cli nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(crosscheck_tests PRIVATE PBA_SCENES_DIR="${PBA_SCENES_DIR}"
                                                      PBA_CROSSCHECK_EXE="$<TARGET_FILE:crosscheck>"
                                                      PBA_BOUNCE_SOLVER_EXE="$<TARGET_FILE:bounce_solver>"
@@ -29,6 +30,12 @@ target_compile_definitions(crosscheck_tests PRIVATE PBA_SCENES_DIR="${PBA_SCENES
                                                      PBA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                      PBA_BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs"
                                                      PBA_FUZZ_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions")
+# Layout.*: the stages of crosscheck/ in their order (crosscheck/CMakeLists.txt) as "oracle,metrics,...", and the
+# sources whose includes it checks.
+get_property(PBA_STAGE_LIST GLOBAL PROPERTY PBA_CROSSCHECK_STAGES)
+string(REPLACE ";" "," PBA_STAGE_LIST "${PBA_STAGE_LIST}")
+set_property(SOURCE crosscheck/layout_test.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             PBA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PBA_CROSSCHECK_STAGES="${PBA_STAGE_LIST}")
 gtest_discover_tests(crosscheck_tests DISCOVERY_TIMEOUT 60)
 
 # The suite: every scene x profile is a ctest case (label `suite`). A profile the scene cannot express

@@ -8,8 +8,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "crosscheck/report.h"
-#include "crosscheck/suite.h"
+#include "crosscheck/checks/scene_result.h"
+#include "crosscheck/report/html.h"
+#include "crosscheck/report/plots.h"
+#include "crosscheck/report/summary.h"
+#include "crosscheck/scene/suite.h"
 
 namespace {
 using namespace pba::crosscheck;

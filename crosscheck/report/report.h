@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: MIT
+// The report writer: checks.csv, results.json, summary.md, index.html, SVG plots, trajectory CSVs (DESIGN.md
+// "Reports"); summary.h, plots.h and html.h front the files it writes.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "crosscheck/checks/scene_result.h"
+
+namespace pba::crosscheck {
+
+/// Counts for the closing line: per (check, profile), informational rows excluded.
+struct Tally {
+  int passed = 0, failed = 0, skipped = 0;
+};
+Tally tally(const std::vector<SceneResult>& results);
+
+/// Writes the whole report into `outDir` atomically: built in a sibling temporary folder, then swapped in,
+/// so a failure or an interruption leaves the previous report intact. Throws std::runtime_error.
+void writeReport(const std::vector<SceneResult>& results, const std::string& outDir);
+
+}  // namespace pba::crosscheck
