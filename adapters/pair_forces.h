@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Springs (F8) and attractions (F9) for the engine adapters, as external forces computed from the positions at the
-// start of each step: the way F7 is applied (notes/engines.md §5 "F = -k·v course-style", §7.10).
+// start of each step: the way F7 is applied (docs/findings.md "F = -k·v course-style", §7.10).
 #pragma once
 #include <cstddef>
 #include <string>

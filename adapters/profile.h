@@ -12,7 +12,7 @@
 
 namespace pba::adapters {
 
-/// Which settings an adapter uses (notes/engines.md §2, §7).
+/// Which settings an adapter uses (docs/findings.md, §7).
 enum class EngineProfile {
   Textbook,  ///< settings chosen so the engine reproduces the course's contact model
   Defaults,  ///< the engine as a user gets it out of the box (its demos, its defaults)

@@ -104,5 +104,5 @@ add_executable(crosscheck cli/main.cpp)
 target_link_libraries(crosscheck PRIVATE pba_cc_cli CLI11::CLI11)
 target_compile_definitions(crosscheck PRIVATE PBA_SCENES_DIR="${PBA_SCENES_DIR}")
 
-# The example solvers of the README's "Grading your own solver" (a student's particle code, with classic bugs).
+# The example solvers of docs/verify.md (a student's particle code, with classic bugs).
 add_executable(bounce_solver cli/examples/bounce_solver.cpp)

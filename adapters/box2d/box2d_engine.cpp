@@ -19,7 +19,7 @@
 namespace pba::adapters {
 namespace {
 
-// The iterations of Box2D's testbed and manual: b2World::Step(dt, 8, 3) (notes §2, §4).
+// The iterations of Box2D's testbed and manual: b2World::Step(dt, 8, 3) (docs/findings.md, §4).
 constexpr int kVelocityIterations = 8;
 constexpr int kPositionIterations = 3;
 /// Relative: the mass Box2D derives (float density × its float area) against the scene's (a few float ulps).
@@ -68,7 +68,7 @@ class PairMaterials final : public b2ContactListener {
                              contact->GetFixtureB()->GetUserData().pointer);
     contact->SetRestitution(static_cast<float>(m.restitution));  // F11: ε of this pair
     contact->SetFriction(static_cast<float>(m.friction));
-    contact->SetRestitutionThreshold(0.0f);  // ε at any approach speed, as in F11 (notes §7.6)
+    contact->SetRestitutionThreshold(0.0f);  // ε at any approach speed, as in F11 (docs/findings.md)
   }
 
  private:
@@ -196,7 +196,7 @@ void Box2dEngine::addBody(const Scene& scene, std::size_t i) {
   def.linearVelocity = toB2(b.velocity);
   def.angularVelocity = static_cast<float>(b.angularVelocity);
   const double k = scene.dampingOf(i);
-  // Defaults: F7 as Box2D's own damping, v *= 1/(1 + h c) with c = k/m (b2_island.cpp:221; notes §5).
+  // Defaults: F7 as Box2D's own damping, v *= 1/(1 + h c) with c = k/m (b2_island.cpp:221; docs/findings.md).
   if (!textbook()) def.linearDamping = static_cast<float>(k / b.mass);
   k_.push_back(textbook() ? k : 0.0);
   b2Body* body = world_->CreateBody(&def);

@@ -7,7 +7,7 @@
 
 namespace pba::adapters {
 
-/// A scene vector as a Box2D vector: rounded to float (Box2D has only a float build, notes §7.9).
+/// A scene vector as a Box2D vector: rounded to float (Box2D has only a float build, docs/findings.md).
 inline b2Vec2 toB2(const Vec2& v) { return b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())); }
 /// The xy part of a scene vector as a Box2D vector (supports() has checked that z is 0).
 inline b2Vec2 toB2(const Vec3& v) { return b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())); }

@@ -22,7 +22,7 @@
 namespace pba::adapters {
 namespace {
 
-/// Bullet clamps the combined friction to this (btManifoldResult.cpp, MAX_FRICTION; notes §5), dimensionless.
+/// Bullet clamps the combined friction to this (btManifoldResult.cpp, MAX_FRICTION; docs/findings.md), dimensionless.
 constexpr double kMaxCombinedFriction = 10.0;
 
 // Collision filters (Bullet tests group & mask both ways): spheres meet spheres, particles and the true
@@ -190,10 +190,10 @@ void BulletEngine::createWorld(const Vec3& gravity, bool planar) {
   world_->setGravity(toBt(gravity));  // F6; addRigidBody copies it into each dynamic body added later
   if (!textbook()) return;
   btContactSolverInfo& info = world_->getSolverInfo();
-  // notes §1.2: every penetration goes through split impulse, so no Baumgarte velocity is added (F11 exact).
+  // docs/findings.md: every penetration goes through split impulse, so no Baumgarte velocity is added (F11 exact).
   info.m_splitImpulse = 1;
   info.m_splitImpulsePenetrationThreshold = 0.0;
-  info.m_restitutionVelocityThreshold = 0.0;  // ε at any approach speed, as in F11 (notes §7.6)
+  info.m_restitutionVelocityThreshold = 0.0;  // ε at any approach speed, as in F11 (docs/findings.md)
 }
 
 void BulletEngine::addStatics(const Scene& scene, const ObjectMaterials& m) {
@@ -277,11 +277,11 @@ void BulletEngine::addBody(const Body& b, double restitution, double friction, d
   world_->addRigidBody(&body, isParticle(b) ? kParticleBit : kSphereBit,
                        isParticle(b) ? kParticleMask : kSphereMask);
   if (textbook()) {
-    body.setContactProcessingThreshold(0.0);  // notes §1.2: no speculative contacts
+    body.setContactProcessingThreshold(0.0);  // docs/findings.md: no speculative contacts
     body.setActivationState(DISABLE_DEACTIVATION);
     k_.push_back(k);
   } else {
-    // F7 through Bullet's own damping v *= (1-d)^h (notes §5): d = 1 - exp(-k/m) gives exp(-k h / m).
+    // F7 through Bullet's own damping v *= (1-d)^h (docs/findings.md): d = 1 - exp(-k/m) gives exp(-k h / m).
     body.setDamping(1.0 - std::exp(-k / b.mass), 0.0);
     k_.push_back(0.0);
   }
@@ -301,7 +301,7 @@ void BulletEngine::step() {
   const double t = static_cast<double>(steps_) * dt_;  // time at the start of this step
   for (const BodyForce& f : forces_)
     if (f.force.until > t) applyPointForce(*bodies_[f.body], f.force);  // F18
-  // Exactly one internal step of dt: no accumulator, no interpolation (notes §7.1); it clears the forces.
+  // Exactly one internal step of dt: no accumulator, no interpolation (docs/findings.md); it clears the forces.
   if (world_->stepSimulation(dt_, 1, dt_) != 1)
     throw std::runtime_error(name() + ": stepSimulation(dt,1,dt) did not take exactly one substep");
   ++steps_;

@@ -7,7 +7,7 @@
 
 namespace pba::adapters {
 
-static_assert(sizeof(btScalar) == 8, "link the bullet-float64 build (notes/engines.md §6)");
+static_assert(sizeof(btScalar) == 8, "link the bullet-float64 build (docs/findings.md)");
 
 /// A scene vector as a Bullet vector (both double).
 inline btVector3 toBt(const Vec3& v) { return btVector3(v.x(), v.y(), v.z()); }

@@ -172,7 +172,7 @@ void OdeCollision::collidePair(dGeomID a, dGeomID b) {
   dBodyID ba = dGeomGetBody(a);
   dBodyID bb = dGeomGetBody(b);
   if (!ba && !bb) return;  // two static objects
-  dContact contacts[kMaxContacts] = {};  // dContact is plain data and not zeroed otherwise (notes §7.12)
+  dContact contacts[kMaxContacts] = {};  // dContact is plain data and not zeroed otherwise (docs/findings.md)
   const int n = dCollide(a, b, kMaxContacts, &contacts[0].geom, sizeof(dContact));
   if (n == 0) return;
   const dSurfaceParameters s = surface(a, b);
@@ -186,7 +186,7 @@ dSurfaceParameters OdeCollision::surface(dGeomID a, dGeomID b) const {
   const Material& m = materials_.pair(nameIds_[tagOf(a)], nameIds_[tagOf(b)]);  // any ε, μ per pair
   dSurfaceParameters p{};  // every field zero before the ones set below
   if (textbook_) {
-    // F11: bounce with ε at any approach speed (notes §2: bounce_vel 0, 0.01 and 0.2 give the same apexes).
+    // F11: bounce with ε at any approach speed (docs/findings.md: bounce_vel 0, 0.01 and 0.2 give the same apexes).
     // Approx1 makes μ a Coulomb coefficient (friction pyramid); without it ODE reads μ as a force limit in N.
     p.mode = dContactBounce | dContactApprox1;
     p.mu = m.friction;

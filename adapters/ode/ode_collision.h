@@ -31,7 +31,7 @@ SweepAxes sweepAxes(const Scene& scene);
 /// each body with a signed distance before dCollide, a few flops per pair.
 class OdeCollision {
  public:
-  /// The static objects of `scene`; `textbook` picks the contact surface (notes §2, §7.12).
+  /// The static objects of `scene`; `textbook` picks the contact surface (docs/findings.md, §7.12).
   OdeCollision(const Scene& scene, bool textbook);
   ~OdeCollision();
   OdeCollision(const OdeCollision&) = delete;

@@ -19,9 +19,9 @@
 namespace pba::adapters {
 namespace {
 
-static_assert(sizeof(dReal) == 8, "link the double-precision libode (notes/engines.md §6)");
+static_assert(sizeof(dReal) == 8, "link the double-precision libode (docs/findings.md)");
 
-/// World CFM of the textbook profile, dimensionless per step; 1e-5 or more visibly softens bounces (notes §7.8).
+/// World CFM of the textbook profile, dimensionless per step; 1e-5 or more visibly softens bounces (docs/findings.md).
 constexpr double kWorldCfm = 1e-10;
 /// Most dynamic bodies for which the textbook profile uses dWorldStep: its Dantzig LCP grows as the cube of the
 /// contact count (measured: 25 ms per step for 200 spheres settled in a box, 100 times dWorldQuickStep), so
@@ -193,10 +193,10 @@ void OdeEngine::addBody(const Body& b, std::size_t i, double k) {
   dBodySetLinearVel(body, b.velocity.x(), b.velocity.y(), b.velocity.z());
   dBodySetAngularVel(body, 0.0, 0.0, b.angularVelocity);
   if (textbook()) {
-    dBodySetFiniteRotationMode(body, 1);  // exact rotation update (notes §4)
+    dBodySetFiniteRotationMode(body, 1);  // exact rotation update (docs/findings.md)
     k_.push_back(k);
   } else {
-    // F7 through ODE's damping v *= (1 - scale) once per step (notes §5), so the scale depends on dt.
+    // F7 through ODE's damping v *= (1 - scale) once per step (docs/findings.md), so the scale depends on dt.
     dBodySetLinearDamping(body, k * dt_ / b.mass);
     k_.push_back(0.0);
   }

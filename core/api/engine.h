@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The Engine interface every profile implements: core, analytic, Bullet, ODE (DESIGN.md "Engines").
+// The Engine interface every profile implements: core, analytic, Bullet, ODE (docs/profiles.md).
 #pragma once
 #include <string>
 #include <vector>

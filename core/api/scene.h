@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The scene: plain data read by core, the adapters, the analytic oracle and the tests (DESIGN.md).
+// The scene: plain data read by core, the adapters, the analytic oracle and the tests (docs/scenes.md).
 #pragma once
 #include <string>
 #include <vector>
@@ -69,7 +69,7 @@ std::vector<Vec2> outline(const Body& b);
 /// Midpoint (RK2) and RK4 evaluate the forces F6–F9 at intermediate states (particles and spheres only).
 enum class Integrator { ExplicitEuler, SymplecticEuler, Midpoint, RungeKutta4 };
 
-/// Which form of a formula FORMULAS.md lists twice: the corrected one (default) or as printed.
+/// Which form of a formula docs/formulas.md lists twice: the corrected one (default) or as printed.
 enum class FormulaVariant { Corrected, Printed };
 
 /// A classic mistake core can reproduce so that `crosscheck verify` can name it (set by code, never by a scene).

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Force records of a scene (DESIGN.md "forces written as F6–F9 records"): damping F7, springs F8, attraction F9,
+// Force records of a scene (docs/report.md): damping F7, springs F8, attraction F9,
 // and point forces on 2D rigid bodies (F18).
 #pragma once
 #include <string>

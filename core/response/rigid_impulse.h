@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Impulse response and position correction of 2D rigid bodies: F23 (against a static plane), F27 (two bodies),
-// F28 (position correction). FormulaVariant::Printed selects the forms as printed (FORMULAS.md).
+// F28 (position correction). FormulaVariant::Printed selects the forms as printed (docs/formulas.md).
 #pragma once
 #include "core/api/scene.h"
 #include "core/rigid2d/rigid_body.h"

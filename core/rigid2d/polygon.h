@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Geometry of 2D rigid bodies: the 2D cross products of FORMULAS.md, polygon area, centroid and inertia (F19).
+// Geometry of 2D rigid bodies: the 2D cross products of docs/formulas.md, polygon area, centroid and inertia (F19).
 #pragma once
 #include <string>
 #include <vector>
@@ -8,7 +8,7 @@
 
 namespace pba::rigid2d {
 
-/// a × b in 2D: the z of the 3D cross product, a.x b.y - a.y b.x (FORMULAS.md conventions).
+/// a × b in 2D: the z of the 3D cross product, a.x b.y - a.y b.x (docs/formulas.md conventions).
 inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 /// ω × r for a scalar ω about z: (-ω r.y, ω r.x).
 inline Vec2 cross(double w, const Vec2& r) { return Vec2(-w * r.y(), w * r.x()); }

@@ -25,7 +25,7 @@ constexpr double kRadius = 0.05;
 // What bench can run: core with each broad phase, and the engines it compares core with.
 const std::vector<std::string> kBenchEngines = {"core:grid", "core:sap", "core:brute", "bullet", "ode", "box2d"};
 const std::vector<std::string> kScenarios = {"spheres", "boxes"};
-// Bounds of the command line: far above the README's runs (100000 bodies, 200 steps), below a run of days or of more
+// Bounds of the command line: far above the runs of docs/bench.md (100000 bodies, 200 steps), below a run of days or of more
 // memory than a machine has (about 1 kB per body).
 constexpr long kMaxBodies = 1000000, kMaxSteps = 100000;
 

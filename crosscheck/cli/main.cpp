@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The `crosscheck` command line (DESIGN.md "Command line"): list, run. Exit codes 0 1 2 3 4.
+// The `crosscheck` command line (docs/cli.md): list, run. Exit codes 0 1 2 3 4.
 // `run -j N` runs each scene in a worker process of its own, N at a time (parallel.h); --in-process runs them here.
 // `run` exits with the first that applies: 4 bad input (nothing run or written); 2 interrupted (SIGINT, SIGTERM or
 // SIGHUP; the report is not written); 3 internal error (an engine crashed: the rows of its run are verdict error;

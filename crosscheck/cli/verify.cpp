@@ -51,7 +51,7 @@ std::vector<HintModel> hintModels(const std::string& as) {
                          "with --as core-symplectic)"
                        : "your positions move with the OLD velocity (F4, explicit Euler: x += v_old dt); "
                          "semi-implicit Euler updates v first and moves x with the new v (or grade it with --as core)"},
-      {"core-printed", "you used a formula as printed where FORMULAS.md corrects it (F14 applied to separating "
+      {"core-printed", "you used a formula as printed where docs/formulas.md corrects it (F14 applied to separating "
                        "spheres, F15 along N/(N.N), F23/F27 omega += PG x jN, F28's mass weights swapped)"},
       {as + "+no-correction", "no position correction after the impulse (F12 for planes, F15 or F28 for pairs): the "
                               "body stays behind the plane, or inside the other body, until its velocity carries it out"},

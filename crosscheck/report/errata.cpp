@@ -61,7 +61,7 @@ std::string erratumMeasured(const std::vector<SceneResult>& results, const Errat
 std::string errataMarkdown(const std::vector<SceneResult>& results) {
   std::string s =
       "\n## Errata: the printed formulas against the corrected ones\n\n"
-      "Where `FORMULAS.md` corrects the course, `core-printed` runs the formula as printed and a `differ` check pins "
+      "Where `docs/formulas.md` corrects the course, `core-printed` runs the formula as printed and a `differ` check pins "
       "the difference as a fact; the corrected form runs in `core`.\n\n"
       "| id | what | as printed | corrected | scene | printed form (core-printed) | corrected form (core; core-rk4 for the spring and the orbit, whose explicit-Euler errors are its own) |\n"
       "|---|---|---|---|---|---|---|\n";

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The errata report: one row per formula that FORMULAS.md corrects, with the scene that shows the difference and
+// The errata report: one row per formula that docs/formulas.md corrects, with the scene that shows the difference and
 // the difference measured there (core-printed against the reference, and the corrected core beside it).
 #pragma once
 #include <string>
@@ -9,7 +9,7 @@
 
 namespace pba::crosscheck {
 
-/// One correction of FORMULAS.md and where the suite measures it.
+/// One correction of docs/formulas.md and where the suite measures it.
 struct Erratum {
   std::string id;          ///< "F23"
   std::string what;        ///< "polygon vs plane: angular update"

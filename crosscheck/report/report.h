@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The report writer: checks.csv, results.json, summary.md, index.html, SVG plots, trajectory CSVs (DESIGN.md
-// "Reports"); summary.h, plots.h and html.h front the files it writes.
+// The report writer: checks.csv, results.json, summary.md, index.html, SVG plots, trajectory CSVs (docs/report.md);
+// summary.h, plots.h and html.h front the files it writes.
 #pragma once
 #include <string>
 #include <vector>

@@ -26,7 +26,7 @@ const ProfileInfo& profileInfo(const std::string& name) {
       {"core", false, "the course as taught: explicit Euler F4, corrected formulas"},
       {"core-symplectic", false, "core with semi-implicit Euler, the integrator of Bullet, ODE and Box2D"},
       {"core-printed", false,
-       "core (explicit Euler) with the formulas exactly as printed where FORMULAS.md lists a correction: F14 "
+       "core (explicit Euler) with the formulas exactly as printed where docs/formulas.md lists a correction: F14 "
        "applied even to separating spheres, F15 along N/(N.N), which moves them by D/|N| instead of D; F8 with "
        "l_rest taken from every component of x2 - x1; F9 as -G m1 m2 (x2 - x1)/|x2 - x1| (constant magnitude)"},
       {"core-midpoint", false,

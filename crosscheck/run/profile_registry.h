@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The engine profiles the harness can run, and what each -defaults profile changes (DESIGN.md "Engines").
+// The engine profiles the harness can run, and what each -defaults profile changes (docs/profiles.md).
 #pragma once
 #include <memory>
 #include <string>

@@ -14,7 +14,7 @@ struct Quantity {
   const char* meaning;
 };
 /// dt, g, t, v_impact, h0, k, duration, e, m, v_rest, expected, alpha, omega0, omega, zeta, amplitude, pi: see the
-/// README table.
+/// expressions table of docs/scenes.md.
 const std::vector<Quantity>& knownQuantities();
 
 /// A parsed expression. Parse errors throw std::invalid_argument with the column (1-based) in the text.

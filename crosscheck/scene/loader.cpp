@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The TOML scene loader (DESIGN.md "Scenes", "Errors"): scene keys to pba::Scene and CheckSpec, all problems at once.
+// The TOML scene loader (docs/scenes.md, "Errors"): scene keys to pba::Scene and CheckSpec, all problems at once.
 #include "crosscheck/scene/loader.h"
 
 #include <algorithm>
@@ -308,7 +308,7 @@ void readMaterial(const TableReader& r, Scene& s, const ObjectNames& names, std:
   r.rejectUnknown(kMaterialKeys);
   Material m;
   if (const std::optional<PairKey> pair = detail::readObjectPair(r, "pair", names)) {
-    // One ε per unordered pair (DESIGN.md): a second entry would make the adapters' mapping ambiguous.
+    // One ε per unordered pair (docs/scenes.md): a second entry would make the adapters' mapping ambiguous.
     const auto found = seen.find(*pair);
     if (found != seen.end())
       r.report("pair", "the pair ('" + pair->first + "', '" + pair->second + "') is already given in " + found->second);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The [[checks]] tables of a scene file (DESIGN.md "Scenes"): metric, subject, profiles, reference, sweeps, passes.
+// The [[checks]] tables of a scene file (docs/scenes.md): metric, subject, profiles, reference, sweeps, passes.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

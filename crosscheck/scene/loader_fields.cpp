@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Typed reads of TOML tables for the scene loader (DESIGN.md "Errors": every problem, with its place).
+// Typed reads of TOML tables for the scene loader (docs/bad-inputs.md: every problem, with its place).
 #include "crosscheck/scene/loader_fields.h"
 
 #include <algorithm>

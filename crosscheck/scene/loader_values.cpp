@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Ranges of the bodies' values that every engine here can take (README "Scene files", "Ranges"). Measured before
+// Ranges of the bodies' values that every engine here can take (docs/scenes.md, "Ranges"). Measured before
 // they were set: a mass of 1e300 aborts ODE (dxNormalize4) and Box2D (m_I > 0 in float), a radius of 1e-300 aborts
 // ODE (dMassCheck: an inertia that rounds to 0), a box of 1e-300 m trips core's inertia > 0, and the sliver
 // [[0,0],[1,0],[0.5,1e-200]] Box2D's degenerate-hull assertion. Inside the ranges every engine ran a drop on a plane.

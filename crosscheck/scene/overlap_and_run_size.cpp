@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Checks of a scene as a whole, once every object is read: bodies that overlap at the start, and runs too large
-// to hold in memory (DESIGN.md "Errors"; issue 7: refused up front with what they would need).
+// to hold in memory (docs/bad-inputs.md; issue 7: refused up front with what they would need).
 #include <cmath>
 #include <cstdio>
 #include <set>

@@ -18,7 +18,7 @@ struct SourcePos {
 /// How a check judges: agree within the tolerance, or differ by more than it.
 enum class CheckMode { Agree, Differ };
 
-/// One [[checks]] entry of a scene file (DESIGN.md "Scenes").
+/// One [[checks]] entry of a scene file (docs/scenes.md).
 struct CheckSpec {
   std::string metric;                   ///< one of metricNames() (metrics.h)
   std::string body;                     ///< body name the metric is taken on (empty for scene-wide metrics)

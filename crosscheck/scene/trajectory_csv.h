@@ -9,7 +9,7 @@
 namespace pba::crosscheck {
 
 /// The columns a trajectory CSV may have; `t`, `body`, `x`, `y` are required, the rest default as documented in
-/// the README ("Grading your own solver"): z 0; velocities from the positions, v_k = (x_k − x_{k−1}) / dt, and
+/// docs/verify.md: z 0; velocities from the positions, v_k = (x_k − x_{k−1}) / dt, and
 /// the scene's initial velocity at t = 0; angle and omega 0 (required for boxes and polygons).
 const char* const kTrajectoryColumns = "t, body, x, y, z, vx, vy, vz, angle, omega, step";
 

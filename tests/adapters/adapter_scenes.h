@@ -36,7 +36,7 @@ inline Scene dropScene(double e, double dt) {
   return s;
 }
 
-/// Zero-g head-on hit of notes §3: A (m 1, +2 m/s) from x = -2.0013 onto B (m mB) at rest, ε = e, 1 s at 1/240.
+/// Zero-g head-on hit of docs/findings.md: A (m 1, +2 m/s) from x = -2.0013 onto B (m mB) at rest, ε = e, 1 s at 1/240.
 inline Scene headOnScene(double massB, double e) {
   Scene s;
   s.gravity = Vec3::Zero();

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Box2D adapter, what only Box2D does: float rounding of the free spin (F21), the restitution after gravity of a
-// resting box, friction and sleeping, load in float, and what it refuses (notes/engines.md §1, §4, §5, §7). The
+// resting box, friction and sleeping, load in float, and what it refuses (docs/findings.md, §4, §5, §7). The
 // facts Box2D shares with other engines (free fall, damping, F11 per pair, F18, F23, rest) are in
 // engine_facts_test.cpp.
 #include <gtest/gtest.h>
@@ -37,7 +37,7 @@ constexpr double kG = 9.81;               ///< m/s^2
 constexpr double kH = 1.0 / 240.0;        ///< s, the notes' step
 constexpr double kFloatSpeed = 1e-5;      ///< m/s: a float speed of order 1 over 240 steps, as free fall's heights
 constexpr double kFloatRel = 1e-6;        ///< relative: one float step of a quantity of order 1 (ulp 6e-8, a few)
-constexpr double kSkinBox = 0.02;         ///< m: b2_polygonRadius on the box plus on the edge (notes §7.4)
+constexpr double kSkinBox = 0.02;         ///< m: b2_polygonRadius on the box plus on the edge (docs/findings.md)
 constexpr double kSleepTime = 0.5;        ///< s: b2_timeToSleep (b2_common.h:113)
 
 /// A 1 × 1 box resting on the skin of the ground (centre 0.5 + kSkinBox) and sliding at 2 m/s, ε = 0, μ = 0.
@@ -50,8 +50,8 @@ Scene slidingBoxScene() {
   return s;
 }
 
-// Oracle: torque-free rotation θ0 + ω t; the float angle is off by rounding that grows with |θ| (notes §4:
-// -2.2e-4 rad after 10 s at 1/240), far above double rounding and below the suite's 5e-3 rad (notes §7.9).
+// Oracle: torque-free rotation θ0 + ω t; the float angle is off by rounding that grows with |θ| (docs/findings.md:
+// -2.2e-4 rad after 10 s at 1/240), far above double rounding and below the suite's 5e-3 rad (docs/findings.md).
 TEST(Box2dEngine, FreeSpinDriftsFromExactAngleByFloatRounding) {
   Scene s = freeBoxScene(kH, 10.0);
   s.bodies[0].angle = 0.3;
@@ -62,7 +62,7 @@ TEST(Box2dEngine, FreeSpinDriftsFromExactAngleByFloatRounding) {
   EXPECT_LT(std::abs(drift), 1e-3) << drift;
 }
 
-// Oracle: Box2D restitutes the velocity after this step's gravity (notes §1.4): with threshold 0 a box resting at
+// Oracle: Box2D restitutes the velocity after this step's gravity (docs/findings.md): with threshold 0 a box resting at
 // ε 0.5 is hit at -g h every few steps and bounces, so its speed reaches g h and never stays 0.
 TEST(Box2dEngine, TextbookRestingBoxKeepsBouncingByGravityStep) {
   Scene s = scene2D(kH, 2.0);

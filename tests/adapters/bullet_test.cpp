@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Bullet adapter, what only Bullet does: the product rule for restitution (F11), the planar path's boxes and
-// polygons (F19, the collision margin, multipoint contacts) and what it refuses (notes/engines.md). The facts
+// polygons (F19, the collision margin, multipoint contacts) and what it refuses (docs/findings.md). The facts
 // Bullet shares with other engines (free fall, damping, F11 and F14, rest, F18, F21, F23) are in
 // engine_facts_test.cpp.
 #include <gtest/gtest.h>
@@ -35,7 +35,7 @@ using pba::adapters::testing::scene2D;
 using pba::adapters::testing::tiltedBoxDropScene;
 
 constexpr double kG = 9.81;            ///< m/s^2
-constexpr double kApexSlack = 0.002;   ///< m, on top of v_imp·dt: measured ≤ 0.003 at e = 0.8 (notes §7.2)
+constexpr double kApexSlack = 0.002;   ///< m, on top of v_imp·dt: measured ≤ 0.003 at e = 0.8 (docs/findings.md)
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kH = 1.0 / 240.0;     ///< s, the notes' step
 /// m: a resting box or polygon sinks at most one step of gravity's travel, g h², before split impulse lifts it
@@ -64,7 +64,7 @@ TEST(BulletEngine, SupportsOnlyRestitutionsThatFactor) {
 }
 
 // Oracle: F11 for a box landing flat: the impulse acts through G, so it bounces like the ball, apex e² h0
-// = 2.5 m (h0 = 10 m at ε 0.5), within v_imp·dt + kApexSlack (notes §7.2). Pins the multipoint contacts.
+// = 2.5 m (h0 = 10 m at ε 0.5), within v_imp·dt + kApexSlack (docs/findings.md). Pins the multipoint contacts.
 TEST(BulletEngine, TextbookFlatBoxBouncesLikeTheBall) {
   Scene s = scene2D(kH, 10.0);
   s.bodies.push_back(box2D("box", Vec2(1.0, 1.0), 1.0, Vec3(0.0, 10.5, 0.0)));

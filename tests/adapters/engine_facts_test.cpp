@@ -23,8 +23,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTilt = 0.5235987755982988;  ///< rad: 30°, the tilted triangle
 constexpr double kSettleTime = 5.0;           ///< s: box_settle duration
-constexpr double kImpulse = 1e-6;             ///< m/s: two-body impulses (notes §7.8)
-constexpr double kMomentum = 1e-12;           ///< kg·m/s: momentum (notes §7.8)
+constexpr double kImpulse = 1e-6;             ///< m/s: two-body impulses (docs/findings.md)
+constexpr double kMomentum = 1e-12;           ///< kg·m/s: momentum (docs/findings.md)
 
 /// One body of mass 1 at `position`, g = 0 unless set: a ball r 0.5 in 3D for the engines that run spheres, a 1 × 1
 /// box in the xy plane for Box2D (I = 1/6), stepped at 1/240 for `seconds`.
@@ -50,7 +50,7 @@ class EveryEngine : public ::testing::TestWithParam<EngineUnderTest> {};
 class SphereEngine : public ::testing::TestWithParam<EngineUnderTest> {};
 class PlanarEngine : public ::testing::TestWithParam<EngineUnderTest> {};
 
-// Oracle: the double semi-implicit recurrence v -= g h; y += v h, at every step of 1 s (notes §1.1), in both
+// Oracle: the double semi-implicit recurrence v -= g h; y += v h, at every step of 1 s (docs/findings.md), in both
 // profiles; nothing moves sideways.
 TEST_P(EveryEngine, FreeFallMatchesSemiImplicitRecurrence) {
   const EngineUnderTest& e = GetParam();
@@ -73,7 +73,7 @@ TEST_P(EveryEngine, FreeFallMatchesSemiImplicitRecurrence) {
   }
 }
 
-// The notes' printed value of the damping oracle below, to its last digit (notes §5: 3.674959 in all engines).
+// The notes' printed value of the damping oracle below, to its last digit (docs/findings.md: 3.674959 in all engines).
 TEST(DampingOracle, IsTheNotesValue) { EXPECT_NEAR(10.0 * std::pow(1.0 - 0.5 * kH, 480), 3.674959, 5e-7); }
 
 /// Velocity after 2 s at 1/240 from 10 m/s with k = 0.5, m = 1, g = 0 in `profile`, in m/s.
@@ -103,7 +103,7 @@ TEST_P(EveryEngine, DefaultsDampingIsTheEnginesOwnLaw) {
 
 // Oracle: F11, a ball dropped from 10 m bounces to e² h0 (6.4 m at ε 0.8), and two balls side by side on one
 // ground with ε 0.8 and 0.5 to 6.4 m and 2.5 m (Bullet factors them through its product rule, Box2D sets them in
-// its PreSolve listener, ODE in its near callback), within v_imp·dt (restitution after gravity, notes §7.5) and
+// its PreSolve listener, ODE in its near callback), within v_imp·dt (restitution after gravity, docs/findings.md) and
 // the engine's slack.
 TEST_P(EveryEngine, TextbookGivesEachPairItsRestitution) {
   const EngineUnderTest& e = GetParam();
@@ -133,7 +133,7 @@ TEST_P(EveryEngine, SettingsNameTheStepping) {
     EXPECT_EQ(engine->settings().find('\n'), std::string::npos) << engine->name();
 }
 
-// Oracle: F14 head-on, vA' = (1 - e mB)/(1 + mB) v and vB' = (1 + e)/(1 + mB) v for v = 2 (notes §3); momentum.
+// Oracle: F14 head-on, vA' = (1 - e mB)/(1 + mB) v and vB' = (1 + e)/(1 + mB) v for v = 2 (docs/findings.md); momentum.
 TEST_P(SphereEngine, SphereSphereHeadOnMatchesRestitution) {
   for (double massB : {1.0, 3.0}) {
     for (double e : {1.0, 0.5}) {
@@ -155,7 +155,7 @@ TEST_P(SphereEngine, ParticleBouncesBackFromStaticSphere) {
   EXPECT_LE((runSteps(*engine, s, s.stepCount).velocity - Vec3(-2.0, 0.0, 0.0)).norm(), kImpulse);
 }
 
-// Oracle: a triangle lying flat is the plane y = 0 for a ball inside it: apex e² h0 = 6.4 m (notes §7.2).
+// Oracle: a triangle lying flat is the plane y = 0 for a ball inside it: apex e² h0 = 6.4 m (docs/findings.md).
 TEST_P(SphereEngine, FlatTriangleBouncesLikeThePlane) {
   const EngineUnderTest& e = GetParam();
   const double dt = 1e-3;
@@ -166,7 +166,7 @@ TEST_P(SphereEngine, FlatTriangleBouncesLikeThePlane) {
 }
 
 // Oracle: F11 at ε = 1, μ = 0 mirrors the velocity about the normal. The impulse uses the velocity of the step
-// before (notes §5), and the bounce step adds g dt of gravity after it: at most asin(g dt / v) of angle.
+// before (docs/findings.md), and the bounce step adds g dt of gravity after it: at most asin(g dt / v) of angle.
 TEST_P(SphereEngine, TiltedTriangleReflectsAboutItsNormal) {
   const Scene s = triangleDropScene(kTilt, 1.0, kH);
   const Vec3 n = s.triangles[0].normal();
@@ -185,7 +185,7 @@ TEST_P(SphereEngine, BoxSettleKeepsEveryBodyInside) {
   EXPECT_EQ(countOutside(s, engine->state()), 0);
 }
 
-// Oracle: F10 for a particle is its centre on the plane; a sphere rests at its radius (notes §7.7).
+// Oracle: F10 for a particle is its centre on the plane; a sphere rests at its radius (docs/findings.md).
 TEST_P(SphereEngine, ParticleAndSphereRestOnThePlane) {
   const EngineUnderTest& e = GetParam();
   Scene s = dropScene(0.0, kH);
@@ -241,7 +241,7 @@ TEST_P(PlanarEngine, FreeSpinKeepsOmegaAndTurnsByOmegaH) {
 }
 
 // Oracle: F23 for the lowest corner of the tilted box hitting y = 0 at ε 0.5: ω = -9.2471 rad/s just after the
-// impact (notes §4).
+// impact (docs/findings.md).
 TEST_P(PlanarEngine, TiltedDropSpinsAsTheCornerImpactSays) {
   const EngineUnderTest& e = GetParam();
   const Scene s = tiltedBoxDropScene(kH);

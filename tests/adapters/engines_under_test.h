@@ -69,17 +69,17 @@ inline EngineUnderTest bulletUnderTest() {
   e.profile = "bullet";
   e.make = makeBulletEngine;
   e.spheres3D = e.planar = true;
-  e.freeFall = e.freeFallSpeed = {1e-12, "Bullet's free flight is the double recurrence (notes §7.1)"};
-  e.dampingRel = {1e-9, "F = -k v matches (1 - k h/m)^N (notes §5, §7.10)"};
+  e.freeFall = e.freeFallSpeed = {1e-12, "Bullet's free flight is the double recurrence (docs/findings.md)"};
+  e.dampingRel = {1e-9, "F = -k v matches (1 - k h/m)^N (docs/findings.md, §7.10)"};
   e.defaultsDampingRel = e.dampingRel;
   e.defaultsDamped = [] { return 10.0 * std::exp(-1.0); };
-  e.defaultsDampingLaw = "v *= (1-d)^h with d = 1 - exp(-k/m): the continuous 10 e^-1 (notes §5: 3.678794)";
-  e.apexSlack = {0.002, "measured ≤ 0.003 at e = 0.8 (notes §7.2)"};
+  e.defaultsDampingLaw = "v *= (1-d)^h with d = 1 - exp(-k/m): the continuous 10 e^-1 (docs/findings.md: 3.678794)";
+  e.apexSlack = {0.002, "measured ≤ 0.003 at e = 0.8 (docs/findings.md)"};
   e.forceRel = {1e-12, "one step of F/m and τ/I in double"};
   e.impactRel = {0.01, "measured 0.43 %: Bullet's impulse also cancels this step's gravity, g h over 1.5 v_in"};
-  e.spinAngle = {1e-10, "the exponential map over 10 s (notes §4, §7.9: 2.5e-13)"};
-  e.defaultsApexReason = "Bullet's shipped contacts give apex 1 = 2.09 m instead of 6.4 m (notes §2)";
-  e.restHeight = {1e-9, "Bullet-fixed rest height (notes §7.7)"};
+  e.spinAngle = {1e-10, "the exponential map over 10 s (docs/findings.md, §7.9: 2.5e-13)"};
+  e.defaultsApexReason = "Bullet's shipped contacts give apex 1 = 2.09 m instead of 6.4 m (docs/findings.md)";
+  e.restHeight = {1e-9, "Bullet-fixed rest height (docs/findings.md)"};
   e.restTilt = {5e-3, "the scenes' rest_tilt; measured 1.7e-4"};
   // A resting box sinks at most one step of gravity's travel, g h², before split impulse lifts it (measured
   // 1.2e-4 at e = 0.5 in the textbook); the micro-bounces at ε 0.5 start from at most g h.
@@ -100,15 +100,15 @@ inline EngineUnderTest odeUnderTest() {
   e.profile = "ode";
   e.make = makeOdeEngine;
   e.spheres3D = true;
-  e.freeFall = e.freeFallSpeed = {1e-12, "ODE's free flight is the double recurrence (notes §7.1)"};
-  e.dampingRel = {1e-9, "F = -k v matches (1 - k h/m)^N (notes §5, §7.10)"};
+  e.freeFall = e.freeFallSpeed = {1e-12, "ODE's free flight is the double recurrence (docs/findings.md)"};
+  e.dampingRel = {1e-9, "F = -k v matches (1 - k h/m)^N (docs/findings.md, §7.10)"};
   e.defaultsDampingRel = e.dampingRel;
   e.defaultsDamped = [] { return 10.0 * std::pow(1.0 - 0.5 * kH, 480); };
-  e.defaultsDampingLaw = "v *= (1 - scale) per step with scale = k h/m: the same product as F7 (notes §5)";
-  e.apexSlack = {0.002, "ODE was 0.0022 low at e = 0.8 (notes §2)"};
+  e.defaultsDampingLaw = "v *= (1 - scale) per step with scale = k h/m: the same product as F7 (docs/findings.md)";
+  e.apexSlack = {0.002, "ODE was 0.0022 low at e = 0.8 (docs/findings.md)"};
   e.defaultsApexReason = "demo_boxstack's soft_cfm = 0.01 makes the contact a soft spring (measured apex 1.33 m "
-                         "at e = 0.8, dt 1/1000), like the world CFM of 1e-3 that took 2.49 m to 0.40 m (notes §2)";
-  e.restHeight = {1e-9, "ODE rest height with CFM 1e-10 (notes §7.7)"};
+                         "at e = 0.8, dt 1/1000), like the world CFM of 1e-3 that took 2.49 m to 0.40 m (docs/findings.md)";
+  e.restHeight = {1e-9, "ODE rest height with CFM 1e-10 (docs/findings.md)"};
   e.textbookSettings = {"dWorldStep(w,dt)"};
   e.defaultsSettings = {"dWorldQuickStep(w,dt)"};
   return e;
@@ -117,8 +117,8 @@ inline EngineUnderTest odeUnderTest() {
 
 #ifdef PBA_HAVE_BOX2D
 inline EngineUnderTest box2dUnderTest() {
-  constexpr double kSkin = 0.02;   // m: b2_polygonRadius on the box plus on the edge (notes §7.4)
-  constexpr double kSlop = 0.005;  // m: b2_linearSlop, the overlap Box2D's position pass leaves (notes §5)
+  constexpr double kSkin = 0.02;   // m: b2_polygonRadius on the box plus on the edge (docs/findings.md)
+  constexpr double kSlop = 0.005;  // m: b2_linearSlop, the overlap Box2D's position pass leaves (docs/findings.md)
   constexpr double kFloatRel = 1e-6;  // one float step of a quantity of order 1 (ulp 6e-8, a few)
   EngineUnderTest e;
   e.name = "Box2d";
@@ -126,18 +126,18 @@ inline EngineUnderTest box2dUnderTest() {
   e.make = makeBox2dEngine;
   e.planar = true;
   e.floatState = true;
-  e.freeFall = {1e-5, "float positions against the double recurrence over 1 s (notes §7.9: ≤ 1.8e-6 m)"};
+  e.freeFall = {1e-5, "float positions against the double recurrence over 1 s (docs/findings.md: ≤ 1.8e-6 m)"};
   e.freeFallSpeed = {1e-4, "240 float additions of g h to a speed up to 9.81 m/s, ulp 9.5e-7 (measured 1.3e-5)"};
-  e.dampingRel = {1e-4, "480 float multiplications (measured 2.5e-5, notes §5)"};
+  e.dampingRel = {1e-4, "480 float multiplications (measured 2.5e-5, docs/findings.md)"};
   e.defaultsDampingRel = e.dampingRel;
   e.defaultsDamped = [] { return 10.0 * std::pow(1.0 + 0.5 * kH, -480); };
-  e.defaultsDampingLaw = "Box2D's own v *= 1/(1 + h c), c = k/m (notes §5: 3.682623), 0.2 % above F7";
+  e.defaultsDampingLaw = "Box2D's own v *= 1/(1 + h c), c = k/m (docs/findings.md: 3.682623), 0.2 % above F7";
   e.apexSlack = {0.01, "the 0.01 m skin of a circle on the edge"};
   e.forceRel = {kFloatRel, "one float step of a quantity of order 1"};
-  e.impactRel = {0.01, "the skin makes contact 2 cm early (notes §4: 0.35 %)"};
+  e.impactRel = {0.01, "the skin makes contact 2 cm early (docs/findings.md: 0.35 %)"};
   e.spinAngle = {0.0, "Box2D's own float recurrence a += h w (b2_island.cpp:304), bit for bit"};
-  e.restTilt = {1e-3, "a box lying flat (notes §4: within 8e-4)"};
-  e.restLow = {0.5 + kSkin - kSlop, "half the side on the skin, less at most the slop (notes §7.7)"};
+  e.restTilt = {1e-3, "a box lying flat (docs/findings.md: within 8e-4)"};
+  e.restLow = {0.5 + kSkin - kSlop, "half the side on the skin, less at most the slop (docs/findings.md)"};
   // With the textbook's restitution threshold 0 the box keeps bouncing by g h per step (box2d_test.cpp).
   e.restHigh = {0.5 + kSkin + kG * kH * kH, "on the skin, plus the g h² of a bounce that starts at g h"};
   e.restSpeed = {kG * kH * (1.0 + kFloatRel), "the bounces by g h, in float"};

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // ODE adapter, what only ODE does: the soft contact of its shipped CFM, its choice of stepper, its global random
-// generator, and its refusal of boxes (notes/engines.md). The facts ODE shares with other engines (free fall,
+// generator, and its refusal of boxes (docs/findings.md). The facts ODE shares with other engines (free fall,
 // damping, F10, F11, F14, rest) are in engine_facts_test.cpp.
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Springs (F8) and attraction (F9) in the engines: applied as external forces from the positions at the start of
-// each step, in both profiles, they give the semi-implicit recurrence (notes/engines.md §5, §7.10); Box2D refuses.
+// each step, in both profiles, they give the semi-implicit recurrence (docs/findings.md, §7.10); Box2D refuses.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -35,7 +35,7 @@ Scene coupledScene() {
   return s;
 }
 
-/// Oracle: the semi-implicit recurrence v += (F8 + F9 + m g)/m h, x += v h, written here from FORMULAS.md.
+/// Oracle: the semi-implicit recurrence v += (F8 + F9 + m g)/m h, x += v h, written here from docs/formulas.md.
 std::vector<Vec3> expectedPositions(const Scene& s) {
   std::vector<Vec3> x, v;
   for (const pba::Body& b : s.bodies) x.push_back(b.position), v.push_back(b.velocity);

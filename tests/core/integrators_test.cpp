@@ -24,7 +24,7 @@ TEST(ExplicitEuler, FreeFallMatchesDiscreteSum) {
   EXPECT_LE((p.velocity - g * (k * dt)).norm(), kRoundoff);
 }
 
-// Oracle: semi-implicit Euler from rest, x_n = x0 + ½ g dt² n(n+1) (FORMULAS.md, F4 note).
+// Oracle: semi-implicit Euler from rest, x_n = x0 + ½ g dt² n(n+1) (docs/formulas.md, F4 note).
 TEST(SymplecticEuler, FreeFallMatchesDiscreteSum) {
   const double dt = 0.01;
   const int n = 200;
@@ -35,7 +35,7 @@ TEST(SymplecticEuler, FreeFallMatchesDiscreteSum) {
   EXPECT_LE((p.position - (0.5 * dt * dt * k * (k + 1.0)) * g).norm(), kRoundoff);
 }
 
-// Oracle: the two integrators differ from F2 by ∓½ g dt t, of opposite signs (FORMULAS.md).
+// Oracle: the two integrators differ from F2 by ∓½ g dt t, of opposite signs (docs/formulas.md).
 TEST(Integrators, ErrorsHaveOppositeSigns) {
   const double dt = 0.001, t = 1.0;
   const Vec3 g(0.0, -9.81, 0.0);
@@ -56,7 +56,7 @@ TEST(Damping, ExplicitEulerIsGeometric) {
   p.velocity = Vec3(10.0, 0.0, 0.0);
   for (int i = 0; i < 480; ++i) stepExplicitEuler(p, dampingForce(k, p.velocity), dt);
   EXPECT_NEAR(p.velocity.x(), 10.0 * std::pow(1.0 - k * dt, 480), 1e-12);
-  EXPECT_NEAR(p.velocity.x(), 3.674959, 1e-6);  // notes/engines.md §5, measured in all three engines
+  EXPECT_NEAR(p.velocity.x(), 3.674959, 1e-6);  // docs/findings.md, measured in all three engines
 }
 
 // Oracle: F6 and F7 by hand.

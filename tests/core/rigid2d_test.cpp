@@ -159,7 +159,7 @@ TEST(RigidBodyExplicitEuler, ConstantTorqueMatchesDiscreteSum) {
   EXPECT_LE((b.position - x).norm(), kRoundoff);
 }
 
-// Oracle: the semi-implicit sum: θ_n = θ0 + ω0 n dt + α dt² n(n+1)/2 (FORMULAS.md, F4 note).
+// Oracle: the semi-implicit sum: θ_n = θ0 + ω0 n dt + α dt² n(n+1)/2 (docs/formulas.md, F4 note).
 TEST(RigidBodySymplecticEuler, ConstantTorqueMatchesDiscreteSum) {
   const double dt = 0.01, torque = 2.0, alpha = torque * 0.25, k = 150;
   const Vec2 force(1.0, -3.0), a = force * 0.5;

@@ -44,7 +44,7 @@ TEST(PlaneImpulse, BoxCornerReversesNormalVelocity) {
   EXPECT_LE((b.velocity - Vec2(0.5, -3 + j / 2.0)).norm(), kRoundoff);
 }
 
-// Oracle: FORMULAS.md F23: the printed update ω += PG × jN has the opposite sign to the corrected one and is
+// Oracle: docs/formulas.md F23: the printed update ω += PG × jN has the opposite sign to the corrected one and is
 // I_G times larger; j and v_G are the same in both.
 TEST(PlaneImpulse, PrintedAngularUpdateHasOppositeSignAndNoInverseInertia) {
   const Vec2 n(0, 1);

@@ -62,7 +62,7 @@ TEST(PairImpulse, HeadOnClosedForm) {
   EXPECT_NEAR(b.velocity.x(), 1.5 / 4.0 * 2.0, kRoundoff);
 }
 
-// Oracle: FORMULAS.md F14: the corrected form leaves separating spheres alone; the printed one pulls them back.
+// Oracle: docs/formulas.md F14: the corrected form leaves separating spheres alone; the printed one pulls them back.
 TEST(PairImpulse, PrintedFormActsOnSeparatingSpheres) {
   SphereState a = sphere(Vec3(0, 0, 0), Vec3(-1, 0, 0), 1.0), b = sphere(Vec3(0.9, 0, 0), Vec3(1, 0, 0), 1.0);
   SphereState a2 = a, b2 = b;
@@ -83,7 +83,7 @@ TEST(PairCorrection, CorrectedLeavesPairTouching) {
   EXPECT_NEAR((a.position - a0).norm(), 3.0 * (b.position - b0).norm(), kRoundoff);  // m2/m1 = 3
 }
 
-// Oracle: FORMULAS.md F15: the printed N/(N·N) moves the spheres by D/‖N‖ instead of D (here ‖N‖ = 0.5).
+// Oracle: docs/formulas.md F15: the printed N/(N·N) moves the spheres by D/‖N‖ instead of D (here ‖N‖ = 0.5).
 TEST(PairCorrection, PrintedMovesByDOverNorm) {
   SphereState a = sphere(Vec3(0, 0, 0), Vec3::Zero(), 1.0), b = sphere(Vec3(0.5, 0, 0), Vec3::Zero(), 1.0);
   const double D = sphereSeparation(a.position, 0.5, b.position, 0.5);  // −0.5

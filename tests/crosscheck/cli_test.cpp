@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The CLI contract (DESIGN.md "Command line"): exit codes, the closing line, and bad input leaving the report alone.
+// The CLI contract (docs/cli.md): exit codes, the closing line, and bad input leaving the report alone.
 #include <gtest/gtest.h>
 
 #include "crosscheck/report/report_folder.h"
@@ -24,7 +24,7 @@ Result run(const fs::path& dir, const std::string& args) {
   return pba::testing::shell(dir, "'" PBA_CROSSCHECK_EXE "' " + args);
 }
 
-// Oracle: DESIGN.md: bad input exits 4 naming file:line:col and the key, and writes nothing.
+// Oracle: docs/cli.md: bad input exits 4 naming file:line:col and the key, and writes nothing.
 TEST(Cli, BadSceneExitsFourAndLeavesReportIntact) {
   const fs::path d = freshDir("bad");
   fs::create_directories(d / "reports");
@@ -41,7 +41,7 @@ TEST(Cli, BadSceneExitsFourAndLeavesReportIntact) {
   EXPECT_EQ(std::distance(fs::directory_iterator(d / "reports"), fs::directory_iterator{}), 2);  // and the marker
 }
 
-// Oracle: DESIGN.md: unknown scene names and profiles are bad input (4).
+// Oracle: docs/cli.md: unknown scene names and profiles are bad input (4).
 TEST(Cli, UnknownSceneAndProfileExitFour) {
   const fs::path d = freshDir("unknown");
   EXPECT_EQ(run(d, "run no_such_scene").code, 4);
@@ -50,7 +50,7 @@ TEST(Cli, UnknownSceneAndProfileExitFour) {
   EXPECT_FALSE(fs::exists(d / "reports"));
 }
 
-// Oracle: DESIGN.md: a passing run exits 0 and its last line is the closing line.
+// Oracle: docs/cli.md: a passing run exits 0 and its last line is the closing line.
 TEST(Cli, PassingRunEndsWithClosingLine) {
   const fs::path d = freshDir("pass");
   const Result r = run(d, "run free_fall --engine core --out rep");

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The loader's whole-scene checks: bodies overlapping at the start, runs too large to keep, files too large to
-// read (DESIGN.md "Errors"); each message names file:line:col and the key, and says what to do.
+// read (docs/bad-inputs.md); each message names file:line:col and the key, and says what to do.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The scene loader: every key read back, every problem reported with file:line:col and its key (DESIGN.md "Errors").
+// The scene loader: every key read back, every problem reported with file:line:col and its key (docs/bad-inputs.md).
 #include "crosscheck/scene/loader.h"
 
 #include <gtest/gtest.h>

@@ -297,7 +297,7 @@ TEST(Parallel, CrashOutsideAnEngineRunIsAnInternalErrorOfItsScene) {
   EXPECT_FALSE(fs::exists(d / "rep" / "trajectories" / "free_fall"));
 }
 
-// Oracle: DESIGN.md exit code 4 for bad command lines: -j must be at least 1.
+// Oracle: docs/cli.md exit code 4 for bad command lines: -j must be at least 1.
 TEST(Parallel, JobsBelowOneIsBadInput) {
   const fs::path d = freshDir("parallel_jobs");
   EXPECT_EQ(run(d, "run free_fall -j 0").code, 4);

@@ -56,7 +56,7 @@ TEST(RigidOracle, TiltedDropFirstImpactIsF23ByHand) {
   const BodyState after = sim.at(t)[0];
   EXPECT_NEAR(after.velocity.y(), -vIn + j - kG * 1e-6, 1e-9);
   EXPECT_NEAR(after.angularVelocity, 6.0 * rxn * j, 1e-9);
-  EXPECT_NEAR(after.angularVelocity, -9.2471, 5e-4);  // notes/engines.md section 4, to its 4 decimals
+  EXPECT_NEAR(after.angularVelocity, -9.2471, 5e-4);  // docs/findings.md section 4, to its 4 decimals
   const BodyState before = sim.at(tHit - 1e-6)[0];
   EXPECT_EQ(before.angularVelocity, 0.0);
   EXPECT_NEAR(before.velocity.y(), -vIn + kG * 1e-6, 1e-9);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The teaching oracle: the strict trajectory CSV reader (every bad line at file:line:col) and `crosscheck verify`
-// on the example solver of the README, correct and with a classic bug that it must catch and name.
+// on the example solver of docs/verify.md, correct and with a classic bug that it must catch and name.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>

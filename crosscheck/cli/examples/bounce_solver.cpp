@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // A student's solver for the scene bounce_e08, written from the course and nothing else: the example of the
-// README's "Grading your own solver". It prints the trajectory CSV that `crosscheck verify` grades:
+// docs/verify.md. It prints the trajectory CSV that `crosscheck verify` grades:
 //   bounce_solver > mine.csv
 //   crosscheck verify --scene bounce_e08 --trajectory mine.csv
 // `--bug new-velocity` moves the position with the new velocity (x += v_new dt) instead of F4's old one, and
