@@ -3,6 +3,11 @@
 // damping (F7), the bouncing ball and pairs of restitution (F11), impulses between spheres (F14), static spheres
 // and triangles (F10), rest (F10, F12), point forces (F18, F20), free spin (F21), the corner impact (F23), and the
 // profile contract. Per-engine bounds are data, with their reasons; facts of one engine are in its own file.
+// GCC 12 at -O1 (the asan preset) warns "may be used uninitialized" inside <regex>'s own std::function moves, a false
+// positive that -Werror would make fatal; the warning is off for this file only.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <gtest/gtest.h>
 
 #include <cmath>

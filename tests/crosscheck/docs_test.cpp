@@ -2,6 +2,11 @@
 // The manual: README.md stays short enough to read in five minutes (at most 200 lines), every relative link of
 // README.md and docs/*.md leads to a file or folder of the repository (and to a heading or an anchor there when it
 // names one), and nothing cites a file that is not in the repository.
+// GCC 12 at -O1 (the asan preset) warns "may be used uninitialized" inside <regex>'s own std::function moves, a false
+// positive that -Werror would make fatal; the warning is off for this file only.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <gtest/gtest.h>
 #include <unistd.h>
 

@@ -1,6 +1,11 @@
 // SPDX-License-Identifier: MIT
 // The layout of crosscheck/: one folder per pipeline stage, and a stage includes only itself and the stages before
 // it (their order is crosscheck/CMakeLists.txt's, PBA_CROSSCHECK_STAGES); core/ and adapters/ include no stage.
+// GCC 12 at -O1 (the asan preset) warns "may be used uninitialized" inside <regex>'s own std::function moves, a false
+// positive that -Werror would make fatal; the warning is off for this file only.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <gtest/gtest.h>
 
 #include <algorithm>
