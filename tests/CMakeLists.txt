@@ -61,3 +61,12 @@ set_tests_properties(suite.deterministic PROPERTIES LABELS suite TIMEOUT 1200)
 
 # The offline HTML report in a real browser (label browser; tests/browser).
 add_subdirectory(browser)
+
+# format: every C++ file is as .clang-format says (scripts/format --check runs clang-format --dry-run --Werror);
+# skipped, with the reason, where clang-format is not installed.
+find_program(PBA_CLANG_FORMAT NAMES clang-format-14 clang-format)
+if(NOT PBA_CLANG_FORMAT)
+  set(PBA_CLANG_FORMAT clang-format)
+endif()
+add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/scripts/format --check ${PBA_CLANG_FORMAT})
+set_tests_properties(format PROPERTIES SKIP_RETURN_CODE 77)
