@@ -89,161 +89,223 @@ std::string closest(const std::string& name) {
   }
   return best;
 }
+
+/// The next line of `in` that holds data (not blank, not a `#` comment), without a trailing '\r'; counts lines.
+bool nextDataLine(std::istream& in, std::string& line, int& lineNo) {
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos || line[0] == '#') continue;
+    return true;
+  }
+  return false;
+}
+
+/// The reading of one trajectory file: its header, then its rows into a grid of (step, body) states, then the
+/// checks of the whole (every body at every step) and the velocities the file does not give.
+class TrajectoryReader {
+ public:
+  TrajectoryReader(const std::string& path, const Scene& scene)
+      : problems_(path),
+        scene_(scene),
+        bodies_(scene.bodies.size()),
+        samples_(static_cast<std::size_t>(scene.stepCount) + 1),
+        states_(samples_ * bodies_),
+        seen_(samples_ * bodies_, false),
+        hasVelocity_(samples_ * bodies_, false) {}
+
+  /// Reads `text` whole; raises every problem found (InputError) before returning.
+  std::vector<BodyState> read(const std::string& text) {
+    // A UTF-8 byte-order mark (spreadsheets on Windows write one) is not part of the first column's name: skipped.
+    const std::string_view bom = "\xEF\xBB\xBF";
+    std::istringstream in(text.compare(0, bom.size(), bom) == 0 ? text.substr(bom.size()) : text);
+    readHeader(in);
+    std::string line;
+    while (nextDataLine(in, line, lineNo_)) readRow(split(line));
+    checkEveryStepCovered();
+    if (!problems_.empty()) problems_.raise();
+    fillMissingVelocities();
+    return std::move(states_);
+  }
+
+ private:
+  /// The header: known column names, each once, the required ones present.
+  void readHeader(std::istream& in) {
+    std::string line;
+    if (nextDataLine(in, line, lineNo_)) {
+      const std::vector<Field> head = split(line);
+      width_ = head.size();
+      for (std::size_t i = 0; i < head.size(); ++i) addColumn(head[i], i);
+      for (const char* need : {"t", "body", "x", "y"})
+        if (!at_.count(need))
+          problems_.add(lineNo_, 1, "(header)", std::string("missing required column '") + need + "'");
+    }
+    if (width_ == 0) problems_.add(1, 1, "(file)", "empty: expected a header line naming the columns, e.g. t,body,x,y");
+    if (!problems_.empty()) problems_.raise();
+    if (scene_.hasRigid2D() && !at_.count("angle"))
+      problems_.add(lineNo_, 1, "(header)", "the scene has boxes or polygons: the column 'angle' is required");
+  }
+
+  void addColumn(const Field& column, std::size_t index) {
+    const std::string& name = column.text;
+    if (std::find(kColumns.begin(), kColumns.end(), name) == kColumns.end()) {
+      const std::string near = closest(name);
+      problems_.add(lineNo_, column.column, "(header)",
+                    "unknown column '" + name + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                        "; the columns are " + kTrajectoryColumns);
+    } else if (at_.count(name)) {
+      problems_.add(lineNo_, column.column, "(header)", "column '" + name + "' is given twice");
+    } else {
+      at_[name] = index;
+    }
+  }
+
+  /// One row: its fields are checked in the order of the columns t, body, x...omega, then its time is placed.
+  void readRow(const std::vector<Field>& f) {
+    if (f.size() != width_) {
+      std::string why =
+          "expected " + std::to_string(width_) + " fields (as in the header), found " + std::to_string(f.size());
+      if (f.size() > width_) why += "; a decimal comma? numbers use a point: 0.5, not 0,5";
+      problems_.add(lineNo_, 1, "(row)", why);
+      return;
+    }
+    const std::optional<double> t = numberIn(f, "t");
+    const std::size_t body = bodyOf(f[at_["body"]]);
+    const std::optional<double> x = numberIn(f, "x"), y = numberIn(f, "y"), z = numberIn(f, "z"),
+                                vx = numberIn(f, "vx"), vy = numberIn(f, "vy"), vz = numberIn(f, "vz"),
+                                angle = numberIn(f, "angle"), omega = numberIn(f, "omega");
+    if (!t || body == bodies_) return;
+    const std::optional<std::size_t> step = stepOf(*t, f[at_["t"]]);
+    if (!step) return;
+    const std::size_t idx = *step * bodies_ + body;
+    if (seen_[idx]) {
+      problems_.add(lineNo_, f[at_["t"]].column, "t",
+                    "body '" + scene_.bodies[body].name + "' has a second row at t = " + f[at_["t"]].text);
+      return;
+    }
+    seen_[idx] = true;
+    BodyState& s = states_[idx];
+    s.position = Vec3(x.value_or(0.0), y.value_or(0.0), z.value_or(0.0));
+    s.velocity = Vec3(vx.value_or(0.0), vy.value_or(0.0), vz.value_or(0.0));
+    hasVelocity_[idx] = vx.has_value() && vy.has_value();
+    s.angle = angle.value_or(0.0);
+    s.angularVelocity = omega.value_or(0.0);
+  }
+
+  /// The number in column `name` of the row `f`; nullopt when the file has no such column or (a problem) the field
+  /// is no finite number.
+  std::optional<double> numberIn(const std::vector<Field>& f, const char* name) {
+    const auto it = at_.find(name);
+    if (it == at_.end()) return std::nullopt;
+    const Field& field = f[it->second];
+    const std::optional<double> v = number(field);
+    if (!v) {
+      const bool comma = field.text.find(',') != std::string::npos || field.text.find(';') != std::string::npos;
+      problems_.add(lineNo_, field.column, name,
+                    "expected a finite number, found '" + field.text + "'" + (comma ? " (numbers use a point)" : ""));
+    }
+    return v;
+  }
+
+  /// The body a row is about: a name of the scene, or an index; bodies_ (and a problem) when neither.
+  std::size_t bodyOf(const Field& bf) {
+    std::size_t body = bodies_;
+    for (std::size_t i = 0; i < bodies_; ++i)
+      if (scene_.bodies[i].name == bf.text) body = i;
+    if (body == bodies_) {
+      std::size_t index = 0;
+      const auto [ptr, ec] = std::from_chars(bf.text.data(), bf.text.data() + bf.text.size(), index);
+      if (ec == std::errc() && ptr == bf.text.data() + bf.text.size() && index < bodies_) body = index;
+    }
+    if (body == bodies_) {
+      std::string names;
+      for (const Body& b : scene_.bodies) names += (names.empty() ? "" : ", ") + b.name;
+      problems_.add(lineNo_, bf.column, "body", "unknown body '" + bf.text + "'; the scene's bodies are " + names +
+                                                    " (or their indices 0.." + std::to_string(bodies_ - 1) + ")");
+    }
+    return body;
+  }
+
+  /// The step k of a row's time t = k dt; nullopt (and a problem) when times decrease or t is before 0, between
+  /// two steps or past the scene's duration.
+  std::optional<std::size_t> stepOf(double t, const Field& tField) {
+    const double dt = scene_.timeStep;
+    const int tCol = tField.column;
+    if (t < lastT_) {
+      problems_.add(lineNo_, tCol, "t", "times must not decrease: t = " + tField.text + " comes after t = " +
+                                            lastTText_ + " (line " + std::to_string(lastTLine_) + ")");
+      return std::nullopt;
+    }
+    lastT_ = t, lastTLine_ = lineNo_, lastTText_ = tField.text;
+    if (t < 0.0) {  // found by fuzzing: a negative step index would wrap around when made a size_t
+      problems_.add(lineNo_, tCol, "t", "t = " + tField.text + " is before the start of the scene, t = 0");
+      return std::nullopt;
+    }
+    const double k = std::round(t / dt);
+    if (std::fabs(t - k * dt) > 1e-6 * dt + 1e-12 * std::fabs(t)) {
+      problems_.add(lineNo_, tCol, "t", "t = " + tField.text + " is not a whole number of the scene's time steps (dt = " +
+                                            std::to_string(dt) + " s): write one row per body at every step t = k dt, "
+                                            "computed as k * dt (a wrong time step?)");
+      return std::nullopt;
+    }
+    if (k >= static_cast<double>(samples_)) {
+      problems_.add(lineNo_, tCol, "t", "t = " + tField.text + " is past the scene's duration, " +
+                                            std::to_string(scene_.duration()) + " s");
+      return std::nullopt;
+    }
+    return static_cast<std::size_t>(k);
+  }
+
+  /// Every body at every step (the first gap only, and only in a file without other problems).
+  void checkEveryStepCovered() {
+    for (std::size_t k = 0; k < samples_ && problems_.empty(); ++k)
+      for (std::size_t b = 0; b < bodies_; ++b)
+        if (!seen_[k * bodies_ + b]) {
+          char when[64];
+          std::snprintf(when, sizeof when, "%.9g", static_cast<double>(k) * scene_.timeStep);
+          problems_.add(lineNo_, 1, "(file)", "no row for body '" + scene_.bodies[b].name + "' at t = " + when +
+                                                  " s (step " + std::to_string(k) + " of " +
+                                                  std::to_string(samples_ - 1) +
+                                                  "): the trajectory must cover every step of the scene");
+          break;
+        }
+  }
+
+  /// Velocities a file does not give: backward differences (exact for x += v_new dt), the initial one at t = 0.
+  void fillMissingVelocities() {
+    const double dt = scene_.timeStep;
+    for (std::size_t k = 0; k < samples_; ++k)
+      for (std::size_t b = 0; b < bodies_; ++b) {
+        const std::size_t idx = k * bodies_ + b;
+        if (hasVelocity_[idx]) continue;
+        states_[idx].velocity = k == 0 ? scene_.bodies[b].velocity
+                                       : Vec3((states_[idx].position - states_[idx - bodies_].position) / dt);
+      }
+  }
+
+  Problems problems_;
+  const Scene& scene_;
+  const std::size_t bodies_;
+  const std::size_t samples_;  // steps + 1: t = 0 to the scene's duration
+  std::map<std::string, std::size_t> at_;  // a column's name to its place in a row
+  std::size_t width_ = 0;                  // fields a row has (the header's)
+  int lineNo_ = 0;                         // the line being read
+  std::vector<BodyState> states_;          // at step k, body b: [k * bodies_ + b]
+  std::vector<bool> seen_;
+  std::vector<bool> hasVelocity_;
+  double lastT_ = -1.0;  // the previous row's time, its line and its text (times must not decrease)
+  int lastTLine_ = 0;
+  std::string lastTText_;
+};
 }  // namespace
 
 Trajectory parseTrajectoryCsv(const std::string& text, const std::string& path, const Scene& scene,
                               const std::string& profile) {
-  Problems problems(path);
-  // A UTF-8 byte-order mark (spreadsheets on Windows write one) is not part of the first column's name: skipped.
-  const std::string_view bom = "\xEF\xBB\xBF";
-  std::istringstream in(text.compare(0, bom.size(), bom) == 0 ? text.substr(bom.size()) : text);
-  std::string line;
-  int lineNo = 0;
-  // The header: known column names, each once, the required ones present.
-  std::map<std::string, std::size_t> at;
-  std::size_t width = 0;
-  while (std::getline(in, line)) {
-    ++lineNo;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") == std::string::npos || line[0] == '#') continue;
-    const std::vector<Field> head = split(line);
-    width = head.size();
-    for (std::size_t i = 0; i < head.size(); ++i) {
-      const std::string& name = head[i].text;
-      if (std::find(kColumns.begin(), kColumns.end(), name) == kColumns.end()) {
-        const std::string near = closest(name);
-        problems.add(lineNo, head[i].column, "(header)",
-                     "unknown column '" + name + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
-                         "; the columns are " + kTrajectoryColumns);
-      } else if (at.count(name)) {
-        problems.add(lineNo, head[i].column, "(header)", "column '" + name + "' is given twice");
-      } else {
-        at[name] = i;
-      }
-    }
-    for (const char* need : {"t", "body", "x", "y"})
-      if (!at.count(need)) problems.add(lineNo, 1, "(header)", std::string("missing required column '") + need + "'");
-    break;
-  }
-  if (width == 0) problems.add(1, 1, "(file)", "empty: expected a header line naming the columns, e.g. t,body,x,y");
-  if (!problems.empty()) problems.raise();
-  const bool rigid = scene.hasRigid2D();
-  if (rigid && !at.count("angle"))
-    problems.add(lineNo, 1, "(header)", "the scene has boxes or polygons: the column 'angle' is required");
-
-  const std::size_t bodies = scene.bodies.size();
-  const double dt = scene.timeStep;
-  const std::size_t samples = static_cast<std::size_t>(scene.stepCount) + 1;
-  std::vector<BodyState> states(samples * bodies);
-  std::vector<bool> seen(samples * bodies, false);
-  std::vector<bool> hasVelocity(samples * bodies, false);
-  double lastT = -1.0;
-  int lastTLine = 0;
-  std::string lastTText;
-  while (std::getline(in, line)) {
-    ++lineNo;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") == std::string::npos || line[0] == '#') continue;
-    const std::vector<Field> f = split(line);
-    if (f.size() != width) {
-      std::string why = "expected " + std::to_string(width) + " fields (as in the header), found " + std::to_string(f.size());
-      if (f.size() > width) why += "; a decimal comma? numbers use a point: 0.5, not 0,5";
-      problems.add(lineNo, 1, "(row)", why);
-      continue;
-    }
-    auto num = [&](const char* name) -> std::optional<double> {
-      const auto it = at.find(name);
-      if (it == at.end()) return std::nullopt;
-      const Field& field = f[it->second];
-      const std::optional<double> v = number(field);
-      if (!v) {
-        const bool comma = field.text.find(',') != std::string::npos || field.text.find(';') != std::string::npos;
-        problems.add(lineNo, field.column, name,
-                     "expected a finite number, found '" + field.text + "'" + (comma ? " (numbers use a point)" : ""));
-      }
-      return v;
-    };
-    const std::optional<double> t = num("t");
-    // The body: a name of the scene, or an index.
-    const Field& bf = f[at["body"]];
-    std::size_t body = bodies;
-    for (std::size_t i = 0; i < bodies; ++i)
-      if (scene.bodies[i].name == bf.text) body = i;
-    if (body == bodies) {
-      std::size_t index = 0;
-      const auto [ptr, ec] = std::from_chars(bf.text.data(), bf.text.data() + bf.text.size(), index);
-      if (ec == std::errc() && ptr == bf.text.data() + bf.text.size() && index < bodies) body = index;
-    }
-    if (body == bodies) {
-      std::string names;
-      for (const Body& b : scene.bodies) names += (names.empty() ? "" : ", ") + b.name;
-      problems.add(lineNo, bf.column, "body", "unknown body '" + bf.text + "'; the scene's bodies are " + names +
-                                                  " (or their indices 0.." + std::to_string(bodies - 1) + ")");
-    }
-    const std::optional<double> x = num("x"), y = num("y"), z = num("z"), vx = num("vx"), vy = num("vy"),
-                                vz = num("vz"), angle = num("angle"), omega = num("omega");
-    if (!t || body == bodies) continue;
-    const int tCol = f[at["t"]].column;
-    if (*t < lastT) {
-      problems.add(lineNo, tCol, "t", "times must not decrease: t = " + f[at["t"]].text + " comes after t = " +
-                                          lastTText + " (line " + std::to_string(lastTLine) + ")");
-      continue;
-    }
-    lastT = *t, lastTLine = lineNo, lastTText = f[at["t"]].text;
-    if (*t < 0.0) {  // found by fuzzing: a negative step index would wrap around when made a size_t
-      problems.add(lineNo, tCol, "t", "t = " + f[at["t"]].text + " is before the start of the scene, t = 0");
-      continue;
-    }
-    const double k = std::round(*t / dt);
-    if (std::fabs(*t - k * dt) > 1e-6 * dt + 1e-12 * std::fabs(*t)) {
-      problems.add(lineNo, tCol, "t", "t = " + f[at["t"]].text + " is not a whole number of the scene's time steps (dt = " +
-                                          std::to_string(dt) + " s): write one row per body at every step t = k dt, "
-                                          "computed as k * dt (a wrong time step?)");
-      continue;
-    }
-    if (k >= static_cast<double>(samples)) {
-      problems.add(lineNo, tCol, "t", "t = " + f[at["t"]].text + " is past the scene's duration, " +
-                                          std::to_string(scene.duration()) + " s");
-      continue;
-    }
-    const std::size_t idx = static_cast<std::size_t>(k) * bodies + body;
-    if (seen[idx]) {
-      problems.add(lineNo, tCol, "t", "body '" + scene.bodies[body].name + "' has a second row at t = " + f[at["t"]].text);
-      continue;
-    }
-    seen[idx] = true;
-    BodyState& s = states[idx];
-    s.position = Vec3(x.value_or(0.0), y.value_or(0.0), z.value_or(0.0));
-    s.velocity = Vec3(vx.value_or(0.0), vy.value_or(0.0), vz.value_or(0.0));
-    hasVelocity[idx] = vx.has_value() && vy.has_value();
-    s.angle = angle.value_or(0.0);
-    s.angularVelocity = omega.value_or(0.0);
-  }
-  // Every body at every step.
-  for (std::size_t k = 0; k < samples && problems.empty(); ++k)
-    for (std::size_t b = 0; b < bodies; ++b)
-      if (!seen[k * bodies + b]) {
-        char when[64];
-        std::snprintf(when, sizeof when, "%.9g", static_cast<double>(k) * dt);
-        problems.add(lineNo, 1, "(file)", "no row for body '" + scene.bodies[b].name + "' at t = " + when +
-                                              " s (step " + std::to_string(k) + " of " + std::to_string(samples - 1) +
-                                              "): the trajectory must cover every step of the scene");
-        break;
-      }
-  if (!problems.empty()) problems.raise();
-  // Velocities a file does not give: backward differences (exact for x += v_new dt), the initial one at t = 0.
-  for (std::size_t k = 0; k < samples; ++k)
-    for (std::size_t b = 0; b < bodies; ++b) {
-      const std::size_t idx = k * bodies + b;
-      if (hasVelocity[idx]) continue;
-      states[idx].velocity = k == 0 ? scene.bodies[b].velocity
-                                    : Vec3((states[idx].position - states[idx - bodies].position) / dt);
-    }
   Trajectory tr;
   tr.profile = profile;
-  tr.dt = dt;
-  tr.bodyCount = bodies;
-  tr.states = std::move(states);
+  tr.dt = scene.timeStep;
+  tr.bodyCount = scene.bodies.size();
+  tr.states = TrajectoryReader(path, scene).read(text);
   tr.settings = "read from " + path;
   return tr;
 }
