@@ -126,7 +126,7 @@ void RigidEventSimulation::apply(std::vector<rigid2d::RigidBody>& b, std::size_t
     }
 }
 
-bool RigidEventSimulation::build(const Scene& scene, double horizon, std::string* why) {
+RigidEventSimulation::Snapshot RigidEventSimulation::initialState(const Scene& scene) {
   scene_ = scene;
   outlines_.clear();
   alpha_.clear();
@@ -137,11 +137,38 @@ bool RigidEventSimulation::build(const Scene& scene, double horizon, std::string
     alpha_.push_back(angularAcceleration(scene, i));
     s.bodies.push_back({xy(b.position), xy(b.velocity), b.angle, b.angularVelocity, 1.0 / b.mass, 1.0 / rigidInertia(b)});
   }
-  snapshots_.assign(1, s);
+  return s;
+}
+
+double RigidEventSimulation::contactInstant(double t0, double t1, std::size_t c) const {
+  double lo = t0, hi = t1;
+  std::vector<double> mid;
+  for (int it = 0; it < 200 && hi - lo > 1e-15 * std::max(1.0, hi); ++it) {
+    const double m = 0.5 * (lo + hi);
+    gaps(advance(snapshots_.back(), m), mid);
+    (mid[c] > 0.0 ? lo : hi) = m;
+  }
+  return hi;
+}
+
+std::size_t RigidEventSimulation::firstContact(double t0, double t1, const std::vector<double>& after,
+                                               const std::vector<bool>& armed, double& tHit) const {
+  std::size_t hit = after.size();
+  tHit = t1;
+  for (std::size_t c = 0; c < after.size(); ++c) {
+    if (!armed[c] || after[c] > 0.0) continue;
+    const double hi = contactInstant(t0, t1, c);
+    if (hi < tHit || hit == after.size()) hit = c, tHit = hi;
+  }
+  return hit;
+}
+
+bool RigidEventSimulation::build(const Scene& scene, double horizon, std::string* why) {
+  snapshots_.assign(1, initialState(scene));
   // Scan in quarter steps for a gap turning from > 0 to ≤ 0, then bisect that candidate's instant.
   const double h = scene.timeStep / 4.0;
   std::vector<double> before, after;
-  gaps(s.bodies, before);
+  gaps(snapshots_.back().bodies, before);
   for (double gap : before) {
     if (gap <= 0.0) {
       if (why) *why = "bodies start touching or overlapping: a resting contact has no event-exact solution";
@@ -149,23 +176,12 @@ bool RigidEventSimulation::build(const Scene& scene, double horizon, std::string
     }
   }
   std::vector<bool> armed(before.size(), true);
-  double t = s.t;
+  double t = 0.0;
   while (t < horizon) {
     const double t1 = std::min(horizon, t + h);
     gaps(advance(snapshots_.back(), t1), after);
-    std::size_t hit = after.size();
     double tHit = t1;
-    for (std::size_t c = 0; c < after.size(); ++c) {
-      if (!armed[c] || after[c] > 0.0) continue;
-      double lo = t, hi = t1;
-      std::vector<double> mid;
-      for (int it = 0; it < 200 && hi - lo > 1e-15 * std::max(1.0, hi); ++it) {
-        const double m = 0.5 * (lo + hi);
-        gaps(advance(snapshots_.back(), m), mid);
-        (mid[c] > 0.0 ? lo : hi) = m;
-      }
-      if (hi < tHit || hit == after.size()) hit = c, tHit = hi;
-    }
+    const std::size_t hit = firstContact(t, t1, after, armed, tHit);
     if (hit == after.size()) {
       for (std::size_t c = 0; c < after.size(); ++c) {
         // A disarmed candidate (touching after its impulse) that sinks deeper than round-off was missed: the

@@ -35,6 +35,14 @@ class RigidEventSimulation {
   // Gaps of every contact candidate (body–plane, then body pairs) for bodies in these states.
   void gaps(const std::vector<rigid2d::RigidBody>& b, std::vector<double>& out) const;
   void apply(std::vector<rigid2d::RigidBody>& b, std::size_t candidate) const;
+  /// Takes the scene's bodies (outlines, constant angular accelerations) and returns their state at t = 0.
+  Snapshot initialState(const Scene& scene);
+  /// The armed candidate whose gap turns from > 0 at t0 to ≤ 0 at t1 (`after`, its gaps at t1) first, and its
+  /// instant `tHit`; after.size() when none does.
+  std::size_t firstContact(double t0, double t1, const std::vector<double>& after, const std::vector<bool>& armed,
+                           double& tHit) const;
+  /// The instant in [t0, t1] where candidate c's gap reaches 0, by bisection from the latest snapshot.
+  double contactInstant(double t0, double t1, std::size_t c) const;
 
   Scene scene_;
   std::vector<std::vector<Vec2>> outlines_;
