@@ -52,8 +52,9 @@ pba_crosscheck_stage(metrics
 # and a solver's trajectory CSV (verify). The loader evaluates expressions with the scene's physical quantities,
 # which the oracle and the metrics compute: hence those two stages come first.
 pba_crosscheck_stage(scene
-  SOURCES expr.cpp input_file.cpp loader.cpp loader_checks.cpp loader_fields.cpp loader_forces.cpp loader_values.cpp
-          names.cpp overlap_and_run_size.cpp quantities.cpp suite.cpp trajectory_csv.cpp
+  SOURCES expr.cpp expression_fields.cpp input_file.cpp loader.cpp loader_checks.cpp loader_forces.cpp
+          loader_problems.cpp loader_values.cpp names.cpp object_names.cpp overlap_and_run_size.cpp quantities.cpp
+          suite.cpp table_reader.cpp trajectory_csv.cpp
   STAGES_PUBLIC metrics
   STAGES_PRIVATE oracle
   LIBS_PUBLIC pba_core ${PBA_TOML})

@@ -1,5 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Typed reads of TOML tables for the scene loader: every problem is recorded with its place, none thrown.
+// Defined in loader_problems.cpp (the wording of problems: Problems, Range, suggestions, name and step-count
+// problems), table_reader.cpp (typed values, TableReader), object_names.cpp (ObjectNames and the fields that name
+// objects) and expression_fields.cpp (readExpression).
 #pragma once
 #include <toml++/toml.h>
 
