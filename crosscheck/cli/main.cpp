@@ -90,23 +90,21 @@ int runCommand(const std::vector<std::string>& targets, const std::vector<std::s
   std::cout << "crosscheck: " << t.passed << " passed, " << t.failed << " failed, " << t.skipped << " skipped\n";
   return outcome.internalErrors ? 3 : t.failed ? 1 : 0;
 }
-}  // namespace
 
-int main(int argc, char** argv) {
-  CLI::App app{"crosscheck: runs the course's scenes in core, the analytic oracle, Bullet and ODE, and compares them"};
-  app.require_subcommand(1);
-  std::string scenesDir = PBA_SCENES_DIR;
-  app.add_option("--scenes", scenesDir, "folder of the suite's scene files")->capture_default_str();
-  CLI::App* list = app.add_subcommand("list", "scenes and engine profiles");
-  CLI::App* run = app.add_subcommand("run", "run scenes (all by default) and write the report");
+/// The arguments of `run`: the scenes, the profiles, the report folder and how the cases run.
+struct RunArgs {
   std::vector<std::string> targets, engines;
   std::string out = "reports";
-  run->add_option("scenes", targets, "scene names or paths to .toml files");
-  run->add_option("--engine", engines, "only these profiles (repeatable), plus the references their checks need");
-  run->add_option("--out", out, "report folder")->capture_default_str();
-  RunOptions runOptions;
-  runOptions.jobs = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  run->add_option("-j,--jobs", runOptions.jobs, "cases run at once, each in its own worker process")
+  RunOptions options;
+};
+
+CLI::App* addRunCommand(CLI::App& app, RunArgs& a) {
+  CLI::App* run = app.add_subcommand("run", "run scenes (all by default) and write the report");
+  run->add_option("scenes", a.targets, "scene names or paths to .toml files");
+  run->add_option("--engine", a.engines, "only these profiles (repeatable), plus the references their checks need");
+  run->add_option("--out", a.out, "report folder")->capture_default_str();
+  a.options.jobs = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  run->add_option("-j,--jobs", a.options.jobs, "cases run at once, each in its own worker process")
       ->check(CLI::Validator(
           [](std::string& v) {
             return v.find_first_not_of("0123456789") == std::string::npos && v.find_first_not_of('0') != std::string::npos
@@ -115,37 +113,64 @@ int main(int argc, char** argv) {
           },
           "N >= 1"))
       ->capture_default_str();
-  run->add_flag("--in-process", runOptions.inProcess,
+  run->add_flag("--in-process", a.options.inProcess,
                 "run the cases in this process, one after the other (for gdb; no crash isolation)");
+  return run;
+}
+
+CLI::App* addBenchCommand(CLI::App& app, BenchOptions& o) {
   CLI::App* bench = app.add_subcommand("bench", "cost per body per step of each engine on N spheres in a box, or N 2D boxes in a container");
-  BenchOptions benchOptions;
   // Their values are checked by checkBenchOptions (plain messages, every problem at once), not by CLI11.
-  bench->add_option("--sizes", benchOptions.sizes, "numbers of bodies, 1 to 1000000")->delimiter(',')->capture_default_str();
-  bench->add_option("--engines", benchOptions.engines, "core:grid core:sap core:brute bullet ode box2d")->delimiter(',');
-  bench->add_option("--steps", benchOptions.steps, "measured steps per phase, 1 to 100000")->capture_default_str();
-  bench->add_option("--out", benchOptions.out, "folder for bench.md and bench.csv (bench_boxes.* for boxes)")
+  bench->add_option("--sizes", o.sizes, "numbers of bodies, 1 to 1000000")->delimiter(',')->capture_default_str();
+  bench->add_option("--engines", o.engines, "core:grid core:sap core:brute bullet ode box2d")->delimiter(',');
+  bench->add_option("--steps", o.steps, "measured steps per phase, 1 to 100000")->capture_default_str();
+  bench->add_option("--out", o.out, "folder for bench.md and bench.csv (bench_boxes.* for boxes)")
       ->capture_default_str();
-  bench->add_option("--scenario", benchOptions.scenario, "spheres (3D, against Bullet) or boxes (2D, against Box2D)")
+  bench->add_option("--scenario", o.scenario, "spheres (3D, against Bullet) or boxes (2D, against Box2D)")
       ->capture_default_str();
+  return bench;
+}
+
+CLI::App* addVerifyCommand(CLI::App& app, VerifyOptions& o) {
   CLI::App* verify = app.add_subcommand("verify", "grade a trajectory CSV written by your own solver against a scene's checks");
-  VerifyOptions verifyOptions;
-  verify->add_option("--scene", verifyOptions.scene, "scene name or path to a .toml file")->required();
-  verify->add_option("--trajectory", verifyOptions.trajectory, "CSV with columns t,body,x,y (optional z,vx,vy,vz,angle,omega)")
+  verify->add_option("--scene", o.scene, "scene name or path to a .toml file")->required();
+  verify->add_option("--trajectory", o.trajectory, "CSV with columns t,body,x,y (optional z,vx,vy,vz,angle,omega)")
       ->required();
-  verify->add_option("--as", verifyOptions.as, "the scheme your solver implements: core (F4, explicit) or core-symplectic")
+  verify->add_option("--as", o.as, "the scheme your solver implements: core (F4, explicit) or core-symplectic")
       ->capture_default_str();
+  return verify;
+}
+
+/// A command line CLI11 refused, as a bad input (exit 4): an unknown command by name, else CLI11's message.
+int badCommandLine(CLI::App& app, const CLI::ParseError& e) {
+  const std::vector<std::string> rest = app.remaining();
+  if (app.get_subcommands().empty() && !rest.empty() && rest.front().rfind("-", 0) != 0)
+    std::cerr << "(command line):1:1: unknown command '" << rest.front() << "'; the commands are list, run, bench and verify\n";
+  else
+    std::cerr << "(command line):1:1: " << e.what() << "\n";
+  std::cerr << "crosscheck: bad input, nothing was run or written\n";
+  return 4;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"crosscheck: runs the course's scenes in core, the analytic oracle, Bullet and ODE, and compares them"};
+  app.require_subcommand(1);
+  std::string scenesDir = PBA_SCENES_DIR;
+  app.add_option("--scenes", scenesDir, "folder of the suite's scene files")->capture_default_str();
+  CLI::App* list = app.add_subcommand("list", "scenes and engine profiles");
+  RunArgs runArgs;
+  addRunCommand(app, runArgs);
+  BenchOptions benchOptions;
+  CLI::App* bench = addBenchCommand(app, benchOptions);
+  VerifyOptions verifyOptions;
+  CLI::App* verify = addVerifyCommand(app, verifyOptions);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    const std::vector<std::string> rest = app.remaining();
-    if (app.get_subcommands().empty() && !rest.empty() && rest.front().rfind("-", 0) != 0)
-      std::cerr << "(command line):1:1: unknown command '" << rest.front() << "'; the commands are list, run, bench and verify\n";
-    else
-      std::cerr << "(command line):1:1: " << e.what() << "\n";
-    std::cerr << "crosscheck: bad input, nothing was run or written\n";
-    return 4;
+    return badCommandLine(app, e);
   }
   for (int sig : kStopSignals) std::signal(sig, onStopSignal);
   std::signal(SIGXFSZ, SIG_IGN);  // a file size limit (ulimit -f) is then EFBIG from write(), reported, not a kill
@@ -156,7 +181,7 @@ int main(int argc, char** argv) {
       verifyOptions.scenesDir = scenesDir;
       return runVerify(verifyOptions, std::cout);
     }
-    return runCommand(targets, engines, out, scenesDir, runOptions);
+    return runCommand(runArgs.targets, runArgs.engines, runArgs.out, scenesDir, runArgs.options);
   } catch (const InputError& e) {
     for (const std::string& m : e.messages()) std::cerr << m << "\n";
     std::cerr << "crosscheck: bad input, nothing was run or written\n";
