@@ -70,6 +70,57 @@ double rmsDistance(const Trajectory& a, const Trajectory& b) {
   return n ? std::sqrt(sum / static_cast<double>(n * a.bodyCount)) : kNaN;
 }
 
+namespace {
+/// The models of hintModels() nearest to a run (RMS distance of positions), for the hints of failed checks.
+struct NearestModel {
+  std::string engine, cause;                                 // the nearest, and what it says about a solver
+  double distance = std::numeric_limits<double>::infinity();  // its distance, m
+  double asDistance = kNaN;                                  // the distance to the scheme the solver claims
+  std::vector<std::pair<std::string, double>> distances;     // every model's, in the order of hintModels()
+};
+
+NearestModel nearestModel(const Scene& scene, const Trajectory& mine, const std::string& as) {
+  NearestModel n;
+  for (const HintModel& m : hintModels(as)) {
+    const Trajectory model = runProfile(scene, m.engine);
+    const double d = rmsDistance(mine, model);
+    n.distances.emplace_back(m.engine, d);
+    if (m.engine == as) n.asDistance = d;
+    if (d < n.distance) n.distance = d, n.engine = m.engine, n.cause = m.cause;
+  }
+  return n;
+}
+
+/// Prints check number i (its spec, then its rows); returns whether a row failed, and counts the n/a rows.
+bool printCheck(std::ostream& out, std::size_t i, const CheckSpec& c, bool shows, const std::vector<Row>& rows,
+                int& skipped) {
+  out << "\ncheck " << i + 1 << ": " << c.metric << (c.body.empty() ? "" : " of " + c.body) << " "
+      << (c.mode == CheckMode::Differ ? "must differ from " : "against ")
+      << (c.reference.empty() ? c.expected : c.reference) << (c.until > 0 ? " (up to t = " + formatNumber(c.until) + " s)" : "")
+      << ", tolerance " << c.tolerance << (shows ? " [shown, not judged]" : "") << "\n  why: " << c.why << "\n";
+  bool checkFailed = false;
+  for (const Row& r : rows) {
+    out << "  " << r.verdict << "  " << r.quantity << ": measured " << formatNumber(r.measured) << ", reference "
+        << formatNumber(r.reference) << ", deviation " << formatNumber(r.deviation) << ", tolerance "
+        << formatNumber(r.tolerance) << (r.unit.empty() ? "" : " " + r.unit) << (r.note.empty() ? "" : " (" + r.note + ")")
+        << "\n";
+    if (r.verdict == "fail" || r.verdict == "error" || r.verdict == "diverged") checkFailed = true;
+    if (r.verdict == "n/a") ++skipped;
+  }
+  return checkFailed;
+}
+
+/// The hint for a failed check: the nearest model, when it explains the run better than the scheme the check
+/// expects; else what the check's metric usually means.
+void printHint(std::ostream& out, const NearestModel& n, const CheckSpec& c, const std::string& as) {
+  if (n.engine != as && n.distance < 0.5 * n.asDistance)
+    out << "  hint: " << n.cause << " (your run is " << formatDistance(n.distance) << " m RMS from " << n.engine
+        << ", " << formatDistance(n.asDistance) << " m from " << as << ")\n";
+  else
+    out << "  hint: " << metricHint(c.metric) << "\n";
+}
+}  // namespace
+
 int runVerify(const VerifyOptions& o, std::ostream& out) {
   if (o.as != "core" && o.as != "core-symplectic")
     throw InputError({"(command line):1:1: --as: expected core or core-symplectic, found '" + o.as + "'"});
@@ -82,18 +133,8 @@ int runVerify(const VerifyOptions& o, std::ostream& out) {
   runs.inject(o.as, mine);
   out << "verify: " << o.trajectory << " as '" << o.as << "' on scene " << scene.name << " (" << scene.title
       << "), dt = " << formatNumber(scene.timeStep) << " s, " << scene.stepCount << " steps\n";
-
   // The nearest model of the whole run: the hint for the failures of checks on trajectories.
-  std::string nearest, nearestCause;
-  double best = std::numeric_limits<double>::infinity(), asDistance = kNaN;
-  std::vector<std::pair<std::string, double>> distances;
-  for (const HintModel& m : hintModels(o.as)) {
-    const Trajectory model = runProfile(scene, m.engine);
-    const double d = rmsDistance(mine, model);
-    distances.emplace_back(m.engine, d);
-    if (m.engine == o.as) asDistance = d;
-    if (d < best) best = d, nearest = m.engine, nearestCause = m.cause;
-  }
+  const NearestModel nearest = nearestModel(scene, mine, o.as);
 
   int judged = 0, failed = 0, skipped = 0;
   const std::vector<std::string> selected = {o.as};
@@ -102,33 +143,15 @@ int runVerify(const VerifyOptions& o, std::ostream& out) {
     const bool judges = std::find(c.profiles.begin(), c.profiles.end(), o.as) != c.profiles.end();
     const bool shows = std::find(c.info.begin(), c.info.end(), o.as) != c.info.end();
     if (!judges && !shows) continue;
-    const std::vector<Row> rows = evaluateCheck(file, i, runs, selected);
-    out << "\ncheck " << i + 1 << ": " << c.metric << (c.body.empty() ? "" : " of " + c.body) << " "
-        << (c.mode == CheckMode::Differ ? "must differ from " : "against ")
-        << (c.reference.empty() ? c.expected : c.reference) << (c.until > 0 ? " (up to t = " + formatNumber(c.until) + " s)" : "")
-        << ", tolerance " << c.tolerance << (shows ? " [shown, not judged]" : "") << "\n  why: " << c.why << "\n";
-    bool checkFailed = false;
-    for (const Row& r : rows) {
-      out << "  " << r.verdict << "  " << r.quantity << ": measured " << formatNumber(r.measured) << ", reference "
-          << formatNumber(r.reference) << ", deviation " << formatNumber(r.deviation) << ", tolerance "
-          << formatNumber(r.tolerance) << (r.unit.empty() ? "" : " " + r.unit) << (r.note.empty() ? "" : " (" + r.note + ")")
-          << "\n";
-      if (r.verdict == "fail" || r.verdict == "error" || r.verdict == "diverged") checkFailed = true;
-      if (r.verdict == "n/a") ++skipped;
-    }
+    const bool checkFailed = printCheck(out, i, c, shows, evaluateCheck(file, i, runs, selected), skipped);
     if (!judges) continue;
     ++judged;
     if (!checkFailed) continue;
     ++failed;
-    // The hint: the nearest model, when it explains the run better than the scheme the check expects.
-    if (nearest != o.as && best < 0.5 * asDistance)
-      out << "  hint: " << nearestCause << " (your run is " << formatDistance(best) << " m RMS from " << nearest
-          << ", " << formatDistance(asDistance) << " m from " << o.as << ")\n";
-    else
-      out << "  hint: " << metricHint(c.metric) << "\n";
+    printHint(out, nearest, c, o.as);
   }
   out << "\nnearest models (RMS distance of positions over the run):";
-  for (const auto& [engine, d] : distances) out << " " << engine << " " << formatDistance(d) << " m;";
+  for (const auto& [engine, d] : nearest.distances) out << " " << engine << " " << formatDistance(d) << " m;";
   out << "\nverify: " << judged - failed << " passed, " << failed << " failed, " << skipped << " n/a\n";
   return failed ? 1 : 0;
 }
