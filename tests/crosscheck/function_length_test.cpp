@@ -108,7 +108,8 @@ BraceKind classify(const std::string& head, std::string& name) {
   bool sawAssign = false;
   std::string word;
   std::string lastWord;
-  bool container = false;
+  bool container = false;  // a namespace, class, struct, union or extern "C" block, unless a parameter list follows
+  bool isNamespace = false;
   for (std::size_t i = 0; i < head.size(); ++i) {
     const char c = head[i];
     if (isIdentChar(c)) {
@@ -119,6 +120,7 @@ BraceKind classify(const std::string& head, std::string& name) {
       if (angles == 0 && parens == 0 && (word == "namespace" || word == "class" || word == "struct" ||
                                          word == "union" || word == "extern") && lastWord != "enum")
         container = true;
+      if (word == "namespace") isNamespace = true;
       if (word == "enum" && angles == 0 && parens == 0) return BraceKind::Other;
       if (word == "operator") {  // the operator's symbols up to its parameter list
         std::size_t j = i;
@@ -140,7 +142,7 @@ BraceKind classify(const std::string& head, std::string& name) {
     }
     if (angles > 0) continue;
     if (c == '(') {
-      if (parens == 0 && !sawAssign && !container) {
+      if (parens == 0 && !sawAssign && !isNamespace) {  // `struct tm* now() {` is a function
         name = lastWord;
         return BraceKind::Function;
       }
@@ -258,6 +260,33 @@ std::string readFile(const fs::path& p) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+// TEMPORARY, until the branches of issue 13 are merged: functions in files that another branch is rewriting
+// (report/html.cpp's buildReplay: the branch that replaces the worker codec and owns report/). Each entry is
+// "path name"; remove it when that branch lands. Nothing else goes here.
+const std::vector<std::string> kTemporarilyAllowed = {
+    "crosscheck/report/html.cpp buildReplay",
+};
+
+bool temporarilyAllowed(const std::string& entry) {
+  for (const std::string& a : kTemporarilyAllowed)
+    if (a == entry) return true;
+  return false;
+}
+
+/// One "path:line: <the function's first line>  -- N lines ..." for each function of `text` (the file `path`)
+/// longer than kMaxFunctionLines, unless temporarily allowed.
+std::vector<std::string> longFunctions(const std::string& path, const std::string& text) {
+  std::vector<std::string> problems;
+  const std::vector<std::string> lines = linesOf(text);
+  for (const FunctionSpan& f : functionsIn(text)) {
+    if (f.lines() <= kMaxFunctionLines || temporarilyAllowed(path + " " + f.name)) continue;
+    const std::string first = f.headLine - 1 < static_cast<int>(lines.size()) ? lines[f.headLine - 1] : "";
+    problems.push_back(path + ":" + std::to_string(f.headLine) + ": " + first + "  -- " + std::to_string(f.lines()) +
+                       " lines (from { to }), at most " + std::to_string(kMaxFunctionLines));
+  }
+  return problems;
+}
+
 // A snippet with a function whose body spans `bodyLines` lines, braces included.
 std::string functionOfLines(int bodyLines) {
   std::string s = "int f(int x) {\n";
@@ -323,9 +352,10 @@ TEST(FunctionLength, MembersConstructorsAndOperators) {
       " private:\n"
       "  int a_ = 0;\n"
       "};\n"
-      "C::C() : a_{1} {}\n";
+      "C::C() : a_{1} {}\n"
+      "struct tm* now() {\n  return nullptr;\n}\n";
   const std::vector<FunctionSpan> f = functionsIn(s);
-  ASSERT_EQ(f.size(), 5u);
+  ASSERT_EQ(f.size(), 6u);
   EXPECT_EQ(f[0].name, "C");
   EXPECT_EQ(f[0].lines(), 3);
   EXPECT_EQ(f[1].name, "operator");
@@ -333,6 +363,8 @@ TEST(FunctionLength, MembersConstructorsAndOperators) {
   EXPECT_EQ(f[3].name, "h");
   EXPECT_EQ(f[4].name, "C");
   EXPECT_EQ(f[4].openLine, 15);
+  EXPECT_EQ(f[5].name, "now");
+  EXPECT_EQ(f[5].lines(), 3);
 }
 
 TEST(FunctionLength, BracesInCommentsStringsAndDirectivesAreIgnored) {
@@ -355,42 +387,34 @@ TEST(FunctionLength, BracesInCommentsStringsAndDirectivesAreIgnored) {
   EXPECT_EQ(f[1].name, "g");
 }
 
-// TEMPORARY, until the branches of issue 13 are merged: functions in files that another branch is rewriting
-// (report/html.cpp's buildReplay: the branch that replaces the worker codec and owns report/). Each entry is
-// "path name"; remove it when that branch lands. Nothing else goes here.
-const std::vector<std::string> kTemporarilyAllowed = {
-    "crosscheck/report/html.cpp buildReplay",
-};
-
-bool temporarilyAllowed(const std::string& entry) {
-  for (const std::string& a : kTemporarilyAllowed)
-    if (a == entry) return true;
-  return false;
+TEST(FunctionLength, AFunctionOver60LinesIsReportedWithItsPlaceAndLength) {
+  EXPECT_TRUE(longFunctions("a.cpp", functionOfLines(60)).empty());
+  const std::vector<std::string> p = longFunctions("a.cpp", "// x\n" + functionOfLines(61));
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0], "a.cpp:2: int f(int x) {  -- 61 lines (from { to }), at most 60");
+  // The allow-list names a function in one file only.
+  EXPECT_TRUE(longFunctions("crosscheck/report/html.cpp", "void buildReplay() {\n" + std::string(70, '\n') + "}\n")
+                  .empty());
+  EXPECT_EQ(longFunctions("crosscheck/report/other.cpp", "void buildReplay() {\n" + std::string(70, '\n') + "}\n")
+                .size(),
+            1u);
 }
 
 TEST(FunctionLength, EveryFunctionOfTheTreeFitsAScreen) {
   const fs::path root = PBA_SOURCE_DIR;
   std::vector<std::string> problems;
-  int scanned = 0;
+  std::size_t scanned = 0;
   for (const char* top : {"core", "adapters", "crosscheck"}) {
     for (const fs::directory_entry& e : fs::recursive_directory_iterator(root / top)) {
-      const fs::path rel = fs::relative(e.path(), root);
+      const std::string rel = fs::relative(e.path(), root).generic_string();
       const std::string ext = e.path().extension().string();
-      if (!e.is_regular_file() || (ext != ".cpp" && ext != ".h")) continue;
-      if (rel.generic_string().rfind("crosscheck/scenes/", 0) == 0) continue;
+      if (!e.is_regular_file() || (ext != ".cpp" && ext != ".h") || rel.rfind("crosscheck/scenes/", 0) == 0) continue;
       const std::string text = readFile(e.path());
-      const std::vector<std::string> lines = linesOf(text);
-      for (const FunctionSpan& f : functionsIn(text)) {
-        ++scanned;
-        if (f.lines() <= kMaxFunctionLines || temporarilyAllowed(rel.generic_string() + " " + f.name)) continue;
-        std::string first = f.headLine - 1 < static_cast<int>(lines.size()) ? lines[f.headLine - 1] : "";
-        problems.push_back(rel.generic_string() + ":" + std::to_string(f.headLine) + ": " + first + "  -- " +
-                           std::to_string(f.lines()) + " lines (from { to }), at most " +
-                           std::to_string(kMaxFunctionLines));
-      }
+      scanned += functionsIn(text).size();
+      for (const std::string& p : longFunctions(rel, text)) problems.push_back(p);
     }
   }
-  EXPECT_GT(scanned, 500);  // the scan found the tree's functions
+  EXPECT_GT(scanned, 500u);  // the scan found the tree's functions
   std::string joined;
   for (const std::string& p : problems) joined += p + "\n";
   EXPECT_TRUE(problems.empty()) << problems.size() << " functions over " << kMaxFunctionLines << " lines:\n"
