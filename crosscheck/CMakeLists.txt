@@ -43,9 +43,10 @@ endif()
 pba_crosscheck_stage(oracle
   SOURCES analytic_engine.cpp analytic_events.cpp analytic_oscillator.cpp analytic_rigid.cpp
   LIBS_PUBLIC pba_core)
-# What a check measures on a run (trajectory.h): apexes, impacts, rest, deviations, energy, oscillations.
+# What a check measures on a run (trajectory.h): apexes, impacts, rest, deviations, energy, oscillations; the
+# metric registry (each metric's name, scope, quantities and measure function).
 pba_crosscheck_stage(metrics
-  SOURCES metrics.cpp metrics_oscillator.cpp metrics_scene.cpp
+  SOURCES metric_registry.cpp metrics.cpp metrics_oscillator.cpp metrics_scene.cpp
   STAGES_PRIVATE oracle
   LIBS_PUBLIC pba_core)
 # Scene files: the format, the loader and its limits, check expressions and their quantities, the suite's files,
@@ -68,7 +69,7 @@ pba_crosscheck_stage(run
 # Checks: each check of a scene judged on each profile (measured vs reference vs tolerance), as rows; a scene's
 # result (its runs, then its checks).
 pba_crosscheck_stage(checks
-  SOURCES checks.cpp scene_result.cpp
+  SOURCES checks.cpp scene_result.cpp verdict.cpp
   STAGES_PUBLIC run scene metrics
   STAGES_PRIVATE oracle metrics scene)
 # Workers: a suite's scenes in worker processes, their results sent back to the parent.

@@ -10,14 +10,10 @@
 #include <optional>
 #include <stdexcept>
 
-#include "crosscheck/metrics/metrics.h"
-#include "crosscheck/metrics/metrics_oscillator.h"
-#include "crosscheck/metrics/metrics_scene.h"
-#include "crosscheck/oracle/analytic_rigid.h"
+#include "crosscheck/metrics/metric_registry.h"
 #include "crosscheck/run/profile_registry.h"
 #include "crosscheck/run/runner.h"
 #include "crosscheck/scene/expr.h"
-#include "crosscheck/scene/names.h"
 #include "crosscheck/scene/quantities.h"
 
 namespace pba::crosscheck {
@@ -32,11 +28,11 @@ std::size_t bodyIndex(const Scene& s, const std::string& name) {
   throw std::invalid_argument("unknown body '" + name + "'");
 }
 
-const char* statusVerdict(RunStatus st) {
+Verdict statusVerdict(RunStatus st) {
   switch (st) {
-    case RunStatus::Diverged: return "diverged";
-    case RunStatus::Error: return "error";
-    default: return "n/a";
+    case RunStatus::Diverged: return Verdict::Diverged;
+    case RunStatus::Error: return Verdict::Error;
+    default: return Verdict::NotApplicable;
   }
 }
 
@@ -45,8 +41,8 @@ const char* statusVerdict(RunStatus st) {
 std::vector<double> sweepErrors(const CheckSpec& c, RunCache& runs, const std::string& profile, std::size_t body,
                                 std::string* failure) {
   const bool alongG = runs.scene().gravity.norm() > 0.0;
-  if (!alongG && c.metric == "error_sign") {
-    *failure = "error_sign is taken along g, and the scene has none";
+  if (!alongG && metricDef(c.metric).sweepAlongGravity) {
+    *failure = c.metric + " is taken along g, and the scene has none";
     return {};
   }
   const Vec3 down = alongG ? Vec3(runs.scene().gravity.normalized()) : Vec3::Zero();
@@ -90,18 +86,6 @@ std::optional<BodyState> stepOnce(const std::string& profile, const Scene& scene
   }
 }
 
-// F8, F9: period, amplitude growth and stability limit of the body's oscillator or orbit.
-std::vector<Item> measureOscillator(const CheckSpec& c, const Scene& s, const Trajectory& tr,
-                                    const std::string& profile, std::size_t body, std::string* failure) {
-  std::string why;
-  const std::optional<Oscillator> o = Oscillator::of(s, body, &why);
-  if (!o) return *failure = c.metric + ": " + why, std::vector<Item>{};
-  if (c.metric == "period") return period(tr, *o);
-  if (c.metric == "amplitude_growth") return amplitudeGrowth(tr, *o);
-  if (profile == "analytic") return *failure = "stability_limit: a closed form has no step map", std::vector<Item>{};
-  const OneStep step = [&profile](const Scene& scene) { return stepOnce(profile, scene); };
-  return stabilityLimit(s, *o, step, failure);
-}
 }  // namespace
 
 namespace {
@@ -124,65 +108,38 @@ std::vector<double> offsetSamples(const CheckSpec& c, const Scene& s, std::size_
 }  // namespace
 
 namespace {
-// The items of metric c.metric for `profile`; sweep and trajectory metrics also run the reference.
+// One step of `profile` from a scene's initial state, for stability_limit; none for a closed form (no step map).
+OneStep stepMap(const std::string& profile) {
+  if (profile == "analytic") return OneStep();
+  return [profile](const Scene& scene) { return stepOnce(profile, scene); };
+}
+
+// The items of metric c.metric for `profile`, from the runs its MetricRuns asks for: a deviation metric also runs the
+// reference, a sweep runs both at each dt.
 std::vector<Item> measure(const CheckSpec& c, RunCache& runs, const std::string& profile, std::size_t body,
                           const std::vector<double>& offset, std::string* note, std::string* failure) {
+  const MetricDef& metric = metricDef(c.metric);
   const Scene& s = runs.scene();
-  const Trajectory& tr = runs.get(profile);
-  const HeightFrame f = HeightFrame::of(s, body);
-  if (c.metric == "divergence_step") {  // the step k at which the run diverged; a run that did not fails the check
-    if (tr.status == RunStatus::Diverged) return {Item{"step", static_cast<double>(tr.sampleCount()), "step", {}}};
-    *note = "did not diverge in " + std::to_string(runs.scene().stepCount) + " steps";
-    return {Item{"step", kNaN, "step", {}}};
+  const Trajectory* ref = nullptr;
+  if (metric.runs == MetricRuns::Deviation) {
+    ref = &runs.get(c.reference);
+    if (!ref->ok()) return *failure = "reference " + c.reference + ": " + ref->message, std::vector<Item>{};
   }
-  if (c.metric == "apex_heights") return apexHeights(tr, f, body);
-  if (c.metric == "impact_times") return impactTimes(tr, f, body);
-  if (c.metric == "rest_height") return restHeight(tr, f, body);
-  if (c.metric == "max_depth") return maxDepth(tr, f, body);
-  if (c.metric == "time_to_rest") return timeToRest(tr, body, restSpeed(s, body, s.timeStep));
-  if (c.metric == "energy_drift") return energyDrift(tr, s, body);
-  if (c.metric == "final_velocity") return finalVelocity(tr, body, isRigid2D(s.bodies[body]));
-  if (c.metric == "displacement") return displacement(tr, body, isRigid2D(s.bodies[body]));
-  if (c.metric == "mass_center_drift") return massCenterDrift(tr, s);
-  if (c.metric == "final_direction") return finalDirection(tr, body);
-  if (c.metric == "rebound_velocity") return reboundVelocity(tr, s.gravity, body, isRigid2D(s.bodies[body]));
-  if (c.metric == "rest_tilt") return restTilt(tr, s, body);
-  if (c.metric == "total_momentum_change") return totalMomentumChange(tr, s);
-  if (c.metric == "total_energy_change") return totalEnergyChange(tr, s);
-  if (c.metric == "max_penetration") return maxPenetration(tr, s);
-  if (c.metric == "mean_height") return meanHeight(tr, s);
-  if (c.metric == "max_speed") return maxSpeed(tr);
-  if (c.metric == "kinetic_energy") return kineticEnergy(tr, s);
-  if (c.metric == "period" || c.metric == "amplitude_growth" || c.metric == "stability_limit")
-    return measureOscillator(c, s, tr, profile, body, failure);
-  if (c.metric == "trajectory" || c.metric == "angle") {
-    const Trajectory& ref = runs.get(c.reference);
-    if (!ref.ok()) return *failure = "reference " + c.reference + ": " + ref.message, std::vector<Item>{};
-    if (c.metric == "angle") return angleDeviation(tr, ref, body, offset);
-    const Vec3 down = s.gravity.norm() > 0 ? Vec3(s.gravity.normalized()) : Vec3::Zero();
-    return trajectoryDeviation(tr, ref, body, down, offset);
+  std::vector<double> errors;
+  if (metric.runs == MetricRuns::DtSweep) {
+    errors = sweepErrors(c, runs, profile, body, failure);
+    if (errors.empty()) return {};
+    *note = sweepNote(c, errors, s.gravity.norm() > 0.0);
   }
-  const std::vector<double> err = sweepErrors(c, runs, profile, body, failure);
-  if (err.empty()) return {};
-  *note = sweepNote(c, err, s.gravity.norm() > 0.0);
-  if (c.metric == "convergence_order") {
-    std::vector<double> mag;
-    for (double e : err) mag.push_back(std::fabs(e));
-    return {Item{"order", fitOrder(c.dts, mag), "1", {}}};
-  }
-  std::vector<Item> signs;  // error_sign
-  for (std::size_t i = 0; i < err.size(); ++i) {
-    char label[48];
-    std::snprintf(label, sizeof label, "sign_dt_%.6g", c.dts[i]);
-    signs.push_back(Item{label, err[i] > 0 ? 1.0 : (err[i] < 0 ? -1.0 : 0.0), "1", {{"dt", c.dts[i]}}});
-  }
-  return signs;
+  const MeasureInput in{c.metric, s,      runs.get(profile), ref,  body, offset, c.dts, errors, stepMap(profile),
+                        note,     failure};
+  return metric.measure(in);
 }
 
 // Reference items: the reference profile's own measurement, or zeros for a deviation metric.
 std::vector<Item> referenceItems(const CheckSpec& c, RunCache& runs, std::size_t body, const std::vector<Item>& measured,
                                  const std::vector<double>& offset, std::string* failure) {
-  if (!c.expected.empty() || c.metric == "trajectory" || c.metric == "angle") {
+  if (!c.expected.empty() || metricDef(c.metric).runs == MetricRuns::Deviation) {
     std::vector<Item> ref = measured;
     for (Item& it : ref) it.value = c.expected.empty() ? 0.0 : kNaN;  // expected is evaluated per item
     return ref;
@@ -221,7 +178,7 @@ void judge(Row& row, const CheckSpec& c, bool informational) {
   if (std::isnan(row.measured)) pass = false, row.note = row.note.empty() ? "not measured" : row.note;
   // A reference that measured nothing is no comparison either (NaN is never "outside" a tolerance in differ mode).
   if (std::isnan(row.reference)) pass = false, row.note = row.note.empty() ? "reference not measured" : row.note;
-  row.verdict = informational ? "info" : (pass ? "pass" : "fail");
+  row.verdict = informational ? Verdict::Info : (pass ? Verdict::Pass : Verdict::Fail);
 }
 
 void addNote(Row& row, const std::string& text) { row.note += (row.note.empty() ? "" : "; ") + text; }
@@ -247,10 +204,10 @@ void judgeItem(Row& row, const CheckSpec& c, const Item* m, const Item* r, std::
       row.tolerance = *v;
   }
   judge(row, c, informational);
-  if (!r && !informational) row.verdict = "fail";
+  if (!r && !informational) row.verdict = Verdict::Fail;
   if (why.empty()) return;
   addNote(row, why);
-  if (!informational) row.verdict = "error";
+  if (!informational) row.verdict = Verdict::Error;
 }
 
 std::vector<Row> rowsAt(const SceneFile& file, std::size_t index, RunCache& runs, const std::string& profile,
@@ -260,21 +217,21 @@ std::vector<Row> rowsAt(const SceneFile& file, std::size_t index, RunCache& runs
   const std::size_t body = bodyIndex(s, c.body);
   Row base = baseRow(file, c, index, profile);
   const Trajectory& tr = runs.get(profile);
-  const bool divergenceExpected = c.metric == "divergence_step" && tr.status == RunStatus::Diverged;
+  const bool divergenceExpected = metricDef(c.metric).judgesDivergence && tr.status == RunStatus::Diverged;
   if (!tr.ok() && !divergenceExpected) return base.verdict = statusVerdict(tr.status), base.note = tr.message, std::vector<Row>{base};
   std::string note = divergenceExpected ? tr.message : std::string(), failure;
   const std::vector<double> offset = offsetSamples(c, s, body, tr, &failure);
   if (!failure.empty()) {  // the offset is not a value: the check cannot be judged
-    base.verdict = informational ? "info" : "error", base.note = failure;
+    base.verdict = informational ? Verdict::Info : Verdict::Error, base.note = failure;
     return {base};
   }
   const std::vector<Item> meas = select(c, measure(c, runs, profile, body, offset, &note, &failure));
   const std::vector<Item> ref =
       failure.empty() ? select(c, referenceItems(c, runs, body, meas, offset, &failure)) : meas;
-  if (!failure.empty()) return base.verdict = "n/a", base.note = failure, std::vector<Row>{base};
+  if (!failure.empty()) return base.verdict = Verdict::NotApplicable, base.note = failure, std::vector<Row>{base};
   const std::size_t n = c.count > 0 ? static_cast<std::size_t>(c.count) : ref.size();
   if (n == 0) {  // nothing to compare is a failure of the check, never a silent pass
-    base.verdict = informational ? "info" : "fail";
+    base.verdict = informational ? Verdict::Info : Verdict::Fail;
     base.note = "the metric found nothing to measure (" + std::to_string(meas.size()) + " measured item(s), " +
                 std::to_string(ref.size()) + " reference item(s)" + (c.until > 0 ? ", window until " + std::to_string(c.until) + " s" : "") + ")";
     return {base};

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "crosscheck/checks/verdict.h"
 #include "crosscheck/run/runner.h"
 #include "crosscheck/scene/scene_file.h"
 
@@ -14,7 +15,7 @@ struct Row {
   std::string scene, engine, check, quantity;
   double measured = 0.0, reference = 0.0, deviation = 0.0, tolerance = 0.0;  ///< NaN when not measured
   std::string unit;
-  std::string verdict;   ///< pass | fail | info | n/a | error | diverged
+  Verdict verdict = Verdict::Pass;  ///< a row verdict: pass, fail, info, n/a, error, diverged
   std::string note;      ///< why n/a, the error, or extra detail
   std::size_t checkIndex = 0;
 };

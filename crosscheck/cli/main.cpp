@@ -53,8 +53,8 @@ int listCommand(const std::string& scenesDir) {
 
 void printFailures(const SceneResult& r) {
   for (const Row& w : r.rows) {
-    if (w.verdict != "fail" && w.verdict != "error" && w.verdict != "diverged") continue;
-    std::cout << w.verdict << ": " << w.scene << " " << w.engine << " " << w.check << " " << w.quantity
+    if (!isFailure(w.verdict)) continue;
+    std::cout << verdictText(w.verdict) << ": " << w.scene << " " << w.engine << " " << w.check << " " << w.quantity
               << " measured=" << formatNumber(w.measured) << " reference=" << formatNumber(w.reference)
               << " tolerance=" << formatNumber(w.tolerance) << (w.note.empty() ? "" : " (" + w.note + ")") << "\n";
   }

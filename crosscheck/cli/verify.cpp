@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "crosscheck/checks/checks.h"
+#include "crosscheck/metrics/metric_registry.h"
 #include "crosscheck/run/number_format.h"
 #include "crosscheck/scene/loader.h"
 #include "crosscheck/scene/names.h"
@@ -21,16 +22,18 @@ std::string other(const std::string& as) { return as == "core" ? "core-symplecti
 
 // What a failed check of this metric usually means when no model explains the trajectory better.
 std::string metricHint(const std::string& metric) {
-  if (metric == "apex_heights" || metric == "rebound_velocity")
+  const MetricDef* m = findMetric(metric);
+  const MetricHint hint = m ? m->hint : MetricHint::None;
+  if (hint == MetricHint::Bounce)
     return "look at the bounce: F11 reverses only the normal part of the velocity and scales it by e "
            "(v_new = v_T - e v_N), and F12 puts the point back on the free side by (1 + e) times its depth";
-  if (metric == "rest_height" || metric == "time_to_rest" || metric == "max_penetration")
+  if (hint == MetricHint::PositionCorrection)
     return "look at the position correction (F12, F15, F28): after the impulse the body must be back on the free "
            "side, or it sinks a little every step";
-  if (metric == "trajectory" || metric == "energy_drift" || metric == "angle")
+  if (hint == MetricHint::Integration)
     return "look at the integration step (F4: v += F/m dt and x += v_old dt; forces F6, F7 summed first) and at "
            "the time step";
-  if (metric == "final_velocity" || metric == "total_momentum_change" || metric == "total_energy_change")
+  if (hint == MetricHint::PairImpulse)
     return "look at the pair impulse (F14, F27): equal and opposite, along the unit normal, only while approaching";
   return "compare your trajectory with reports/trajectories/<scene>/" + std::string("core.csv") + " step by step";
 }
@@ -109,12 +112,12 @@ int runVerify(const VerifyOptions& o, std::ostream& out) {
         << ", tolerance " << c.tolerance << (shows ? " [shown, not judged]" : "") << "\n  why: " << c.why << "\n";
     bool checkFailed = false;
     for (const Row& r : rows) {
-      out << "  " << r.verdict << "  " << r.quantity << ": measured " << formatNumber(r.measured) << ", reference "
+      out << "  " << verdictText(r.verdict) << "  " << r.quantity << ": measured " << formatNumber(r.measured) << ", reference "
           << formatNumber(r.reference) << ", deviation " << formatNumber(r.deviation) << ", tolerance "
           << formatNumber(r.tolerance) << (r.unit.empty() ? "" : " " + r.unit) << (r.note.empty() ? "" : " (" + r.note + ")")
           << "\n";
-      if (r.verdict == "fail" || r.verdict == "error" || r.verdict == "diverged") checkFailed = true;
-      if (r.verdict == "n/a") ++skipped;
+      if (isFailure(r.verdict)) checkFailed = true;
+      if (r.verdict == Verdict::NotApplicable) ++skipped;
     }
     if (!judges) continue;
     ++judged;

@@ -49,7 +49,7 @@ std::string describe(const Row* row) {
   if (!row) return "not measured in this run";
   std::string s = formatNumber(row->measured) + " " + row->unit + " against " + formatNumber(row->reference) + " (" +
                   row->check.substr(row->check.find(' ') + 1) + "), deviation " + formatNumber(row->deviation) +
-                  ": " + row->verdict;
+                  ": " + verdictText(row->verdict);
   return s;
 }
 }  // namespace

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "crosscheck/metrics/metric_registry.h"
 #include "crosscheck/report/errata.h"
 #include "crosscheck/report/plots.h"
 #include "crosscheck/report/report.h"
@@ -42,11 +43,11 @@ std::string esc(const std::string& s) {
 }
 
 // Class of a verdict's cell: colour plus the verdict's own text, never colour alone.
-std::string verdictClass(const std::string& v) {
-  if (v == "pass") return "v-pass";
-  if (v == "fail") return "v-fail";
-  if (v == "info") return "v-info";
-  if (v == "diverged" || v == "error") return "v-error";
+std::string verdictClass(Verdict v) {
+  if (v == Verdict::Pass) return "v-pass";
+  if (v == Verdict::Fail) return "v-fail";
+  if (v == Verdict::Info) return "v-info";
+  if (v == Verdict::Diverged || v == Verdict::Error) return "v-error";
   return "v-na";
 }
 
@@ -300,7 +301,7 @@ std::string checkHtml(const SceneResult& r, std::size_t i) {
                      (c.reference.empty() ? "<code>" + esc(c.expected) + "</code>"
                                           : "<code>" + esc(c.reference) + "</code>" +
                                                 (c.expected.empty() ? "" : " (expected <code>" + esc(c.expected) + "</code>)")) +
-                     (c.offset.empty() ? "" : ", expected offset <code>" + esc(c.offset) + "</code>" + (c.metric == "angle" ? " rad" : " m along g")) +
+                     (c.offset.empty() ? "" : ", expected offset <code>" + esc(c.offset) + "</code>" + " " + metricDef(c.metric).offsetUnit) +
                      (c.until > 0.0 ? ", on the runs up to t = " + formatNumber(c.until) + " s" : "") +
                      ", tolerance <code>" + esc(c.tolerance) + "</code>";
   std::string s = "<div class=\"check\"><h3>" + head + "</h3>\n<p class=\"why\">Why this tolerance: " + esc(c.why) + "</p>\n";
@@ -312,9 +313,9 @@ std::string checkHtml(const SceneResult& r, std::size_t i) {
     s += "<tr><td>" + esc(w.engine) + "</td><td>" + esc(w.quantity) + "</td><td>" + formatNumber(w.measured) + "</td><td>" +
          formatNumber(w.reference) + "</td><td>" + formatNumber(w.deviation) + "</td><td>" + formatNumber(w.tolerance) +
          "</td><td>" + esc(w.unit) + "</td><td class=\"" + verdictClass(w.verdict) + "\">" +
-         esc(w.verdict == "fail" ? std::string("FAIL") : w.verdict) + "</td></tr>\n";
+         esc(w.verdict == Verdict::Fail ? std::string("FAIL") : verdictText(w.verdict)) + "</td></tr>\n";
     if (!w.note.empty()) notes.insert(w.engine + ": " + w.note);
-    if (w.verdict == "info") notes.insert(w.engine + " is informational, not judged: " + profileInfo(w.engine).description + ".");
+    if (w.verdict == Verdict::Info) notes.insert(w.engine + " is informational, not judged: " + profileInfo(w.engine).description + ".");
   }
   s += "</tbody></table></div>\n";
   if (!notes.empty()) {

@@ -218,7 +218,7 @@ std::string apexPanel(const std::vector<const Row*>& rows, const std::string& yL
                       bool judgedOnly) {
   Axes a{0.5, 0.5, 0.0, 0.0};
   for (const Row* row : rows) {
-    if (judgedOnly && row->verdict == "info") continue;
+    if (judgedOnly && row->verdict == Verdict::Info) continue;
     a.x1 = std::max(a.x1, apexIndex(*row) + 0.5);
     const auto [lo, hi] = band(*row);
     a.y0 = std::min({a.y0, lo, std::isnan(row->measured) ? 0.0 : value(*row)});
@@ -241,7 +241,7 @@ std::string apexPanel(const std::vector<const Row*>& rows, const std::string& yL
     const char* colour = profileColour(engines[e]);
     bool shown = false;
     for (const Row* row : rows) {
-      if (row->engine != engines[e] || std::isnan(row->measured) || (judgedOnly && row->verdict == "info")) continue;
+      if (row->engine != engines[e] || std::isnan(row->measured) || (judgedOnly && row->verdict == Verdict::Info)) continue;
       const double k = apexIndex(*row) - 0.25 + 0.5 * static_cast<double>(e) / static_cast<double>(engines.size());
       svg += "<circle cx=\"" + num(a.px(k)) + "\" cy=\"" + num(a.py(value(*row))) + "\" r=\"3.5\" fill=\"" + colour + "\"/>\n";
       shown = true;

@@ -41,14 +41,11 @@ namespace fs = std::filesystem;
 namespace pba::crosscheck {
 
 namespace {
-// Worst verdict of a (check, profile) group: error > diverged > fail > n/a > info > pass.
-int rank(const std::string& v) {
-  static const std::map<std::string, int> r = {{"pass", 0}, {"info", 1}, {"n/a", 2}, {"fail", 3}, {"diverged", 4}, {"error", 5}};
-  return r.at(v);
-}
+// Worst verdict of a (check, profile) group: error > diverged > fail > n/a > info > pass, the order of enum Verdict.
+int rank(Verdict v) { return static_cast<int>(v); }
 
-std::map<std::pair<std::size_t, std::string>, std::string> groupVerdicts(const SceneResult& r) {
-  std::map<std::pair<std::size_t, std::string>, std::string> g;
+std::map<std::pair<std::size_t, std::string>, Verdict> groupVerdicts(const SceneResult& r) {
+  std::map<std::pair<std::size_t, std::string>, Verdict> g;
   for (const Row& row : r.rows) {
     auto key = std::make_pair(row.checkIndex, row.engine);
     auto it = g.find(key);
@@ -70,7 +67,7 @@ std::string checksCsv(const std::vector<SceneResult>& results) {
     for (const Row& w : r.rows) {
       s += csvField(w.scene) + "," + w.engine + "," + csvField(w.check) + "," + w.quantity + "," + formatNumber(w.measured) +
            "," + formatNumber(w.reference) + "," + formatNumber(w.deviation) + "," + formatNumber(w.tolerance) + "," +
-           w.unit + "," + w.verdict + "\n";
+           w.unit + "," + verdictText(w.verdict) + "\n";
     }
   }
   return s;
@@ -102,7 +99,7 @@ nlohmann::ordered_json resultsJson(const std::vector<SceneResult>& results) {
       sc["rows"].push_back({{"engine", w.engine}, {"check", w.check}, {"quantity", w.quantity},
                             {"measured", formatNumber(w.measured)}, {"reference", formatNumber(w.reference)},
                             {"deviation", formatNumber(w.deviation)}, {"tolerance", formatNumber(w.tolerance)},
-                            {"unit", w.unit}, {"verdict", w.verdict}, {"note", w.note}});
+                            {"unit", w.unit}, {"verdict", verdictText(w.verdict)}, {"note", w.note}});
     }
     j["scenes"].push_back(sc);
   }
@@ -114,9 +111,9 @@ Tally tally(const std::vector<SceneResult>& results) {
   Tally t;
   for (const SceneResult& r : results) {
     for (const auto& [key, verdict] : groupVerdicts(r)) {
-      if (verdict == "pass") ++t.passed;
-      else if (verdict == "n/a") ++t.skipped;
-      else if (verdict != "info") ++t.failed;
+      if (verdict == Verdict::Pass) ++t.passed;
+      else if (verdict == Verdict::NotApplicable) ++t.skipped;
+      else if (verdict != Verdict::Info) ++t.failed;
     }
   }
   return t;

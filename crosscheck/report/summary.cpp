@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 
+#include "crosscheck/metrics/metric_registry.h"
 #include "crosscheck/report/errata.h"
 #include "crosscheck/report/plots.h"
 #include "crosscheck/report/report.h"
@@ -28,8 +30,8 @@ std::string md(const std::string& s) {  // keep table cells on one line and pipe
 std::string cell(const SceneResult& r, const std::string& profile) {
   const MatrixCell c = matrixCell(r, profile);
   const std::string label = c.label();
-  if (c.verdict == "fail") return "**FAIL**" + label.substr(4);
-  if (c.verdict == "diverged" || c.verdict == "error") return "**" + label + "**";
+  if (c.verdict == Verdict::Fail) return "**FAIL**" + label.substr(4);
+  if (c.verdict == Verdict::Diverged || c.verdict == Verdict::Error) return "**" + label + "**";
   return label;
 }
 
@@ -65,43 +67,44 @@ MatrixCell matrixCell(const SceneResult& r, const std::string& profile) {
   MatrixCell c;
   for (const Trajectory& tr : r.runs) {
     if (tr.profile != profile) continue;
-    if (tr.status == RunStatus::NotApplicable) c.verdict = "n/a";
-    if (tr.status == RunStatus::NotBuilt) c.verdict = "not built";
-    if (tr.status == RunStatus::Error) c.verdict = "error";
+    std::optional<Verdict> ofRun;  // a run that did not end is the cell's verdict
+    if (tr.status == RunStatus::NotApplicable) ofRun = Verdict::NotApplicable;
+    if (tr.status == RunStatus::NotBuilt) ofRun = Verdict::NotBuilt;
+    if (tr.status == RunStatus::Error) ofRun = Verdict::Error;
     if (tr.status == RunStatus::Diverged) {
       // A divergence the scene predicts (divergence_step) is judged like any check; any other one is the verdict.
       c.diverged = true;
       const bool unexpected = std::any_of(r.rows.begin(), r.rows.end(), [&](const Row& w) {
-        return w.engine == profile && w.verdict == "diverged";
+        return w.engine == profile && w.verdict == Verdict::Diverged;
       });
       if (unexpected || std::none_of(r.rows.begin(), r.rows.end(), [&](const Row& w) { return w.engine == profile; }))
-        c.verdict = "diverged";
+        ofRun = Verdict::Diverged;
     }
-    if (!c.verdict.empty()) return c;
+    if (ofRun) return c.verdict = *ofRun, c;
   }
   int fail = 0, info = 0;
   double worstJudged = 0.0, worstInfo = 0.0;  // judged rows speak for the profile; info rows only if alone
   for (const Row& w : r.rows) {
     if (w.engine != profile) continue;
-    c.passed += w.verdict == "pass", fail += w.verdict == "fail", info += w.verdict == "info";
+    c.passed += w.verdict == Verdict::Pass, fail += w.verdict == Verdict::Fail, info += w.verdict == Verdict::Info;
     if (!(w.tolerance > 0) || std::isnan(w.deviation) || w.check.find("differs") != std::string::npos) continue;
-    double& worst = w.verdict == "info" ? worstInfo : worstJudged;
+    double& worst = w.verdict == Verdict::Info ? worstInfo : worstJudged;
     worst = std::max(worst, std::fabs(w.deviation) / w.tolerance);
   }
   c.judged = c.passed + fail;
   c.worst = c.judged ? worstJudged : worstInfo;
-  c.verdict = c.judged + info == 0 ? "ran" : fail ? "fail" : info && !c.passed ? "info" : "pass";
+  c.verdict = c.judged + info == 0 ? Verdict::Ran : fail ? Verdict::Fail : info && !c.passed ? Verdict::Info : Verdict::Pass;
   return c;
 }
 
 std::string MatrixCell::label() const {
   char ratio[32];
   std::snprintf(ratio, sizeof ratio, " (%.2f)", worst);
-  if (verdict == "fail") return "FAIL " + std::to_string(judged - passed) + "/" + std::to_string(judged) + ratio + (diverged ? ", diverged" : "");
-  if (verdict == "info") return std::string("info") + ratio + (diverged ? ", diverged" : "");
-  const std::string tail = diverged && verdict != "diverged" ? ", diverged" : "";
-  if (verdict == "pass") return "pass " + std::to_string(passed) + ratio + tail;
-  return verdict + tail;
+  if (verdict == Verdict::Fail) return "FAIL " + std::to_string(judged - passed) + "/" + std::to_string(judged) + ratio + (diverged ? ", diverged" : "");
+  if (verdict == Verdict::Info) return verdictText(verdict) + ratio + (diverged ? ", diverged" : "");
+  const std::string tail = diverged && verdict != Verdict::Diverged ? ", diverged" : "";
+  if (verdict == Verdict::Pass) return verdictText(verdict) + " " + std::to_string(passed) + ratio + tail;
+  return verdictText(verdict) + tail;
 }
 
 std::vector<std::pair<std::string, std::string>> profileSettings(const std::vector<SceneResult>& results) {
@@ -150,19 +153,18 @@ std::string checkSection(const SceneResult& r, std::size_t i) {
                   (c.mode == CheckMode::Differ ? "must DIFFER from " : "against ") +
                   (c.reference.empty() ? "`" + c.expected + "`" : "`" + c.reference + "`" +
                    (c.expected.empty() ? "" : " (expected `" + c.expected + "`)")) +
-                  (c.offset.empty() ? "" : c.metric == "angle" ? ", expected offset `" + c.offset + "` rad"
-                                                               : ", expected offset `" + c.offset + "` m along g") +
+                  (c.offset.empty() ? "" : ", expected offset `" + c.offset + "` " + metricDef(c.metric).offsetUnit) +
                   (c.until > 0.0 ? ", on the runs up to t = " + formatNumber(c.until) + " s" : "") +
                   "**, tolerance `" + c.tolerance + "`. Why: " + md(c.why) + "\n\n";
   s += "| profile | quantity | measured | reference | deviation | tolerance | unit | verdict |\n|---|---|---|---|---|---|---|---|\n";
   std::set<std::string> notes, infos;
   for (const Row& w : r.rows) {
     if (w.checkIndex != i) continue;
-    const std::string v = (w.verdict == "fail" || w.verdict == "error" || w.verdict == "diverged") ? "**" + w.verdict + "**" : w.verdict;
+    const std::string v = isFailure(w.verdict) ? "**" + verdictText(w.verdict) + "**" : verdictText(w.verdict);
     s += "| " + w.engine + " | " + w.quantity + " | " + formatNumber(w.measured) + " | " + formatNumber(w.reference) + " | " +
          formatNumber(w.deviation) + " | " + formatNumber(w.tolerance) + " | " + w.unit + " | " + v + " |\n";
     if (!w.note.empty()) notes.insert(w.engine + ": " + w.note);
-    if (w.verdict == "info") infos.insert(w.engine);
+    if (w.verdict == Verdict::Info) infos.insert(w.engine);
   }
   for (const std::string& n : notes) s += "\n- " + md(n);
   for (const std::string& p : infos) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/api/engine.h"
+#include "crosscheck/metrics/metric_registry.h"
 #include "crosscheck/scene/loader_fields.h"
 #include "crosscheck/scene/names.h"
 
@@ -66,7 +67,16 @@ std::vector<std::string> readProfiles(const TableReader& r, std::string_view key
   return out;
 }
 
-bool isSweep(const std::string& metric) { return metric == "convergence_order" || metric == "error_sign"; }
+MetricRuns runsOf(const std::string& metric) {
+  const MetricDef* m = findMetric(metric);
+  return m ? m->runs : MetricRuns::Own;
+}
+bool isSweep(const std::string& metric) { return runsOf(metric) == MetricRuns::DtSweep; }
+bool isDeviation(const std::string& metric) { return runsOf(metric) == MetricRuns::Deviation; }
+std::string sweepMetrics() { return metricNamesWhere([](const MetricDef& m) { return m.runs == MetricRuns::DtSweep; }); }
+std::string deviationMetrics() {
+  return metricNamesWhere([](const MetricDef& m) { return m.runs == MetricRuns::Deviation; });
+}
 
 void checkReferenceKeys(const TableReader& r, const CheckSpec& c) {
   const bool hasReference = r.find("reference", false) != nullptr;
@@ -80,7 +90,7 @@ void checkReferenceKeys(const TableReader& r, const CheckSpec& c) {
     return;
   }
   // A deviation is measured between two runs: it needs a reference profile.
-  if ((c.metric == "trajectory" || c.metric == "angle") && !hasReference)
+  if (isDeviation(c.metric) && !hasReference)
     r.report("reference", "missing required key: metric '" + c.metric + "' compares with a reference profile");
   // Otherwise the reference value comes from a profile's run or from an expression, never both.
   if (hasReference && hasExpected) r.report("expected", "give either 'reference' (a profile) or 'expected', not both");
@@ -95,8 +105,8 @@ void readCheckReference(const TableReader& r, CheckSpec& c) {
       c.reference = *v;
   }
   if (auto v = readExpression(r, ExprField::Expected, false)) c.expected = *v;
-  if (r.find("offset", false) && !c.metric.empty() && c.metric != "trajectory" && c.metric != "angle")
-    r.report("offset", "only allowed with metrics 'trajectory' and 'angle', not '" + c.metric + "'");
+  if (r.find("offset", false) && !c.metric.empty() && !isDeviation(c.metric))
+    r.report("offset", "only allowed with metrics " + deviationMetrics() + ", not '" + c.metric + "'");
   if (auto v = readExpression(r, ExprField::Offset, false)) c.offset = *v;
   if (auto v = readExpression(r, ExprField::Tolerance, true)) c.tolerance = *v;
   c.expectedAt = r.posOfField("expected");
@@ -149,7 +159,7 @@ void readCheckSweep(const TableReader& r, CheckSpec& c, const Scene& s) {
   const bool given = r.find("dts", false) != nullptr;
   if (sweep && !given) r.report("dts", "missing required key: metric '" + c.metric + "' needs the time steps to sweep");
   if (given && !sweep && !c.metric.empty())
-    r.report("dts", "only allowed with metrics 'convergence_order' and 'error_sign', not '" + c.metric + "'");
+    r.report("dts", "only allowed with metrics " + sweepMetrics() + ", not '" + c.metric + "'");
   const std::optional<std::vector<double>> dts = r.numbers("dts", false, kPositive);
   if (!dts) return;
   if (dts->size() > kMaxSweepEntries) {
@@ -157,7 +167,7 @@ void readCheckSweep(const TableReader& r, CheckSpec& c, const Scene& s) {
                         std::to_string(kMaxSweepEntries) + " (each is a run of every profile the check judges)");
     return;
   }
-  const std::size_t need = c.metric == "convergence_order" ? 3 : 1;  // an order needs two ratios of errors
+  const std::size_t need = sweep ? metricDef(c.metric).minDts : 1;
   if (sweep && dts->size() < need)
     r.report("dts", "needs at least " + std::to_string(need) + " time steps, found " + std::to_string(dts->size()));
   c.dts = *dts;
@@ -182,7 +192,7 @@ void readCheckPasses(const TableReader& r, CheckSpec& c) {
   }
   c.passes = *passes;
 }
-/// True if `label` is an item `pattern` names (names.h: apex_<n>, ke_t<t>, sign_dt_<dt>, or a plain label).
+/// True if `label` is an item `pattern` names (metric_registry.h: apex_<n>, ke_t<t>, sign_dt_<dt>, or a plain label).
 bool matches(const std::string& label, const std::string& pattern, const CheckSpec& c) {
   const std::size_t open = pattern.find('<');
   if (open == std::string::npos) return label == pattern;

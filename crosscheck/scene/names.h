@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Names the scene loader validates against: profiles and metrics.
+// Names the scene loader validates against: profiles (the metrics are in metrics/metric_registry.h).
 #pragma once
 #include <string>
 #include <vector>
@@ -7,15 +7,4 @@
 namespace pba::crosscheck {
 /// Every profile name the harness knows (built or not), in report order.
 const std::vector<std::string>& profileNames();
-/// Every metric a check may name.
-const std::vector<std::string>& metricNames();
-/// Metrics taken over all bodies of the scene: their checks have no `body`.
-bool isSceneWideMetric(const std::string& metric);
-/// The items a metric measures, by the label a check's `quantities` names them with (metrics*.cpp, checks.cpp give
-/// them these labels): a pattern ends in <n> (1, 2, …: apex_<n>), <t> (a time: ke_t<t>) or <dt> (a dt of the
-/// sweep: sign_dt_<dt>). `rigid`: the body is a box or polygon (omega, d_angle are measured for those only).
-std::vector<std::string> metricQuantities(const std::string& metric, bool rigid);
-/// The quantities every item of `metric` carries for its expressions (t, k, v_impact, ...): the one list of them.
-/// Empty for an unknown metric.
-const std::vector<std::string>& metricItemQuantities(const std::string& metric);
 }  // namespace pba::crosscheck

@@ -12,6 +12,7 @@
 #include "core/broadphase/broadphase.h"
 #include "core/collision/polygon_contact.h"
 #include "core/rigid2d/rigid_body.h"
+#include "crosscheck/metrics/metric_registry.h"
 #include "crosscheck/scene/loader_fields.h"
 #include "crosscheck/scene/names.h"
 
@@ -129,7 +130,8 @@ void addCheckRuns(const Scene& s, const CheckSpec& c, std::set<RunKey>& runs) {
     return dt == s.timeStep && !window ? s.stepCount : std::llround(length / dt);
   };
   std::vector<double> dts = {s.timeStep};
-  if (c.metric == "convergence_order" || c.metric == "error_sign") dts.insert(dts.end(), c.dts.begin(), c.dts.end());
+  const MetricDef* metric = findMetric(c.metric);
+  if (metric && metric->runs == MetricRuns::DtSweep) dts.insert(dts.end(), c.dts.begin(), c.dts.end());
   const std::vector<int> passes = c.passes.empty() ? std::vector<int>{0} : c.passes;
   for (const auto* list : {&c.profiles, &c.info})
     for (const std::string& p : *list)

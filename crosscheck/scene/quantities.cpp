@@ -5,10 +5,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "crosscheck/metrics/metric_registry.h"
 #include "crosscheck/metrics/metrics.h"
 #include "crosscheck/metrics/metrics_oscillator.h"
 #include "crosscheck/oracle/analytic_rigid.h"
-#include "crosscheck/scene/names.h"
 
 namespace pba::crosscheck {
 

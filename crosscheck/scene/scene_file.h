@@ -20,7 +20,7 @@ enum class CheckMode { Agree, Differ };
 
 /// One [[checks]] entry of a scene file (docs/scenes.md).
 struct CheckSpec {
-  std::string metric;                   ///< one of metricNames() (metrics.h)
+  std::string metric;                   ///< one of metricNames() (metrics/metric_registry.h)
   std::string body;                     ///< body name the metric is taken on (empty for scene-wide metrics)
   int count = 0;                        ///< how many items (apexes, impacts); 0 = metric's default
   std::vector<std::string> profiles;    ///< profiles judged

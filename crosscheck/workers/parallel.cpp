@@ -372,7 +372,7 @@ SceneResult internalErrorResult(const SceneFile& file, const std::vector<std::st
     row.engine = p;
     row.check = "internal";
     row.measured = row.reference = row.deviation = row.tolerance = std::numeric_limits<double>::quiet_NaN();
-    row.verdict = "error";
+    row.verdict = Verdict::Error;
     row.note = message;
     r.rows.push_back(std::move(row));
   }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -114,7 +115,7 @@ void encodeTo(Sink& sink, const SceneResult& r, std::uint64_t total) {
   for (const Row& row : r.rows) {
     for (const std::string* s : {&row.scene, &row.engine, &row.check, &row.quantity}) w.str(*s);
     for (double v : {row.measured, row.reference, row.deviation, row.tolerance}) w.f64(v);
-    for (const std::string* s : {&row.unit, &row.verdict, &row.note}) w.str(*s);
+    for (const std::string* s : {&row.unit, &verdictText(row.verdict), &row.note}) w.str(*s);
     w.u64(row.checkIndex);
   }
 }
@@ -292,7 +293,11 @@ SceneResult decodeResult(const ByteSource& read, const SceneFile& file) {
   for (Row& row : r.rows) {
     for (std::string* s : {&row.scene, &row.engine, &row.check, &row.quantity}) *s = rd.str();
     for (double* v : {&row.measured, &row.reference, &row.deviation, &row.tolerance}) *v = rd.f64();
-    for (std::string* s : {&row.unit, &row.verdict, &row.note}) *s = rd.str();
+    row.unit = rd.str();
+    const std::string verdict = rd.str();
+    const std::optional<Verdict> v = verdictFromText(verdict);
+    if (!v) rd.fail("a row's verdict '" + verdict + "' is none of the verdicts");
+    row.verdict = *v, row.note = rd.str();
     row.checkIndex = static_cast<std::size_t>(rd.u64());
   }
   if (rd.consumed() != total) rd.fail("the result is not the " + std::to_string(total) + " bytes its header announces");

@@ -43,7 +43,7 @@ TEST(Divergence, TheOtherProfilesOfTheSceneStillRunAndAreJudged) {
   EXPECT_TRUE(runOf(r, "core-rk4").ok());
   EXPECT_EQ(runOf(r, "core-rk4").sampleCount(), 81u);
   EXPECT_TRUE(runOf(r, "analytic").ok());
-  for (const Row& w : r.rows) EXPECT_EQ(w.verdict, "pass") << w.engine << " " << w.check << " " << w.note;
+  for (const Row& w : r.rows) EXPECT_EQ(w.verdict, Verdict::Pass) << w.engine << " " << w.check << " " << w.note;
   EXPECT_EQ(r.rows.size(), 2u);
 }
 
@@ -55,7 +55,7 @@ TEST(Divergence, ADivergenceThatDoesNotHappenFailsTheCheck) {
   ASSERT_EQ(r.rows.size(), 1u);
   // The scene's predicted step has no value at this dt (the log of a negative number): the row is an error that
   // says both (issue 12: an expected value that is not finite never passes), and it counts as failed.
-  EXPECT_EQ(r.rows[0].verdict, "error");
+  EXPECT_EQ(r.rows[0].verdict, Verdict::Error);
   EXPECT_TRUE(std::isnan(r.rows[0].measured));
   EXPECT_EQ(r.rows[0].note.rfind("did not diverge in 400 steps; expected: evaluates to nan", 0), 0u) << r.rows[0].note;
   EXPECT_EQ(tally({r}).failed, 1);
@@ -68,7 +68,7 @@ TEST(Divergence, ADivergenceNoCheckExpectsIsTheVerdict) {
   const SceneResult r = runScene(f, {"core"});
   ASSERT_FALSE(r.rows.empty());
   for (const Row& w : r.rows) {
-    EXPECT_EQ(w.verdict, "diverged") << w.check;
+    EXPECT_EQ(w.verdict, Verdict::Diverged) << w.check;
     EXPECT_EQ(w.note.rfind("diverged at step ", 0), 0u);
   }
 }

@@ -10,12 +10,12 @@
 #include <vector>
 
 #include "crosscheck/checks/scene_result.h"
+#include "crosscheck/metrics/metric_registry.h"
 #include "crosscheck/metrics/metrics.h"
 #include "crosscheck/metrics/metrics_scene.h"
 #include "crosscheck/run/profile_registry.h"
 #include "crosscheck/run/runner.h"
 #include "crosscheck/scene/loader.h"
-#include "crosscheck/scene/names.h"
 #include "loader_messages.h"
 
 namespace pba::crosscheck {
@@ -140,7 +140,7 @@ TEST(ExprChecks, RunTimeNonFiniteToleranceIsAnErrorRow) {
       const std::vector<Row> rows = evaluateCheck(f, 0, runs, {"core"});
       ASSERT_FALSE(rows.empty());
       for (const Row& r : rows) {
-        EXPECT_EQ(r.verdict, "error") << tol;
+        EXPECT_EQ(r.verdict, Verdict::Error) << tol;
         EXPECT_NE(r.note.find("tolerance: evaluates to "), std::string::npos) << r.note;
       }
     }
@@ -154,7 +154,7 @@ TEST(ExprChecks, RunTimeNonFiniteOffsetIsAnErrorRow) {
   RunCache runs(f.scene);
   const std::vector<Row> rows = evaluateCheck(f, 0, runs, {"core"});
   ASSERT_EQ(rows.size(), 1u);
-  EXPECT_EQ(rows[0].verdict, "error");
+  EXPECT_EQ(rows[0].verdict, Verdict::Error);
   EXPECT_NE(rows[0].note.find("offset: evaluates to inf (\"1 / t\" with t = 0)"), std::string::npos) << rows[0].note;
 }
 
@@ -166,7 +166,7 @@ TEST(ExprChecks, UndefinedItemQuantityIsAnErrorRowThatSaysWhy) {
   RunCache runs(f.scene);
   const std::vector<Row> rows = evaluateCheck(f, 0, runs, {"core"});
   ASSERT_EQ(rows.size(), 1u);
-  EXPECT_EQ(rows[0].verdict, "error");
+  EXPECT_EQ(rows[0].verdict, Verdict::Error);
   EXPECT_NE(rows[0].note.find("uses v_impact"), std::string::npos) << rows[0].note;
   EXPECT_NE(rows[0].note.find("no impact happened"), std::string::npos) << rows[0].note;
 }

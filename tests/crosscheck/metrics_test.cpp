@@ -133,10 +133,10 @@ TEST(Checks, VerdictsFollowTheTolerance) {
     RunCache runs(f.scene);
     return evaluateCheck(f, 0, runs, {"core"}).at(0).verdict;
   };
-  EXPECT_EQ(verdict("0.001", CheckMode::Agree), "fail");
-  EXPECT_EQ(verdict("0.5 * g * dt * duration + 1e-12", CheckMode::Agree), "pass");
-  EXPECT_EQ(verdict("0.001", CheckMode::Differ), "pass");
-  EXPECT_EQ(verdict("0.05", CheckMode::Differ), "fail");
+  EXPECT_EQ(verdict("0.001", CheckMode::Agree), Verdict::Fail);
+  EXPECT_EQ(verdict("0.5 * g * dt * duration + 1e-12", CheckMode::Agree), Verdict::Pass);
+  EXPECT_EQ(verdict("0.001", CheckMode::Differ), Verdict::Pass);
+  EXPECT_EQ(verdict("0.05", CheckMode::Differ), Verdict::Fail);
 }
 
 // Oracle: a profile that is not selected gives no row; an engine that cannot express the scene gives n/a.
@@ -147,7 +147,7 @@ TEST(Checks, InformationalRowsAreNeverFailures) {
   RunCache runs(f.scene);
   const std::vector<Row> rows = evaluateCheck(f, 0, runs, {"core"});
   ASSERT_EQ(rows.size(), 2u);
-  EXPECT_EQ(rows[0].verdict, "info");
+  EXPECT_EQ(rows[0].verdict, Verdict::Info);
   EXPECT_TRUE(evaluateCheck(f, 0, runs, {"analytic"}).empty());
 }
 }  // namespace

@@ -200,7 +200,7 @@ TEST(OscillatorMetrics, ConvergenceWithoutGravityUsesTheErrorNorm) {
   RunCache runs(f.scene);
   const std::vector<Row> rows = evaluateCheck(f, 0, runs, {"core-rk4"});
   ASSERT_EQ(rows.size(), 1u);
-  EXPECT_EQ(rows[0].verdict, "pass") << rows[0].measured << " " << rows[0].note;
+  EXPECT_EQ(rows[0].verdict, Verdict::Pass) << rows[0].measured << " " << rows[0].note;
   EXPECT_NE(rows[0].note.find("no gravity"), std::string::npos) << rows[0].note;
 }
 
