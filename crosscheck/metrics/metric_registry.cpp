@@ -70,7 +70,8 @@ std::vector<Item> stability(const MeasureInput& in) {
 
 // The step k at which the run diverged; a run that did not fails the check.
 std::vector<Item> divergence(const MeasureInput& in) {
-  if (in.run.status == RunStatus::Diverged) return {Item{"step", static_cast<double>(in.run.sampleCount()), "step", {}}};
+  if (in.run.status == RunStatus::Diverged)
+    return {Item{"step", static_cast<double>(in.run.sampleCount()), "step", {}}};
   *in.note = "did not diverge in " + std::to_string(in.scene.stepCount) + " steps";
   return {Item{"step", kNaN, "step", {}}};
 }
@@ -104,6 +105,7 @@ struct Entry : MetricDef {
     return runs = MetricRuns::DtSweep, minDts = fewest, sweepAlongGravity = alongG, *this;
   }
   Entry ofDivergence() { return judgesDivergence = true, *this; }
+  Entry drawnAsApexes() { return apexPanel = true, *this; }
   Entry hinting(MetricHint h) { return hint = h, *this; }
 };
 constexpr MetricScope kBody = MetricScope::Body, kScene = MetricScope::Scene;
@@ -112,7 +114,7 @@ using H = MetricHint;
 
 const std::vector<MetricDef>& metricRegistry() {
   static const std::vector<MetricDef> table = {
-      Entry("apex_heights", kBody, {"apex_<n>"}, {"t", "k", "v_impact"}, apexes).hinting(H::Bounce),
+      Entry("apex_heights", kBody, {"apex_<n>"}, {"t", "k", "v_impact"}, apexes).hinting(H::Bounce).drawnAsApexes(),
       Entry("impact_times", kBody, {"impact_<n>"}, {"t", "k", "v_impact"}, impacts),
       Entry("rest_height", kBody, {"rest_height"}, {"t", "k"}, restingHeight).hinting(H::PositionCorrection),
       Entry("max_depth", kBody, {"max_depth"}, {"t", "k"}, deepest),

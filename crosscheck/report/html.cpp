@@ -301,7 +301,7 @@ std::string checkHtml(const SceneResult& r, std::size_t i) {
                      (c.reference.empty() ? "<code>" + esc(c.expected) + "</code>"
                                           : "<code>" + esc(c.reference) + "</code>" +
                                                 (c.expected.empty() ? "" : " (expected <code>" + esc(c.expected) + "</code>)")) +
-                     (c.offset.empty() ? "" : ", expected offset <code>" + esc(c.offset) + "</code>" + " " + metricDef(c.metric).offsetUnit) +
+                     (c.offset.empty() ? "" : ", expected offset <code>" + esc(c.offset) + "</code> " + metricDef(c.metric).offsetUnit) +
                      (c.until > 0.0 ? ", on the runs up to t = " + formatNumber(c.until) + " s" : "") +
                      ", tolerance <code>" + esc(c.tolerance) + "</code>";
   std::string s = "<div class=\"check\"><h3>" + head + "</h3>\n<p class=\"why\">Why this tolerance: " + esc(c.why) + "</p>\n";

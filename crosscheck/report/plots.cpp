@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "crosscheck/metrics/metric_registry.h"
 #include "crosscheck/metrics/metrics.h"
 #include "crosscheck/scene/names.h"
 
@@ -186,16 +187,23 @@ std::string angleSvg(const SceneResult& r) {
 }
 
 namespace {
-// Rows of the scene's first apex_heights check, in row order.
+// A row of a check whose metric's items are apexes (MetricDef::apexPanel).
+bool ofApexCheck(const SceneResult& r, const Row& row) {
+  if (row.checkIndex >= r.file.checks.size()) return false;
+  const MetricDef* m = findMetric(r.file.checks[row.checkIndex].metric);
+  return m && m->apexPanel;
+}
+
+// Rows of the scene's first apex check, in row order.
 std::vector<const Row*> apexRows(const SceneResult& r) {
   std::vector<const Row*> rows;
   for (const Row& row : r.rows) {
-    if (row.check.rfind("apex_heights", 0) == 0 && row.check.find("differs") == std::string::npos &&
+    if (ofApexCheck(r, row) && row.check.find("differs") == std::string::npos &&
         !std::isnan(row.reference) && row.checkIndex == r.rows.front().checkIndex)
       rows.push_back(&row);
   }
   for (const Row& row : r.rows) {  // the first apex check may not be the first check
-    if (rows.empty() && row.check.rfind("apex_heights", 0) == 0 && !std::isnan(row.reference)) {
+    if (rows.empty() && ofApexCheck(r, row) && !std::isnan(row.reference)) {
       for (const Row& w : r.rows)
         if (w.checkIndex == row.checkIndex) rows.push_back(&w);
     }

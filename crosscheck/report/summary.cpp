@@ -93,7 +93,10 @@ MatrixCell matrixCell(const SceneResult& r, const std::string& profile) {
   }
   c.judged = c.passed + fail;
   c.worst = c.judged ? worstJudged : worstInfo;
-  c.verdict = c.judged + info == 0 ? Verdict::Ran : fail ? Verdict::Fail : info && !c.passed ? Verdict::Info : Verdict::Pass;
+  c.verdict = c.judged + info == 0 ? Verdict::Ran
+              : fail                 ? Verdict::Fail
+              : info && !c.passed    ? Verdict::Info
+                                     : Verdict::Pass;
   return c;
 }
 

@@ -13,7 +13,7 @@ namespace pba::crosscheck {
 /// One cell of the scene × profile matrix (summary.md and index.html): the worst verdict of the profile's checks
 /// in the scene and its worst |deviation| / tolerance (1.00 = at the edge of the tolerance).
 struct MatrixCell {
-  Verdict verdict = Verdict::Ran;  ///< pass | fail | info | n/a | not built | diverged | error | ran (no check judged it)
+  Verdict verdict = Verdict::Ran;  ///< any Verdict; ran: the profile ran, no check judged it
   int passed = 0;         ///< judged rows that passed
   int judged = 0;         ///< rows judged (pass or fail)
   double worst = 0.0;     ///< of the judged rows, or of the info rows when none is judged

@@ -73,7 +73,9 @@ MetricRuns runsOf(const std::string& metric) {
 }
 bool isSweep(const std::string& metric) { return runsOf(metric) == MetricRuns::DtSweep; }
 bool isDeviation(const std::string& metric) { return runsOf(metric) == MetricRuns::Deviation; }
-std::string sweepMetrics() { return metricNamesWhere([](const MetricDef& m) { return m.runs == MetricRuns::DtSweep; }); }
+std::string sweepMetrics() {
+  return metricNamesWhere([](const MetricDef& m) { return m.runs == MetricRuns::DtSweep; });
+}
 std::string deviationMetrics() {
   return metricNamesWhere([](const MetricDef& m) { return m.runs == MetricRuns::Deviation; });
 }

@@ -505,7 +505,7 @@ TEST(Loader, SweepMetricsNeedReferenceAndExpected) {
   EXPECT_EQ(e[1].rfind("t.toml:16:1: checks[0].expected: missing required key: metric 'error_sign'", 0), 0u) << e[1];
 }
 
-// Oracle: isSceneWideMetric("max_speed") (metrics/metric_registry.cpp): taken over all bodies, so `body` (line 18) is an error.
+// Oracle: isSceneWideMetric("max_speed") (the metric registry): taken over all bodies, so `body` (line 18) is an error.
 TEST(Loader, SceneWideMetricRejectsBody) {
   std::string text = sceneWithCheck("profiles = [\"core\"]\nreference = \"analytic\"\ntolerance = 0.01\n");
   text.replace(text.find("apex_heights"), 12, "max_speed");
@@ -513,7 +513,7 @@ TEST(Loader, SceneWideMetricRejectsBody) {
                                                       "all bodies; remove 'body'"}));
 }
 
-// Oracle: final_velocity is not in isSceneWideMetric() (metrics/metric_registry.cpp): it is taken on one body, so `body` is required.
+// Oracle: final_velocity is not in isSceneWideMetric() (the registry): it is taken on one body, so `body` is required.
 TEST(Loader, PerBodyMetricNeedsBody) {
   std::string text = sceneWithCheck("profiles = [\"core\"]\nreference = \"analytic\"\ntolerance = 0.01\n");
   text.replace(text.find("apex_heights"), 12, "final_velocity");
