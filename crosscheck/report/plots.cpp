@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "crosscheck/metrics/metric_registry.h"
 #include "crosscheck/metrics/metrics.h"
 #include "crosscheck/scene/names.h"
 
@@ -186,16 +187,23 @@ std::string angleSvg(const SceneResult& r) {
 }
 
 namespace {
-// Rows of the scene's first apex_heights check, in row order.
+// A row of a check whose metric's items are apexes (MetricDef::apexPanel).
+bool ofApexCheck(const SceneResult& r, const Row& row) {
+  if (row.checkIndex >= r.file.checks.size()) return false;
+  const MetricDef* m = findMetric(r.file.checks[row.checkIndex].metric);
+  return m && m->apexPanel;
+}
+
+// Rows of the scene's first apex check, in row order.
 std::vector<const Row*> apexRows(const SceneResult& r) {
   std::vector<const Row*> rows;
   for (const Row& row : r.rows) {
-    if (row.check.rfind("apex_heights", 0) == 0 && row.check.find("differs") == std::string::npos &&
+    if (ofApexCheck(r, row) && row.check.find("differs") == std::string::npos &&
         !std::isnan(row.reference) && row.checkIndex == r.rows.front().checkIndex)
       rows.push_back(&row);
   }
   for (const Row& row : r.rows) {  // the first apex check may not be the first check
-    if (rows.empty() && row.check.rfind("apex_heights", 0) == 0 && !std::isnan(row.reference)) {
+    if (rows.empty() && ofApexCheck(r, row) && !std::isnan(row.reference)) {
       for (const Row& w : r.rows)
         if (w.checkIndex == row.checkIndex) rows.push_back(&w);
     }
@@ -218,7 +226,7 @@ std::string apexPanel(const std::vector<const Row*>& rows, const std::string& yL
                       bool judgedOnly) {
   Axes a{0.5, 0.5, 0.0, 0.0};
   for (const Row* row : rows) {
-    if (judgedOnly && row->verdict == "info") continue;
+    if (judgedOnly && row->verdict == Verdict::Info) continue;
     a.x1 = std::max(a.x1, apexIndex(*row) + 0.5);
     const auto [lo, hi] = band(*row);
     a.y0 = std::min({a.y0, lo, std::isnan(row->measured) ? 0.0 : value(*row)});
@@ -241,7 +249,7 @@ std::string apexPanel(const std::vector<const Row*>& rows, const std::string& yL
     const char* colour = profileColour(engines[e]);
     bool shown = false;
     for (const Row* row : rows) {
-      if (row->engine != engines[e] || std::isnan(row->measured) || (judgedOnly && row->verdict == "info")) continue;
+      if (row->engine != engines[e] || std::isnan(row->measured) || (judgedOnly && row->verdict == Verdict::Info)) continue;
       const double k = apexIndex(*row) - 0.25 + 0.5 * static_cast<double>(e) / static_cast<double>(engines.size());
       svg += "<circle cx=\"" + num(a.px(k)) + "\" cy=\"" + num(a.py(value(*row))) + "\" r=\"3.5\" fill=\"" + colour + "\"/>\n";
       shown = true;
