@@ -66,16 +66,17 @@ pba_crosscheck_stage(run
   LIBS_PUBLIC pba_core
   LIBS_PRIVATE ${PBA_ENGINES})
 # Checks: each check of a scene judged on each profile (measured vs reference vs tolerance), as rows; a scene's
-# result (its runs, then its checks).
+# result (its runs, then its checks, then the runs reduced to what the report uses).
 pba_crosscheck_stage(checks
   SOURCES checks.cpp scene_result.cpp
   STAGES_PUBLIC run scene metrics
   STAGES_PRIVATE oracle metrics scene)
-# Workers: a suite's scenes in worker processes, their results sent back to the parent.
+# Workers: a suite's scenes in worker processes, their results sent back to the parent as CBOR.
 pba_crosscheck_stage(workers
-  SOURCES parallel.cpp result_codec.cpp
+  SOURCES parallel.cpp result_message.cpp
   STAGES_PUBLIC checks
-  STAGES_PRIVATE scene)
+  STAGES_PRIVATE scene
+  LIBS_PRIVATE nlohmann_json::nlohmann_json)
 # The report: checks.csv, results.json, summary.md, plots, index.html, errata, the report folder.
 pba_crosscheck_stage(report
   SOURCES errata.cpp html.cpp plots.cpp report.cpp report_folder.cpp summary.cpp

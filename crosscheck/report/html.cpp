@@ -52,11 +52,7 @@ std::string verdictClass(const std::string& v) {
 
 // ---- Replay data -------------------------------------------------------------------------------------------------
 
-// Numbers of the replay data for one scene, all profiles together (about 3 characters each once delta-encoded):
-// frames are dropped evenly until the scene fits. A scene of many bodies keeps at least kMinFrames frames.
-constexpr double kReplayBudget = 24000;
-constexpr int kMaxFrames = 600;       // 60 frames per simulated second, up to 10 s
-constexpr int kMinFrames = 30;
+// The frames themselves are sampled in the worker, to a budget (reportedRuns(), checks/scene_result.cpp).
 // Canvas width: up to six views on a row of a 1400 px page, 180 to 300 px each.
 double canvasWidth(std::size_t views) { return std::clamp(1300.0 / static_cast<double>(std::min<std::size_t>(views, 6)) - 14.0, 180.0, 300.0); }
 constexpr double kQuanta = 2000;      // positions in units of the view's size / kQuanta (0.15 px)
@@ -81,35 +77,24 @@ struct View {
   void add(double x, double y, double r) {
     x0 = std::min(x0, x - r), x1 = std::max(x1, x + r), y0 = std::min(y0, y - r), y1 = std::max(y1, y + r);
   }
+  double w = 0.0, h = 0.0;  ///< its size once replayView() has framed it (the widened side as computed, not x1 - x0)
 };
 
 struct Replay {
   Json data;
-  int frames = 0, stride = 1, width = 0, height = 0;
-  std::vector<const Trajectory*> runs;
+  std::size_t frames = 0, stride = 1;
+  int width = 0, height = 0;
+  std::vector<const ReportedRun*> runs;
 };
 
-Replay buildReplay(const SceneResult& r) {
-  Replay rp;
-  const Scene& sc = r.file.scene;
-  for (const Trajectory& tr : r.runs)
-    if (tr.ok() && tr.sampleCount() > 0 && tr.bodyCount == sc.bodies.size()) rp.runs.push_back(&tr);
-  if (rp.runs.empty() || sc.bodies.empty()) return rp;
-  const std::size_t n = sc.bodies.size(), k = sc.hasRigid2D() ? 3 : 2;
-  std::size_t steps = rp.runs.front()->sampleCount() - 1;
-  for (const Trajectory* tr : rp.runs) steps = std::min(steps, tr->sampleCount() - 1);
-  const double perFrame = static_cast<double>(rp.runs.size() * n * k);
-  const int wanted = std::min<int>(kMaxFrames, static_cast<int>(std::ceil(sc.duration() * 60.0)) + 1);
-  const int frames = std::max(kMinFrames, std::min(wanted, static_cast<int>(kReplayBudget / perFrame)));
-  rp.stride = std::max<int>(1, static_cast<int>(std::ceil(static_cast<double>(steps) / std::max(1, frames - 1))));
-  rp.frames = static_cast<int>(steps / static_cast<std::size_t>(rp.stride)) + 1;
-
-  // The view: everything that moves or stands, over every sampled frame of every run.
+// The view: everything that moves or stands, over every frame of every run, with a margin. One scale on both axes;
+// a flat or tall view is widened about its middle to a canvas of sensible shape.
+View replayView(const Scene& sc, const std::vector<const ReportedRun*>& runs) {
   View v;
-  for (const Trajectory* tr : rp.runs)
-    for (int f = 0; f < rp.frames; ++f)
-      for (std::size_t b = 0; b < n; ++b) {
-        const BodyState& s = tr->at(static_cast<std::size_t>(f * rp.stride), b);
+  for (const ReportedRun* run : runs)
+    for (std::size_t f = 0; f < run->replay.count(); ++f)
+      for (std::size_t b = 0; b < sc.bodies.size(); ++b) {
+        const BodyState& s = run->replay.at(f, b);
         v.add(s.position.x(), s.position.y(), boundingRadius(sc.bodies[b]));
       }
   for (const StaticSphere& s : sc.staticSpheres) v.add(s.center.x(), s.center.y(), s.radius);
@@ -121,22 +106,15 @@ Replay buildReplay(const SceneResult& r) {
   const double extent = std::max({w, h, 1e-3});
   v.x0 -= 0.06 * extent, v.x1 += 0.06 * extent, v.y0 -= 0.06 * extent, v.y1 += 0.06 * extent;
   w = v.x1 - v.x0, h = v.y1 - v.y0;
-  // One scale on both axes; a flat or tall view is widened about its middle to a canvas of sensible shape.
   const double aspect = std::clamp(h / w, 0.3, 1.6);
   if (h < aspect * w) v.y0 -= (aspect * w - h) / 2, v.y1 += (aspect * w - h) / 2, h = aspect * w;
   if (w < h / aspect) v.x0 -= (h / aspect - w) / 2, v.x1 += (h / aspect - w) / 2, w = h / aspect;
-  rp.width = static_cast<int>(canvasWidth(rp.runs.size()));
-  rp.height = static_cast<int>(std::lround(rp.width * h / w));
-  const double q = num(std::max(w, h) / kQuanta).get<double>();  // as the page reads it
+  v.w = w, v.h = h;
+  return v;
+}
 
-  Json& d = rp.data;
-  d["scene"] = sc.name;
-  d["frames"] = rp.frames;
-  d["frameDt"] = num(rp.stride * sc.timeStep);
-  d["view"] = {num(v.x0), num(v.y0), num(v.x1), num(v.y1)};
-  d["q"] = num(q);
-  d["aq"] = kAngleQuantum;
-  d["k"] = k;
+// What stands in the scene and the shapes of its bodies, as the page draws them.
+void addSceneShapes(Json& d, const Scene& sc) {
   d["bodies"] = Json::array();
   for (const Body& b : sc.bodies) {
     if (b.shape == Shape::Particle) d["bodies"].push_back({{"s", "dot"}});
@@ -159,7 +137,7 @@ Replay buildReplay(const SceneResult& r) {
   for (const Triangle& t : sc.triangles)
     d["triangles"].push_back({num(t.a.x()), num(t.a.y()), num(t.b.x()), num(t.b.y()), num(t.c.x()), num(t.c.y())});
   auto bodyIndex = [&](const std::string& name) {
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < sc.bodies.size(); ++i)
       if (sc.bodies[i].name == name) return static_cast<int>(i);
     return -1;
   };
@@ -168,22 +146,53 @@ Replay buildReplay(const SceneResult& r) {
     if (s.anchored()) d["springs"].push_back({bodyIndex(s.first), -1, num(s.anchor.x()), num(s.anchor.y())});
     else d["springs"].push_back({bodyIndex(s.first), bodyIndex(s.second)});
   }
-  d["runs"] = Json::array();
-  for (const Trajectory* tr : rp.runs) {
-    // Frame-major, k channels per body (x, y, angle), each the change since the previous frame in quanta.
-    Json values = Json::array();
-    std::vector<long long> last(n * k, 0);
-    for (int f = 0; f < rp.frames; ++f)
-      for (std::size_t b = 0; b < n; ++b) {
-        const BodyState& s = tr->at(static_cast<std::size_t>(f * rp.stride), b);
-        const double channel[3] = {s.position.x() / q, s.position.y() / q, s.angle / kAngleQuantum};
-        for (std::size_t j = 0; j < k; ++j) {
-          const long long now = std::llround(channel[j]);
-          values.push_back(now - last[b * k + j]);
-          last[b * k + j] = now;
-        }
+}
+
+// A run's frames: frame-major, k channels per body (x, y, angle), each the change since the previous frame in
+// quanta (positions in q, angles in kAngleQuantum).
+Json replayDeltas(const SampledStates& frames, double q, std::size_t k) {
+  Json values = Json::array();
+  std::vector<long long> last(frames.bodyCount * k, 0);
+  for (std::size_t f = 0; f < frames.count(); ++f)
+    for (std::size_t b = 0; b < frames.bodyCount; ++b) {
+      const BodyState& s = frames.at(f, b);
+      const double channel[3] = {s.position.x() / q, s.position.y() / q, s.angle / kAngleQuantum};
+      for (std::size_t j = 0; j < k; ++j) {
+        const long long now = std::llround(channel[j]);
+        values.push_back(now - last[b * k + j]);
+        last[b * k + j] = now;
       }
-    d["runs"].push_back({{"profile", tr->profile}, {"colour", profileColour(tr->profile)}, {"d", std::move(values)}});
+    }
+  return values;
+}
+
+Replay buildReplay(const SceneResult& r) {
+  Replay rp;
+  const Scene& sc = r.file.scene;
+  for (const ReportedRun& run : r.runs)
+    if (run.replay.count() > 0) rp.runs.push_back(&run);
+  if (rp.runs.empty()) return rp;
+  rp.frames = rp.runs.front()->replay.count();
+  rp.stride = rp.runs.front()->replay.every;
+  const View v = replayView(sc, rp.runs);
+  rp.width = static_cast<int>(canvasWidth(rp.runs.size()));
+  rp.height = static_cast<int>(std::lround(rp.width * v.h / v.w));
+  const double q = num(std::max(v.w, v.h) / kQuanta).get<double>();  // as the page reads it
+  const std::size_t k = sc.hasRigid2D() ? 3 : 2;
+
+  Json& d = rp.data;
+  d["scene"] = sc.name;
+  d["frames"] = rp.frames;
+  d["frameDt"] = num(static_cast<double>(rp.stride) * sc.timeStep);
+  d["view"] = {num(v.x0), num(v.y0), num(v.x1), num(v.y1)};
+  d["q"] = num(q);
+  d["aq"] = kAngleQuantum;
+  d["k"] = k;
+  addSceneShapes(d, sc);
+  d["runs"] = Json::array();
+  for (const ReportedRun* run : rp.runs) {
+    d["runs"].push_back(
+        {{"profile", run->profile}, {"colour", profileColour(run->profile)}, {"d", replayDeltas(run->replay, q, k)}});
   }
   return rp;
 }
@@ -265,7 +274,7 @@ std::string replayHtml(const SceneResult& r, const Replay& rp) {
   for (const char* speed : {"0.1", "0.25", "0.5", "1", "2", "4"})
     s += std::string("<option value=\"") + speed + "\"" + (std::string(speed) == "1" ? " selected" : "") + ">" + speed + "×</option>";
   s += "</select></label> <span class=\"clock\">t = 0 s</span></div>\n<div class=\"views\">";
-  for (const Trajectory* tr : rp.runs) {
+  for (const ReportedRun* tr : rp.runs) {
     const MatrixCell c = matrixCell(r, tr->profile);
     s += "<figure><canvas width=\"" + std::to_string(rp.width) + "\" height=\"" + std::to_string(rp.height) +
          "\" aria-label=\"replay of " + esc(tr->profile) + "\"></canvas><figcaption><span class=\"swatch\" style=\"background:" +
@@ -279,7 +288,7 @@ std::string replayHtml(const SceneResult& r, const Replay& rp) {
   s += "</p>\n";
   std::string failed, cannot;
   std::size_t cannotCount = 0;
-  for (const Trajectory& tr : r.runs) {
+  for (const ReportedRun& tr : r.runs) {
     if (tr.ok()) continue;
     const std::string item = "<li><code>" + esc(tr.profile) + "</code>: " + esc(tr.message) + "</li>";
     if (tr.status == RunStatus::Diverged || tr.status == RunStatus::Error) failed += item;

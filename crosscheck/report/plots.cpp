@@ -6,7 +6,6 @@
 #include <cmath>
 #include <string>
 
-#include "crosscheck/metrics/metrics.h"
 #include "crosscheck/scene/names.h"
 
 namespace pba::crosscheck {
@@ -111,41 +110,13 @@ const char* profileColour(const std::string& profile) { return kColours[styleInd
 const char* profileDash(const std::string& profile) { return kDashes[styleIndex(profile) % 4]; }
 
 namespace {
-constexpr std::size_t kMaxPlottedBodies = 8;  // above this, one curve per profile: the mean height
-
-constexpr std::size_t kPointsPerCurve = 400;
-
-
-// What a curve shows of body b at sample i.
-using Extract = double (*)(const Scene&, const HeightFrame&, const BodyState&);
-
-// The plotted curves of a run: one per body, or their mean for a many-body scene.
-std::vector<std::vector<double>> plottedCurves(const Scene& s, const Trajectory& tr, Extract value) {
-  const std::size_t stride = std::max<std::size_t>(1, tr.sampleCount() / kPointsPerCurve);
-  const bool mean = tr.bodyCount > kMaxPlottedBodies;
-  std::vector<std::vector<double>> curves(mean ? 1 : tr.bodyCount);
-  std::vector<HeightFrame> frames;
-  for (std::size_t b = 0; b < tr.bodyCount; ++b) frames.push_back(HeightFrame::of(s, b));
-  for (std::size_t i = 0; i < tr.sampleCount(); i += stride) {
-    double sum = 0.0;
-    for (std::size_t b = 0; b < tr.bodyCount; ++b) {
-      const double h = value(s, frames[b], tr.at(i, b));
-      if (mean) sum += h;
-      else curves[b].push_back(h);
-    }
-    if (mean) curves[0].push_back(sum / static_cast<double>(tr.bodyCount));
-  }
-  return curves;
-}
-
 // Every profile's curves on one time axis.
-std::string curvesSvg(const SceneResult& r, Extract value, const std::string& what) {
+std::string curvesSvg(const SceneResult& r, PlotCurves ReportedRun::*series, const std::string& what) {
   const Scene& s = r.file.scene;
   Axes a{0.0, s.duration(), 1e300, -1e300};
-  std::vector<std::vector<std::vector<double>>> curves;  // per run, per curve, per plotted sample
-  for (const Trajectory& tr : r.runs) {
-    curves.push_back(tr.ok() ? plottedCurves(s, tr, value) : std::vector<std::vector<double>>{});
-    for (const auto& c : curves.back())
+  for (const ReportedRun& tr : r.runs) {
+    if (!tr.ok()) continue;
+    for (const std::vector<double>& c : (tr.*series).curves)
       for (double h : c) a.y0 = std::min(a.y0, h), a.y1 = std::max(a.y1, h);
   }
   if (a.y0 > a.y1) a.y0 = 0.0, a.y1 = 1.0;  // nothing ran
@@ -153,16 +124,14 @@ std::string curvesSvg(const SceneResult& r, Extract value, const std::string& wh
   const bool mean = s.bodies.size() > kMaxPlottedBodies;
   std::string svg = frame(a, "t (s)", mean ? "mean of " + what : what);
   std::size_t slot = 0;
-  for (std::size_t p = 0; p < r.runs.size(); ++p) {
-    const Trajectory& tr = r.runs[p];
+  for (const ReportedRun& tr : r.runs) {
     if (!tr.ok()) continue;
     const char* colour = profileColour(tr.profile);
     const char* dash = profileDash(tr.profile);
-    const std::size_t stride = std::max<std::size_t>(1, tr.sampleCount() / kPointsPerCurve);
-    for (const std::vector<double>& c : curves[p]) {
+    for (const std::vector<double>& c : (tr.*series).curves) {
       svg += "<polyline fill=\"none\" stroke=\"" + std::string(colour) + "\" stroke-width=\"1.2\" stroke-dasharray=\"" + dash + "\" points=\"";
       std::vector<std::pair<double, double>> points;
-      for (std::size_t k = 0; k < c.size(); ++k) points.emplace_back(a.px(tr.time(k * stride)), a.py(c[k]));
+      for (std::size_t k = 0; k < c.size(); ++k) points.emplace_back(a.px(tr.time(k * (tr.*series).every)), a.py(c[k]));
       svg += polylinePoints(points) + "\"/>\n";
     }
     svg += legend(slot++, tr.profile, colour, dash);
@@ -170,19 +139,14 @@ std::string curvesSvg(const SceneResult& r, Extract value, const std::string& wh
   return svg + "</svg>\n";
 }
 
-// The height of the lowest point, or x when there is no gravity.
-double heightOrX(const Scene& s, const HeightFrame& f, const BodyState& b) {
-  return s.gravity.norm() == 0.0 ? b.position.x() : f.height(b);
-}
-double angleOf(const Scene&, const HeightFrame&, const BodyState& b) { return b.angle; }
 }  // namespace
 
 std::string trajectorySvg(const SceneResult& r) {
-  return curvesSvg(r, heightOrX, r.file.scene.gravity.norm() == 0.0 ? "x (m)" : "height of lowest point (m)");
+  return curvesSvg(r, &ReportedRun::heights, r.file.scene.gravity.norm() == 0.0 ? "x (m)" : "height of lowest point (m)");
 }
 
 std::string angleSvg(const SceneResult& r) {
-  return r.file.scene.hasRigid2D() ? curvesSvg(r, angleOf, "angle theta (rad)") : std::string();
+  return r.file.scene.hasRigid2D() ? curvesSvg(r, &ReportedRun::angles, "angle theta (rad)") : std::string();
 }
 
 namespace {

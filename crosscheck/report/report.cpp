@@ -76,12 +76,14 @@ std::string checksCsv(const std::vector<SceneResult>& results) {
   return s;
 }
 
-std::string trajectoryCsv(const Trajectory& tr, int every) {
+// trajectories/<scene>/<profile>.csv: the run every scene.sampleEvery steps (its csv samples, reportedRuns()).
+std::string trajectoryCsv(const ReportedRun& run) {
   std::string s = "step,t,body,x,y,z,angle,vx,vy,vz,omega\n";
-  for (std::size_t i = 0; i < tr.sampleCount(); i += static_cast<std::size_t>(every)) {
-    for (std::size_t b = 0; b < tr.bodyCount; ++b) {
-      const BodyState& st = tr.at(i, b);
-      s += std::to_string(i) + "," + formatNumber(tr.time(i)) + "," + std::to_string(b);
+  for (std::size_t k = 0; k < run.csv.count(); ++k) {
+    const std::size_t i = run.csv.step(k);
+    for (std::size_t b = 0; b < run.csv.bodyCount; ++b) {
+      const BodyState& st = run.csv.at(k, b);
+      s += std::to_string(i) + "," + formatNumber(run.time(i)) + "," + std::to_string(b);
       for (double v : {st.position.x(), st.position.y(), st.position.z(), st.angle, st.velocity.x(), st.velocity.y(),
                        st.velocity.z(), st.angularVelocity}) {
         s += "," + formatNumber(v);
@@ -97,7 +99,7 @@ nlohmann::ordered_json resultsJson(const std::vector<SceneResult>& results) {
   j["scenes"] = nlohmann::ordered_json::array();
   for (const SceneResult& r : results) {
     nlohmann::ordered_json sc = {{"name", r.file.scene.name}, {"title", r.file.scene.title}};
-    for (const Trajectory& tr : r.runs) sc["runs"][tr.profile] = {{"status", static_cast<int>(tr.status)}, {"message", tr.message}};
+    for (const ReportedRun& tr : r.runs) sc["runs"][tr.profile] = {{"status", static_cast<int>(tr.status)}, {"message", tr.message}};
     for (const Row& w : r.rows) {
       sc["rows"].push_back({{"engine", w.engine}, {"check", w.check}, {"quantity", w.quantity},
                             {"measured", formatNumber(w.measured)}, {"reference", formatNumber(w.reference)},
@@ -137,8 +139,8 @@ void writeReport(const std::vector<SceneResult>& results, const std::string& out
       staged.write("plots/" + name + "_apex.svg", apexSvg(r));
       staged.write("plots/" + name + "_apex_deviation.svg", apexDeviationSvg(r));
     }
-    for (const Trajectory& tr : r.runs) {
-      if (tr.ok()) staged.write("trajectories/" + name + "/" + tr.profile + ".csv", trajectoryCsv(tr, r.file.scene.sampleEvery));
+    for (const ReportedRun& run : r.runs) {
+      if (run.ok()) staged.write("trajectories/" + name + "/" + run.profile + ".csv", trajectoryCsv(run));
     }
   }
   staged.replace(benchFiles());  // bench's files are written by `crosscheck bench`, not by the suite: carried over

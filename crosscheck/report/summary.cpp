@@ -63,7 +63,7 @@ std::string matrix(const std::vector<SceneResult>& results) {
 
 MatrixCell matrixCell(const SceneResult& r, const std::string& profile) {
   MatrixCell c;
-  for (const Trajectory& tr : r.runs) {
+  for (const ReportedRun& tr : r.runs) {
     if (tr.profile != profile) continue;
     if (tr.status == RunStatus::NotApplicable) c.verdict = "n/a";
     if (tr.status == RunStatus::NotBuilt) c.verdict = "not built";
@@ -107,7 +107,7 @@ std::string MatrixCell::label() const {
 std::vector<std::pair<std::string, std::string>> profileSettings(const std::vector<SceneResult>& results) {
   std::map<std::string, std::string> settings;
   for (const SceneResult& r : results)
-    for (const Trajectory& tr : r.runs)
+    for (const ReportedRun& tr : r.runs)
       if (!tr.settings.empty()) settings.emplace(tr.profile, tr.settings);
   std::vector<std::pair<std::string, std::string>> out;
   for (const std::string& p : profileNames()) {
@@ -185,7 +185,7 @@ std::string sceneSection(const SceneResult& r) {
     s += "![apex heights](plots/" + sc.name + "_apex.svg)\n";
     s += "![apex deviation from the reference, with the tolerance band](plots/" + sc.name + "_apex_deviation.svg)\n";
   }
-  for (const Trajectory& tr : r.runs) {
+  for (const ReportedRun& tr : r.runs) {
     if (!tr.ok()) s += "\n- `" + tr.profile + "`: " + md(tr.message);
   }
   s += "\n";

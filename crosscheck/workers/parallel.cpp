@@ -23,7 +23,8 @@
 #include <utility>
 
 #include "crosscheck/scene/names.h"
-#include "crosscheck/workers/result_codec.h"
+#include "crosscheck/scene/loader_fields.h"
+#include "crosscheck/workers/result_message.h"
 
 namespace pba::crosscheck {
 namespace {
@@ -141,12 +142,13 @@ RunWatch watchInto(RunInProgress* page, const std::map<RunKey, std::string>& cra
   return watch;
 }
 
-// The worker: runs the case and streams its encoded result into the pipe. Never returns.
+// The worker: runs the case and writes its result's message into the pipe. Never returns.
 [[noreturn]] void workerMain(const SceneFile& file, const std::vector<std::string>& engines, const RunWatch& watch,
                              int fd) {
   int code = 0;
   try {
-    encodeResult(runScene(file, engines, &watch), [fd](const char* p, std::size_t n) { writeAll(fd, p, n); });
+    const std::string message = encodeResult(runScene(file, engines, &watch));
+    writeAll(fd, message.data(), message.size());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "crosscheck: internal error in the worker of %s: %s\n", file.scene.name.c_str(), e.what());
     code = 1;
@@ -203,7 +205,11 @@ Worker spawn(std::size_t index, const std::vector<SceneFile>& files, const std::
   return w;
 }
 
-/// Reads the pipe of a worker to its end, decoding its result as it streams in; `why` says why there is none.
+// The most a worker's message may be: the states a scene may hold at the loader's limit, sampled at most once more
+// for the plots and the replay; more is a worker gone wrong, whose bytes are not kept.
+constexpr std::size_t kMaxMessageBytes = static_cast<std::size_t>(2 * detail::kMaxSceneRunBytes);
+
+/// Reads the pipe of a worker to its end and decodes its message; `why` says why there is no result.
 std::optional<SceneResult> readResult(const Worker& w, const SceneFile& file, const StopSignalsBlocked& blocked,
                                       const RunOptions& opt, std::string* why) {
   std::vector<pollfd> fds{{w.fd, POLLIN, 0}};
@@ -216,12 +222,9 @@ std::optional<SceneResult> readResult(const Worker& w, const SceneFile& file, co
     }
   };
   try {
-    return decodeResult(pipe, file);
+    return decodeResult(readMessage(pipe, kMaxMessageBytes), file);
   } catch (const std::runtime_error& e) {
     *why = "sent a result that does not decode (" + std::string(e.what()) + ")";
-    char rest[4096];
-    while (pipe(rest, sizeof rest) > 0) {  // to its end, so that the worker is judged by how it exits
-    }
   }
   return std::nullopt;
 }
@@ -238,7 +241,7 @@ struct Taken {
   bool internalError = false;
 };
 
-/// Takes the case of a worker whose pipe is readable: decodes its result as it streams in, to the end of the pipe,
+/// Takes the case of a worker whose pipe is readable: reads its message to the end of the pipe, decodes it,
 /// then reaps it. The worker only writes once its case has run, so the other workers wait at most for this copy.
 /// A worker killed by a signal inside an engine run adds that run to `crashed` (once: a run in it is not run
 /// again) and has no result; killed anywhere else, exiting non-zero or sending undecodable bytes, it is an
@@ -360,13 +363,13 @@ SceneResult internalErrorResult(const SceneFile& file, const std::vector<std::st
     if (engines.empty() || std::find(engines.begin(), engines.end(), p) != engines.end()) r.profiles.push_back(p);
   }
   for (const std::string& p : r.profiles) {
-    Trajectory tr;
-    tr.profile = p;
-    tr.status = RunStatus::Error;
-    tr.message = message;
-    tr.dt = file.scene.timeStep;
-    tr.bodyCount = file.scene.bodies.size();
-    r.runs.push_back(std::move(tr));
+    ReportedRun run;
+    run.profile = p;
+    run.status = RunStatus::Error;
+    run.message = message;
+    run.dt = file.scene.timeStep;
+    run.bodyCount = file.scene.bodies.size();
+    r.runs.push_back(std::move(run));
     Row row;
     row.scene = file.scene.name;
     row.engine = p;

@@ -40,10 +40,10 @@ struct RunOutcome {
   std::size_t internalErrors = 0; ///< cases where an engine run crashed or whose worker failed otherwise
 };
 
-/// Runs runScene(files[i], engines) for every i, each in a forked worker process (no exec) that streams
-/// encodeResult() of its result back through a pipe, which the parent decodes as it comes (results can be hundreds
-/// of MB); results are in the order of `files` whatever the order of completion, so the output is the same for any
-/// `jobs`. A worker ignores kStopSignals and dies with the parent (PR_SET_PDEATHSIG, SIGKILL).
+/// Runs runScene(files[i], engines) for every i, each in a forked worker process (no exec) that sends
+/// encodeResult() of its result (what the report uses: rows, sampled states) back through a pipe, which the parent
+/// reads to its end, up to a bound of bytes, and decodes; results are in the order of `files` whatever the order of
+/// completion, so the output is the same for any `jobs`. A worker ignores kStopSignals and dies with the parent (PR_SET_PDEATHSIG, SIGKILL).
 ///
 /// Crash isolation is per engine run: the worker notes each run it starts (RunWatch) in a page shared with the
 /// parent. A worker killed by a signal inside a run (an engine that aborts or segfaults; runProfile()'s test hook

@@ -18,8 +18,8 @@ using namespace pba::crosscheck;
 
 SceneFile diverging() { return loadSuite({"spring_diverge"}, PBA_SCENES_DIR).front(); }
 
-const Trajectory& runOf(const SceneResult& r, const std::string& profile) {
-  return *std::find_if(r.runs.begin(), r.runs.end(), [&](const Trajectory& t) { return t.profile == profile; });
+const ReportedRun& runOf(const SceneResult& r, const std::string& profile) {
+  return *std::find_if(r.runs.begin(), r.runs.end(), [&](const ReportedRun& t) { return t.profile == profile; });
 }
 
 // Oracle: F4 on x'' = -omega^2 x multiplies (x, v/omega) by 1 + i omega dt: x_k - i v_k/omega = A0 (1 + 2.5 i)^k.
@@ -41,7 +41,7 @@ TEST(Divergence, TheOtherProfilesOfTheSceneStillRunAndAreJudged) {
   const SceneResult r = runScene(diverging(), {"core", "core-rk4", "analytic"});
   EXPECT_EQ(runOf(r, "core").status, RunStatus::Diverged);
   EXPECT_TRUE(runOf(r, "core-rk4").ok());
-  EXPECT_EQ(runOf(r, "core-rk4").sampleCount(), 81u);
+  EXPECT_EQ(runOf(r, "core-rk4").sampleCount, 81u);
   EXPECT_TRUE(runOf(r, "analytic").ok());
   for (const Row& w : r.rows) EXPECT_EQ(w.verdict, "pass") << w.engine << " " << w.check << " " << w.note;
   EXPECT_EQ(r.rows.size(), 2u);

@@ -12,6 +12,7 @@
 #include "crosscheck/report/html.h"
 #include "crosscheck/report/plots.h"
 #include "crosscheck/report/summary.h"
+#include "crosscheck/run/runner.h"
 #include "crosscheck/scene/suite.h"
 
 namespace {
@@ -73,6 +74,7 @@ TEST(IndexHtml, FollowsTheBrowserTestsContract) {
 // channel, summed deltas being exact integers).
 TEST(IndexHtml, ReplayDataDecodesToTheRunWithinHalfAQuantum) {
   const SceneResult r = bounce({"core"});
+  const Trajectory full = runProfile(r.file.scene, "core");  // every state: the worker sends only the frames
   const nlohmann::json sc = replayData(indexHtml({r}))[0];
   const double q = sc["q"];
   const int frames = sc["frames"], k = sc["k"];
@@ -86,7 +88,7 @@ TEST(IndexHtml, ReplayDataDecodesToTheRunWithinHalfAQuantum) {
   for (int f = 0; f < frames; ++f) {
     x += d[static_cast<std::size_t>(f * k)].get<long long>();
     y += d[static_cast<std::size_t>(f * k + 1)].get<long long>();
-    const pba::BodyState& s = r.runs[0].at(static_cast<std::size_t>(f * stride), 0);
+    const pba::BodyState& s = full.at(static_cast<std::size_t>(f * stride), 0);
     ASSERT_NEAR(x * q, s.position.x(), q / 2 + 1e-12) << "frame " << f;
     ASSERT_NEAR(y * q, s.position.y(), q / 2 + 1e-12) << "frame " << f;
   }

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-// `crosscheck run -j N`: the result codec is bit-exact, the report and stdout do not depend on N, an
-// engine crash costs its profile's rows (exit 3), progress is one line per case, and neither Ctrl-C, SIGTERM,
-// SIGHUP nor kill -9 leaves a worker behind.
+// `crosscheck run -j N`: a worker's message (CBOR) is bit-exact and holds sampled states, not every one; the report
+// and stdout do not depend on N, an engine crash costs its profile's rows (exit 3), progress is one line per case,
+// and neither Ctrl-C, SIGTERM, SIGHUP nor kill -9 leaves a worker behind.
 #include <gtest/gtest.h>
 #include <fcntl.h>
 #include <signal.h>
@@ -16,6 +16,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <set>
@@ -25,10 +26,13 @@
 #include <tuple>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "crosscheck/metrics/metrics.h"
 #include "crosscheck/report/report_folder.h"
 #include "crosscheck/scene/suite.h"
 #include "crosscheck/workers/parallel.h"
-#include "crosscheck/workers/result_codec.h"
+#include "crosscheck/workers/result_message.h"
 #include "shell.h"
 
 extern char** environ;
@@ -46,6 +50,8 @@ Result run(const fs::path& dir, const std::string& args, const std::string& env 
 }
 
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+// The message keeps every double bit for bit, and a NaN a NaN (the report prints every NaN as "").
+bool sameDouble(double a, double b) { return sameBits(a, b) || (std::isnan(a) && std::isnan(b)); }
 
 void expectSameBits(const BodyState& a, const BodyState& b) {
   for (int i = 0; i < 3; ++i) {
@@ -56,27 +62,40 @@ void expectSameBits(const BodyState& a, const BodyState& b) {
   EXPECT_TRUE(sameBits(a.angularVelocity, b.angularVelocity));
 }
 
+void expectSame(const SampledStates& a, const SampledStates& b) {
+  EXPECT_EQ(a.every, b.every);
+  EXPECT_EQ(a.bodyCount, b.bodyCount);
+  ASSERT_EQ(a.states.size(), b.states.size());
+  for (std::size_t k = 0; k < a.states.size(); ++k) expectSameBits(a.states[k], b.states[k]);
+}
+
 void expectSame(const SceneResult& a, const SceneResult& b) {
   EXPECT_EQ(a.profiles, b.profiles);
   ASSERT_EQ(a.runs.size(), b.runs.size());
   for (std::size_t i = 0; i < a.runs.size(); ++i) {
-    const Trajectory &x = a.runs[i], &y = b.runs[i];
-    EXPECT_EQ(x.profile, y.profile);
-    EXPECT_EQ(x.status, y.status);
-    EXPECT_EQ(x.message, y.message);
-    EXPECT_EQ(x.settings, y.settings);
+    const ReportedRun &x = a.runs[i], &y = b.runs[i];
+    EXPECT_EQ(std::tie(x.profile, x.status, x.message, x.settings, x.bodyCount, x.sampleCount),
+              std::tie(y.profile, y.status, y.message, y.settings, y.bodyCount, y.sampleCount));
     EXPECT_TRUE(sameBits(x.dt, y.dt));
-    EXPECT_EQ(x.bodyCount, y.bodyCount);
-    ASSERT_EQ(x.states.size(), y.states.size());
-    for (std::size_t k = 0; k < x.states.size(); ++k) expectSameBits(x.states[k], y.states[k]);
+    expectSame(x.csv, y.csv);
+    for (const PlotCurves ReportedRun::*series : {&ReportedRun::heights, &ReportedRun::angles}) {
+      EXPECT_EQ((x.*series).every, (y.*series).every);
+      ASSERT_EQ((x.*series).curves.size(), (y.*series).curves.size());
+      for (std::size_t c = 0; c < (x.*series).curves.size(); ++c) {
+        const std::vector<double>&u = (x.*series).curves[c], &v = (y.*series).curves[c];
+        ASSERT_EQ(u.size(), v.size());
+        for (std::size_t k = 0; k < u.size(); ++k) EXPECT_TRUE(sameBits(u[k], v[k]));
+      }
+    }
+    expectSame(x.replay, y.replay);
   }
   ASSERT_EQ(a.rows.size(), b.rows.size());
   for (std::size_t i = 0; i < a.rows.size(); ++i) {
     const Row &x = a.rows[i], &y = b.rows[i];
     EXPECT_EQ(std::tie(x.scene, x.engine, x.check, x.quantity, x.unit, x.verdict, x.note, x.checkIndex),
               std::tie(y.scene, y.engine, y.check, y.quantity, y.unit, y.verdict, y.note, y.checkIndex));
-    EXPECT_TRUE(sameBits(x.measured, y.measured) && sameBits(x.reference, y.reference) &&
-                sameBits(x.deviation, y.deviation) && sameBits(x.tolerance, y.tolerance))
+    EXPECT_TRUE(sameDouble(x.measured, y.measured) && sameDouble(x.reference, y.reference) &&
+                sameDouble(x.deviation, y.deviation) && sameDouble(x.tolerance, y.tolerance))
         << x.scene << " " << x.engine << " " << x.check << " " << x.quantity;
   }
 }
@@ -104,7 +123,8 @@ void writeFailingScene(const fs::path& p, const std::string& name, double durati
                    << "reference = \"analytic\"\ntolerance = \"1e-6\"\nwhy = \"must fail\"\n";
 }
 
-// Oracle: the codec's contract: decode(encode(r)) is r, every double bit for bit (NaNs of unmeasured rows too).
+// Oracle: the message's contract: decode(encode(r)) is r, every double bit for bit: those of real runs, and the
+// ones a 64-bit float needs care for (-0, subnormals, the largest, infinities, values a 32-bit float rounds).
 TEST(Codec, RoundTripOfARealResultIsBitExact) {
   const std::vector<SceneFile> files = loadSuite({"bounce_e08"}, PBA_SCENES_DIR);
   ASSERT_EQ(files.size(), 1u);
@@ -113,52 +133,108 @@ TEST(Codec, RoundTripOfARealResultIsBitExact) {
   ASSERT_FALSE(r.rows.empty());
   static const char odd[] = "odd \0 bytes, \xff and \"quotes\"";
   r.rows.front().note = std::string(odd, sizeof odd - 1);  // strings are bytes, not text
-  r.rows.front().measured = -std::numeric_limits<double>::quiet_NaN();
+  r.rows.front().measured = std::numeric_limits<double>::quiet_NaN();
   r.rows.front().reference = -0.0;
+  using L = std::numeric_limits<double>;
+  BodyState& s = r.runs.front().csv.states.front();
+  s.position = Vec3(-0.0, L::denorm_min(), L::max());
+  s.velocity = Vec3(L::infinity(), -L::infinity(), 0.1);
+  s.angle = -L::min();
+  s.angularVelocity = 1.0f + 1e-30;
   const std::string bytes = encodeResult(r);
-  EXPECT_EQ(bytes.substr(0, 4), "PBAR");
   const SceneResult d = decodeResult(bytes, files[0]);
   EXPECT_EQ(d.file.scene.name, "bounce_e08");
   expectSame(r, d);
+  EXPECT_TRUE(std::isnan(d.rows.front().measured));
   EXPECT_EQ(encodeResult(d), bytes);
 
-  // The streamed encoding is the same bytes, in pieces no longer than asked for.
-  std::string streamed;
-  std::size_t longest = 0;
-  encodeResult(r, [&](const char* p, std::size_t n) { streamed.append(p, n), longest = std::max(longest, n); }, 4096);
-  EXPECT_EQ(streamed, bytes);
-  EXPECT_LE(longest, 4096u);
-
-  // Decoding from a source that gives a few bytes at a time (a pipe) is the same result.
+  // Read from a source that gives a few bytes at a time (a pipe): the same bytes.
   std::size_t at = 0;
-  const SceneResult piped = decodeResult(ByteSource([&](char* to, std::size_t n) {
-                                           const std::size_t k = std::min({n, bytes.size() - at, std::size_t{7}});
-                                           std::memcpy(to, bytes.data() + at, k);
-                                           at += k;
-                                           return k;
-                                         }),
-                                         files[0]);
-  expectSame(r, piped);
+  const std::string piped = readMessage(ByteSource([&](char* to, std::size_t n) {
+                                          const std::size_t k = std::min({n, bytes.size() - at, std::size_t{7}});
+                                          std::memcpy(to, bytes.data() + at, k);
+                                          at += k;
+                                          return k;
+                                        }),
+                                        bytes.size());
+  EXPECT_EQ(piped, bytes);
 }
 
-// Oracle: bytes cut anywhere, or followed by more, or with another magic, are refused with std::runtime_error.
+std::string cbor(const nlohmann::json& j) {
+  const std::vector<std::uint8_t> b = nlohmann::json::to_cbor(j);
+  return std::string(b.begin(), b.end());
+}
+
+// Oracle: bytes cut anywhere, followed by more, not CBOR, of another version, with a field missing or of another
+// type, or with states that do not fill the scene's bodies, are refused with std::runtime_error.
 TEST(Codec, TruncatedOrBadBytesThrow) {
   const std::vector<SceneFile> files = loadSuite({"free_fall"}, PBA_SCENES_DIR);
   const std::string bytes = encodeResult(runScene(files[0], {"core"}));
-  for (std::size_t n : {std::size_t{0}, std::size_t{3}, std::size_t{8}, std::size_t{15}, std::size_t{16}, bytes.size() / 2,
-                        bytes.size() - 1})
+  for (std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{8}, bytes.size() / 2, bytes.size() - 1})
     EXPECT_THROW(decodeResult(bytes.substr(0, n), files[0]), std::runtime_error) << n;
   EXPECT_THROW(decodeResult(bytes + "x", files[0]), std::runtime_error);
-  std::string other = bytes;
-  other[0] = 'X';
-  EXPECT_THROW(decodeResult(other, files[0]), std::runtime_error);
-  std::string version = bytes;
-  version[4] = 9;
-  EXPECT_THROW(decodeResult(version, files[0]), std::runtime_error);
-  // The header's length is right but a count inside is not: refused, without a huge allocation.
-  std::string count = bytes;
-  for (int i = 0; i < 8; ++i) count[kResultHeaderBytes + static_cast<std::size_t>(i)] = '\xff';
-  EXPECT_THROW(decodeResult(count, files[0]), std::runtime_error);
+  EXPECT_THROW(decodeResult("PBAR\x01garbage", files[0]), std::runtime_error);
+  EXPECT_THROW(decodeResult(cbor(42), files[0]), std::runtime_error);
+  const nlohmann::json good = nlohmann::json::from_cbor(bytes);
+  auto refused = [&](const std::function<void(nlohmann::json&)>& edit) {
+    nlohmann::json j = good;
+    edit(j);
+    EXPECT_THROW(decodeResult(cbor(j), files[0]), std::runtime_error) << j.dump().substr(0, 200);
+  };
+  refused([](nlohmann::json& j) { j["version"] = kResultMessageVersion + 1; });
+  refused([](nlohmann::json& j) { j.erase("rows"); });
+  refused([](nlohmann::json& j) { j["rows"] = "rows"; });
+  refused([](nlohmann::json& j) { j["rows"][0]["measured"] = "1.0"; });
+  refused([](nlohmann::json& j) { j["runs"][0]["status"] = 9; });
+  refused([](nlohmann::json& j) { j["runs"][0]["csv"]["states"].erase(0); });             // 7 doubles short
+  refused([](nlohmann::json& j) { j["runs"][0]["bodyCount"] = 2; });                      // the scene has 1
+  refused([](nlohmann::json& j) { j["runs"][0]["replay"]["every"] = 0; });
+  // An array that says it holds 2^60 elements: refused at the end of the bytes, without a huge allocation.
+  EXPECT_THROW(decodeResult(std::string("\x9b\x10\0\0\0\0\0\0\0\x01", 10), files[0]), std::runtime_error);
+}
+
+// Oracle: a message longer than the bound is refused, and the source is still read to its end (a worker is then
+// judged by how it exits, not left blocked on a full pipe).
+TEST(Codec, ReadMessageRefusesMoreThanItsBound) {
+  std::size_t left = 1000000;
+  const ByteSource source = [&](char* to, std::size_t n) {
+    const std::size_t k = std::min(n, left);
+    std::memset(to, 'x', k);
+    left -= k;
+    return k;
+  };
+  EXPECT_THROW(readMessage(source, 1000), std::runtime_error);
+  EXPECT_EQ(left, 0u);
+}
+
+// Oracle: issue 13: a worker sends what the report uses, not every state. bounce_e08 (10 000 steps, one body):
+// the trajectory CSV keeps one state in sampleEvery and the replay its frames, each the run's own state at that step,
+// the height plot one value per sample, at most kPlotPoints + 1; the message is less than a third of the states.
+TEST(Codec, AWorkerSendsTheSampledStatesNotEveryState) {
+  const SceneFile file = loadSuite({"bounce_e08"}, PBA_SCENES_DIR).front();
+  const SceneResult r = runScene(file, {"core", "core-symplectic"});
+  std::size_t everyState = 0;
+  for (const ReportedRun& run : r.runs) {
+    const Trajectory full = runProfile(file.scene, run.profile);
+    everyState += full.states.size() * sizeof(BodyState);
+    ASSERT_TRUE(run.ok()) << run.profile;
+    EXPECT_EQ(run.sampleCount, full.sampleCount());
+    EXPECT_EQ(run.csv.every, static_cast<std::size_t>(file.scene.sampleEvery));
+    EXPECT_GT(run.replay.count(), 1u);
+    const HeightFrame ground = HeightFrame::of(file.scene, 0);
+    ASSERT_EQ(run.heights.curves.size(), 1u);
+    EXPECT_LE(run.heights.curves[0].size(), kPlotPoints + 1);
+    EXPECT_GE(run.heights.curves[0].size(), kPlotPoints);
+    for (std::size_t k = 0; k < run.heights.curves[0].size(); ++k)
+      EXPECT_TRUE(sameBits(run.heights.curves[0][k], ground.height(full.at(k * run.heights.every, 0))));
+    EXPECT_TRUE(run.angles.curves.empty());  // no 2D rigid body: no angle plot
+    for (const SampledStates* s : {&run.csv, &run.replay}) {
+      ASSERT_GT(s->count(), 0u);
+      for (std::size_t k = 0; k < s->count(); ++k) expectSameBits(s->at(k, 0), full.at(s->step(k), 0));
+    }
+    EXPECT_GE(run.csv.step(run.csv.count() - 1) + run.csv.every, full.sampleCount());  // to the end of the run
+  }
+  EXPECT_LT(encodeResult(r).size() * 3, everyState);
 }
 
 // Oracle: the task: output identical for any -j (every report file, stdout with its failures in suite order), and

@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: MIT
+// A scene's result as one message, from a worker process to the parent (parallel.h): CBOR (RFC 8949), written and
+// read by nlohmann-json.
+#pragma once
+#include <cstddef>
+#include <functional>
+#include <string>
+
+#include "crosscheck/checks/scene_result.h"
+
+namespace pba::crosscheck {
+
+/// The version of the message's fields, in the message: a message of another version is refused.
+constexpr int kResultMessageVersion = 1;
+
+/// The result's profiles, runs (as reportedRuns() made them: outcome and sampled states) and rows, as a CBOR map.
+/// Every double comes back bit for bit: CBOR keeps a float of 64 bits, or of 32 or 16 when that holds the same
+/// value (so -0.0, subnormals and infinities too); a NaN comes back a NaN (the report prints every NaN as "").
+/// `r.file` is not in it.
+std::string encodeResult(const SceneResult& r);
+
+/// The result in `bytes`, with `file` (the scene it was run on) as its `file`. Throws std::runtime_error on bytes
+/// that are not such a message: truncated, followed by more, of another version, a field missing or of another
+/// type, or states that do not fill their bodies.
+SceneResult decodeResult(const std::string& bytes, const SceneFile& file);
+
+/// Where readMessage() reads: puts up to `n` bytes at `to` and returns how many; 0 at the end.
+using ByteSource = std::function<std::size_t(char* to, std::size_t n)>;
+
+/// Every byte of `read` to its end (a worker's pipe), in pieces as they come. Throws std::runtime_error, having
+/// read `read` to its end, when there are more than `maxBytes`; exceptions thrown by `read` are passed on.
+std::string readMessage(const ByteSource& read, std::size_t maxBytes);
+
+}  // namespace pba::crosscheck
