@@ -260,26 +260,13 @@ std::string readFile(const fs::path& p) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-// TEMPORARY, until the branches of issue 13 are merged: functions in files that another branch is rewriting
-// (report/html.cpp's buildReplay: the branch that replaces the worker codec and owns report/). Each entry is
-// "path name"; remove it when that branch lands. Nothing else goes here.
-const std::vector<std::string> kTemporarilyAllowed = {
-    "crosscheck/report/html.cpp buildReplay",
-};
-
-bool temporarilyAllowed(const std::string& entry) {
-  for (const std::string& a : kTemporarilyAllowed)
-    if (a == entry) return true;
-  return false;
-}
-
 /// One "path:line: <the function's first line>  -- N lines ..." for each function of `text` (the file `path`)
-/// longer than kMaxFunctionLines, unless temporarily allowed.
+/// longer than kMaxFunctionLines.
 std::vector<std::string> longFunctions(const std::string& path, const std::string& text) {
   std::vector<std::string> problems;
   const std::vector<std::string> lines = linesOf(text);
   for (const FunctionSpan& f : functionsIn(text)) {
-    if (f.lines() <= kMaxFunctionLines || temporarilyAllowed(path + " " + f.name)) continue;
+    if (f.lines() <= kMaxFunctionLines) continue;
     const std::string first = f.headLine - 1 < static_cast<int>(lines.size()) ? lines[f.headLine - 1] : "";
     problems.push_back(path + ":" + std::to_string(f.headLine) + ": " + first + "  -- " + std::to_string(f.lines()) +
                        " lines (from { to }), at most " + std::to_string(kMaxFunctionLines));
@@ -392,12 +379,6 @@ TEST(FunctionLength, AFunctionOver60LinesIsReportedWithItsPlaceAndLength) {
   const std::vector<std::string> p = longFunctions("a.cpp", "// x\n" + functionOfLines(61));
   ASSERT_EQ(p.size(), 1u);
   EXPECT_EQ(p[0], "a.cpp:2: int f(int x) {  -- 61 lines (from { to }), at most 60");
-  // The allow-list names a function in one file only.
-  EXPECT_TRUE(longFunctions("crosscheck/report/html.cpp", "void buildReplay() {\n" + std::string(70, '\n') + "}\n")
-                  .empty());
-  EXPECT_EQ(longFunctions("crosscheck/report/other.cpp", "void buildReplay() {\n" + std::string(70, '\n') + "}\n")
-                .size(),
-            1u);
 }
 
 TEST(FunctionLength, EveryFunctionOfTheTreeFitsAScreen) {
