@@ -43,6 +43,13 @@ endif()
 pba_crosscheck_stage(oracle
   SOURCES analytic_engine.cpp analytic_events.cpp analytic_oscillator.cpp analytic_rigid.cpp
   LIBS_PUBLIC pba_core)
+# The profile registry: every profile's name, kind, uses, description and engine (core's variants, the oracle, the
+# adapters that were built). Right after the oracle, because scene files name profiles.
+pba_crosscheck_stage(profiles
+  SOURCES profile_registry.cpp
+  STAGES_PRIVATE oracle
+  LIBS_PUBLIC pba_core
+  LIBS_PRIVATE ${PBA_ENGINES})
 # What a check measures on a run (trajectory.h): apexes, impacts, rest, deviations, energy, oscillations.
 pba_crosscheck_stage(metrics
   SOURCES metrics.cpp metrics_oscillator.cpp metrics_scene.cpp
@@ -54,17 +61,16 @@ pba_crosscheck_stage(metrics
 pba_crosscheck_stage(scene
   SOURCES expr.cpp input_file.cpp loader.cpp loader_checks.cpp loader_fields.cpp loader_forces.cpp loader_values.cpp
           names.cpp overlap_and_run_size.cpp quantities.cpp suite.cpp trajectory_csv.cpp
-  STAGES_PUBLIC metrics
+  STAGES_PUBLIC metrics profiles
   STAGES_PRIVATE oracle
   LIBS_PUBLIC pba_core ${PBA_TOML})
-# Engine runs: the profile registry (a name to an engine), the runner (one run, the runs a scene's checks need) and
-# the formatting of numbers that messages and the report share.
+# Engine runs: the runner (one run, the runs a scene's checks need, engines from the profile registry) and the
+# formatting of numbers that messages and the report share.
 pba_crosscheck_stage(run
-  SOURCES number_format.cpp profile_registry.cpp runner.cpp
-  STAGES_PUBLIC scene metrics
+  SOURCES number_format.cpp runner.cpp
+  STAGES_PUBLIC profiles scene metrics
   STAGES_PRIVATE oracle
-  LIBS_PUBLIC pba_core
-  LIBS_PRIVATE ${PBA_ENGINES})
+  LIBS_PUBLIC pba_core)
 # Checks: each check of a scene judged on each profile (measured vs reference vs tolerance), as rows; a scene's
 # result (its runs, then its checks).
 pba_crosscheck_stage(checks

@@ -38,18 +38,21 @@ set_property(SOURCE crosscheck/layout_test.cpp APPEND PROPERTY COMPILE_DEFINITIO
              PBA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PBA_CROSSCHECK_STAGES="${PBA_STAGE_LIST}")
 gtest_discover_tests(crosscheck_tests DISCOVERY_TIMEOUT 60)
 
-# The suite: every scene x profile is a ctest case (label `suite`). A profile the scene cannot express
-# exits 0 with "skipped"; a failed check exits 1.
+# The suite: every scene x profile is a ctest case suite.<scene>.<profile> (label `suite`), added when ctest reads the
+# tests (tests/suite_tests.cmake asks `crosscheck list --profiles` for the profiles: no list of them here).
 file(GLOB PBA_SCENE_FILES CONFIGURE_DEPENDS ${PBA_SCENES_DIR}/*.toml)
-set(PBA_PROFILES analytic core core-symplectic core-printed bullet bullet-defaults ode ode-defaults box2d box2d-defaults core-midpoint core-rk4)
+set(PBA_SUITE_SCENES "")
 foreach(scene_file ${PBA_SCENE_FILES})
   get_filename_component(scene ${scene_file} NAME_WE)
-  foreach(profile ${PBA_PROFILES})
-    add_test(NAME suite.${scene}.${profile}
-             COMMAND crosscheck run ${scene} --engine ${profile} --out ${CMAKE_CURRENT_BINARY_DIR}/suite/${scene}.${profile})
-    set_tests_properties(suite.${scene}.${profile} PROPERTIES LABELS suite)
-  endforeach()
+  list(APPEND PBA_SUITE_SCENES ${scene})
 endforeach()
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/suite_tests_include.cmake CONTENT
+"set(PBA_CROSSCHECK \"$<TARGET_FILE:crosscheck>\")
+set(PBA_SUITE_SCENES \"${PBA_SUITE_SCENES}\")
+set(PBA_SUITE_OUT \"${CMAKE_CURRENT_BINARY_DIR}/suite\")
+include(\"${CMAKE_CURRENT_SOURCE_DIR}/suite_tests.cmake\")
+")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/suite_tests_include.cmake)
 
 # Determinism: two runs of the whole suite write byte-identical reports, one with a worker at a time (-j 1), one
 # with two (-j 2). In every preset (under the sanitizers too: the two runs then also prove the workers' report

@@ -84,9 +84,9 @@ struct BodyForce {
 
 class Box2dEngine final : public Engine {
  public:
-  explicit Box2dEngine(EngineProfile profile) : profile_(profile) {}
+  Box2dEngine(EngineProfile profile, std::string name) : profile_(profile), name_(std::move(name)) {}
 
-  std::string name() const override { return textbook() ? "box2d" : "box2d-defaults"; }
+  std::string name() const override { return name_; }
   bool supports(const Scene& scene, std::string* whyNot) const override { return checkBox2dScene(scene, whyNot); }
   void load(const Scene& scene) override;
   void step() override;
@@ -107,6 +107,7 @@ class Box2dEngine final : public Engine {
   double defaultsRestitution(const Scene& scene, std::size_t i) const;
 
   EngineProfile profile_;
+  std::string name_;  // the profile name the harness gave it
   double dt_ = 0.0;                     ///< s
   std::int64_t steps_ = 0;              ///< steps taken since load; the next one starts at steps_ · dt
   std::vector<double> k_;               ///< F7 coefficient per body for ApplyForceToCenter, N·s/m (Textbook)
@@ -278,8 +279,8 @@ std::vector<BodyState> Box2dEngine::state() const {
 
 }  // namespace
 
-std::unique_ptr<pba::Engine> makeBox2dEngine(EngineProfile profile) {
-  return std::make_unique<Box2dEngine>(profile);
+std::unique_ptr<pba::Engine> makeBox2dEngine(EngineProfile profile, std::string name) {
+  return std::make_unique<Box2dEngine>(profile, std::move(name));
 }
 
 }  // namespace pba::adapters

@@ -47,12 +47,12 @@ struct BodyForce {
 
 class BulletEngine final : public Engine {
  public:
-  explicit BulletEngine(EngineProfile profile) : profile_(profile) {}
+  BulletEngine(EngineProfile profile, std::string name) : profile_(profile), name_(std::move(name)) {}
   ~BulletEngine() override { clear(); }
   BulletEngine(const BulletEngine&) = delete;
   BulletEngine& operator=(const BulletEngine&) = delete;
 
-  std::string name() const override { return textbook() ? "bullet" : "bullet-defaults"; }
+  std::string name() const override { return name_; }
   bool supports(const Scene& scene, std::string* whyNot) const override {
     return checkSceneShapes(scene, whyNot, true) && checkPlanar(scene, whyNot) && factor(scene, nullptr, whyNot);
   }
@@ -76,6 +76,7 @@ class BulletEngine final : public Engine {
   void addBody(const Body& b, double restitution, double friction, double k);
 
   EngineProfile profile_;
+  std::string name_;  // the profile name the harness gave it
   double dt_ = 0.0;                 ///< s
   std::int64_t steps_ = 0;          ///< steps taken since load; the next one starts at steps_ · dt
   std::vector<double> k_;           ///< F7 coefficient per body for applyCentralForce, N·s/m (Textbook)
@@ -330,8 +331,8 @@ std::vector<BodyState> BulletEngine::state() const {
 
 }  // namespace
 
-std::unique_ptr<pba::Engine> makeBulletEngine(EngineProfile profile) {
-  return std::make_unique<BulletEngine>(profile);
+std::unique_ptr<pba::Engine> makeBulletEngine(EngineProfile profile, std::string name) {
+  return std::make_unique<BulletEngine>(profile, std::move(name));
 }
 
 }  // namespace pba::adapters

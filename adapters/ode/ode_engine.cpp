@@ -106,10 +106,10 @@ struct GroupDeleter { void operator()(dxJointGroup* g) const { dJointGroupDestro
 
 class OdeEngine final : public Engine {
  public:
-  explicit OdeEngine(EngineProfile profile) : profile_(profile) {}
+  OdeEngine(EngineProfile profile, std::string name) : profile_(profile), name_(std::move(name)) {}
   ~OdeEngine() override { clear(); }
 
-  std::string name() const override { return textbook() ? "ode" : "ode-defaults"; }
+  std::string name() const override { return name_; }
   /// ODE fills the contact surface per contact, so any ε and μ per pair can be expressed.
   bool supports(const Scene& scene, std::string* whyNot) const override {
     return checkSceneShapes(scene, whyNot) && checkMasses(scene, whyNot);
@@ -126,6 +126,7 @@ class OdeEngine final : public Engine {
   void addBody(const Body& b, std::size_t i, double k);
 
   EngineProfile profile_;
+  std::string name_;  // the profile name the harness gave it
   double dt_ = 0.0;                    ///< s
   bool quickStep_ = false;             ///< this scene's stepper: dWorldQuickStep, else dWorldStep
   bool loaded_ = false;
@@ -241,6 +242,8 @@ std::vector<BodyState> OdeEngine::state() const {
 
 }  // namespace
 
-std::unique_ptr<pba::Engine> makeOdeEngine(EngineProfile profile) { return std::make_unique<OdeEngine>(profile); }
+std::unique_ptr<pba::Engine> makeOdeEngine(EngineProfile profile, std::string name) {
+  return std::make_unique<OdeEngine>(profile, std::move(name));
+}
 
 }  // namespace pba::adapters

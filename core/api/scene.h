@@ -82,15 +82,23 @@ enum class Mistake {
 /// Broad phases of F29, behind one interface (core/broadphase).
 enum class BroadPhaseKind { BruteForce, SweepAndPrune, Grid };
 
-/// Numerical knobs of core (defaults in the struct, a unit on each field).
+/// Numerical knobs of core that a scene chooses (defaults in the struct, a unit on each field).
 struct SolverSettings {
-  Integrator integrator = Integrator::ExplicitEuler;  ///< F4 by default; `core-symplectic` switches
   int collisionPasses = 1;                            ///< F16: sweeps over the contact pairs per step, ≥ 1
-  FormulaVariant formulas = FormulaVariant::Corrected;  ///< F14 approach test and F15 normal; `core-printed`
   BroadPhaseKind broadPhase = BroadPhaseKind::Grid;   ///< F29; every kind returns the brute-force pair set
+};
+
+/// What a core profile chooses and a scene never does: the integrator, the form of the formulas and a mistake
+/// to reproduce. The harness's profile registry builds one per core profile (crosscheck/profiles/).
+struct CoreVariant {
+  Integrator integrator = Integrator::ExplicitEuler;    ///< F4 by default
+  FormulaVariant formulas = FormulaVariant::Corrected;  ///< F8, F9, F14, F15, F23, F27, F28 corrected or as printed
   /// Reproduces a classic mistake so `crosscheck verify` can name it (particles and spheres; hint models only).
   Mistake mistake = Mistake::None;
 };
+inline bool operator==(const CoreVariant& a, const CoreVariant& b) {
+  return a.integrator == b.integrator && a.formulas == b.formulas && a.mistake == b.mistake;
+}
 
 /// A whole scene: physics only; the checks live in the harness (crosscheck/scene_file.h).
 struct Scene {
@@ -112,7 +120,7 @@ struct Scene {
   std::vector<Spring> springs;      ///< F8
   std::vector<Attraction> attractions;  ///< F9
   Material defaultMaterial;         ///< used for pairs without a [[materials]] entry: ε = 1, μ = 0
-  SolverSettings core;              ///< the scene's choices for core (passes, broad phase); profiles set the rest
+  SolverSettings core;              ///< the scene's choices for core (passes, broad phase); CoreVariant the rest
 
   /// Material of the pair (a, b), or defaultMaterial.
   const Material& material(const std::string& a, const std::string& b) const;

@@ -11,17 +11,18 @@
 
 namespace pba {
 
-CoreEngine::CoreEngine(std::string profileName, Integrator integrator, FormulaVariant formulas, Mistake mistake)
-    : name_(std::move(profileName)), integrator_(integrator), formulas_(formulas), mistake_(mistake) {}
+CoreEngine::CoreEngine(std::string name, CoreVariant variant)
+    : name_(std::move(name)), variant_(variant) {}
 
 bool CoreEngine::supports(const Scene& scene, std::string* whyNot) const {
   if (!scene.hasRigid2D()) return true;  // particles and spheres
   std::string why = RigidWorld::unsupported(scene);
-  const bool euler = integrator_ == Integrator::ExplicitEuler || integrator_ == Integrator::SymplecticEuler;
+  const Integrator integrator = variant_.integrator;
+  const bool euler = integrator == Integrator::ExplicitEuler || integrator == Integrator::SymplecticEuler;
   if (why.empty() && !euler)
     why = "boxes and polygons integrate F20/F21 with explicit or semi-implicit Euler only; midpoint and RK4 are "
           "for particles and spheres";
-  if (why.empty() && mistake_ != Mistake::None)
+  if (why.empty() && variant_.mistake != Mistake::None)
     why = "the mistake models (F11 on the whole velocity, no F12/F15 correction) are for particles and spheres";
   if (why.empty() && scene.hasPairForces()) why = "springs (F8) and attractions (F9) act on particles and spheres";
   if (whyNot && !why.empty()) *whyNot = why;
@@ -31,14 +32,11 @@ bool CoreEngine::supports(const Scene& scene, std::string* whyNot) const {
 void CoreEngine::load(const Scene& scene) {
   scene_ = scene;
   settings_ = scene.core;
-  settings_.integrator = integrator_;
-  settings_.formulas = formulas_;
-  settings_.mistake = mistake_;
   PBA_ASSERT(settings_.collisionPasses >= 1);
   rigid_.reset();
   if (scene.hasRigid2D()) {
     rigid_ = std::make_unique<RigidWorld>();
-    rigid_->load(scene, settings_);
+    rigid_->load(scene, settings_, variant_);
     return;
   }
   const std::size_t n = scene.bodies.size();
@@ -65,7 +63,7 @@ void CoreEngine::load(const Scene& scene) {
   }
   triangleNormals_.clear();
   for (const Triangle& t : scene.triangles) triangleNormals_.push_back(t.normal());
-  forceField_.load(scene, formulas_);
+  forceField_.load(scene, variant_.formulas);
   broadPhase_ = makeBroadPhase(settings_.broadPhase);
   previousPositions_.resize(n);
 }
@@ -87,7 +85,7 @@ void CoreEngine::rememberPositions() {
 }
 
 bool CoreEngine::usesStageForces() const {
-  return integrator_ == Integrator::Midpoint || integrator_ == Integrator::RungeKutta4;
+  return variant_.integrator == Integrator::Midpoint || variant_.integrator == Integrator::RungeKutta4;
 }
 
 void CoreEngine::computeForces() {
@@ -100,10 +98,10 @@ void CoreEngine::integrate() {
   const ForceFunction forces = [this](const std::vector<PointMass>& y, std::vector<Vec3>& f) {
     forceField_.evaluate(y, f);
   };
-  if (integrator_ == Integrator::Midpoint) return stepMidpoint(bodies_, forces, dt, scratch_);
-  if (integrator_ == Integrator::RungeKutta4) return stepRungeKutta4(bodies_, forces, dt, scratch_);
+  if (variant_.integrator == Integrator::Midpoint) return stepMidpoint(bodies_, forces, dt, scratch_);
+  if (variant_.integrator == Integrator::RungeKutta4) return stepRungeKutta4(bodies_, forces, dt, scratch_);
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
-    if (integrator_ == Integrator::ExplicitEuler) {
+    if (variant_.integrator == Integrator::ExplicitEuler) {
       stepExplicitEuler(bodies_[i], forces_[i], dt);
     } else {
       stepSymplecticEuler(bodies_[i], forces_[i], dt);
@@ -142,8 +140,9 @@ void CoreEngine::resolveBodyPairs() {
     if (!(D < 0.0)) continue;
     SphereState s1{a.position, a.velocity, a.invMass}, s2{b.position, b.velocity, b.invMass};
     const double e = pairRestitution(pr.first, pr.second);
-    applyPairImpulse(s1, s2, e, formulas_);          // F14
-    if (mistake_ != Mistake::NoPositionCorrection) correctPairPositions(s1, s2, D, e, formulas_);  // F15
+    applyPairImpulse(s1, s2, e, variant_.formulas);  // F14
+    if (variant_.mistake != Mistake::NoPositionCorrection)
+      correctPairPositions(s1, s2, D, e, variant_.formulas);  // F15
     a.position = s1.position, a.velocity = s1.velocity;
     b.position = s2.position, b.velocity = s2.velocity;
   }
@@ -153,10 +152,10 @@ void CoreEngine::respondStatic(std::size_t i, const Vec3& normal, double s, doub
   PointMass& p = bodies_[i];
   // F11 only while approaching: a body already leaving keeps its velocity.
   if (p.velocity.dot(normal) < 0.0) {
-    p.velocity = mistake_ == Mistake::WholeVelocityRestitution ? reflectWholeVelocity(p.velocity, restitution)
+    p.velocity = variant_.mistake == Mistake::WholeVelocityRestitution ? reflectWholeVelocity(p.velocity, restitution)
                                                                : reflectVelocity(p.velocity, normal, restitution);
   }
-  if (mistake_ == Mistake::NoPositionCorrection) return;
+  if (variant_.mistake == Mistake::NoPositionCorrection) return;
   p.position = correctPosition(p.position, normal, s, restitution);  // F12
 }
 
@@ -211,10 +210,12 @@ const char* integratorText(Integrator i) {
 
 std::string CoreEngine::settings() const {
   static const char* kBroad[] = {"brute force", "sweep and prune on x", "uniform grid"};
-  std::string s = integratorText(integrator_);
-  if (mistake_ == Mistake::NoPositionCorrection) s += "; MISTAKE reproduced: no position correction (F12, F15 skipped)";
-  if (mistake_ == Mistake::WholeVelocityRestitution) s += "; MISTAKE reproduced: F11 on the whole velocity (-e v)";
-  s += formulas_ == FormulaVariant::Corrected
+  std::string s = integratorText(variant_.integrator);
+  if (variant_.mistake == Mistake::NoPositionCorrection)
+    s += "; MISTAKE reproduced: no position correction (F12, F15 skipped)";
+  if (variant_.mistake == Mistake::WholeVelocityRestitution)
+    s += "; MISTAKE reproduced: F11 on the whole velocity (-e v)";
+  s += variant_.formulas == FormulaVariant::Corrected
            ? "; corrected formulas (F8 along the unit direction, F9 1/r^2, F14 only while approaching, F15 along the "
              "unit normal, F23/F27 omega += (GP x jN)/I, F28 the lighter body moves more)"
            : "; formulas as printed (F8 -k (x2 - x1 - l) with l taken from every component, F9 -G m1 m2 (x2 - x1) / "
@@ -228,28 +229,6 @@ std::string CoreEngine::settings() const {
        "the vertices behind when several are), F23 while approaching, then pushed out along the normal; pairs: "
        "bounding circles then boxes, F24 SAT, F26 contact, F27 while approaching, F28; double precision";
   return s;
-}
-
-std::unique_ptr<Engine> makeCoreEngine(const std::string& profile) {
-  // The hint models of `crosscheck verify` are "<core or core-symplectic>+<mistake>".
-  const std::size_t plus = profile.find('+');
-  const std::string base = profile.substr(0, plus);
-  Mistake mistake = Mistake::None;
-  if (plus != std::string::npos) {
-    const std::string what = profile.substr(plus + 1);
-    if (base != "core" && base != "core-symplectic") return nullptr;
-    if (what == "no-correction") mistake = Mistake::NoPositionCorrection;
-    else if (what == "whole-restitution") mistake = Mistake::WholeVelocityRestitution;
-    else return nullptr;
-  }
-  Integrator integrator = Integrator::ExplicitEuler;
-  FormulaVariant formulas = FormulaVariant::Corrected;
-  if (base == "core-symplectic") integrator = Integrator::SymplecticEuler;
-  else if (base == "core-midpoint") integrator = Integrator::Midpoint;
-  else if (base == "core-rk4") integrator = Integrator::RungeKutta4;
-  else if (base == "core-printed") formulas = FormulaVariant::Printed;
-  else if (base != "core") return nullptr;
-  return std::make_unique<CoreEngine>(profile, integrator, formulas, mistake);
 }
 
 }  // namespace pba

@@ -19,10 +19,9 @@ namespace pba {
 
 class CoreEngine final : public Engine {
  public:
-  /// `profileName` is what name() reports; `integrator`, `formulas` and `mistake` come from the profile, the
-  /// rest of the solver settings (passes, broad phase) from the scene.
-  CoreEngine(std::string profileName, Integrator integrator, FormulaVariant formulas,
-             Mistake mistake = Mistake::None);
+  /// `name` is what name() reports (the harness's profile name); `variant` is the profile's choice of integrator,
+  /// formulas and mistake; the solver settings (passes, broad phase) come from the scene.
+  CoreEngine(std::string name, CoreVariant variant);
 
   std::string name() const override { return name_; }
   bool supports(const Scene& scene, std::string* whyNot) const override;
@@ -43,9 +42,7 @@ class CoreEngine final : public Engine {
   double pairRestitution(std::int32_t i, std::int32_t j) const;
 
   std::string name_;
-  Integrator integrator_;
-  FormulaVariant formulas_;
-  Mistake mistake_;
+  CoreVariant variant_;
   SolverSettings settings_;
   Scene scene_;
   std::vector<PointMass> bodies_;
@@ -62,10 +59,5 @@ class CoreEngine final : public Engine {
   std::vector<BodyPair> pairs_;
   std::unique_ptr<RigidWorld> rigid_;          // set when the scene has boxes or polygons (F17–F28)
 };
-
-/// The core profiles: "core" (F4), "core-symplectic", "core-midpoint", "core-rk4", "core-printed" (F4 with the
-/// printed formulas); and the hint models of `crosscheck verify`, not report columns: "core+no-correction",
-/// "core+whole-restitution" and the same after "core-symplectic" (SolverSettings::mistake). nullptr otherwise.
-std::unique_ptr<Engine> makeCoreEngine(const std::string& profile);
 
 }  // namespace pba

@@ -28,11 +28,12 @@ std::string RigidWorld::unsupported(const Scene& scene) {
   return {};
 }
 
-void RigidWorld::load(const Scene& scene, const SolverSettings& settings) {
+void RigidWorld::load(const Scene& scene, const SolverSettings& settings, const CoreVariant& variant) {
   PBA_ASSERT(unsupported(scene).empty());
   PBA_ASSERT(settings.collisionPasses >= 1);
   scene_ = scene;
   settings_ = settings;
+  variant_ = variant;
   steps_ = 0;
   const std::size_t n = scene.bodies.size();
   bodies_.assign(n, {});
@@ -120,7 +121,7 @@ void RigidWorld::computeForces() {
 void RigidWorld::integrate() {
   const double dt = scene_.timeStep;
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
-    if (settings_.integrator == Integrator::ExplicitEuler)
+    if (variant_.integrator == Integrator::ExplicitEuler)
       rigid2d::stepExplicitEuler(bodies_[i], force_[i], torque_[i], dt);  // F20, F21, F4
     else
       rigid2d::stepSymplecticEuler(bodies_[i], force_[i], torque_[i], dt);
@@ -148,8 +149,8 @@ void RigidWorld::resolvePairs() {
     const rigid2d::PolygonContact c = rigid2d::polygonContact(world_[i], world_[j]);  // F24, F26
     if (!c.overlap) continue;
     // The normal points from j to i: body 1 of F27/F28 is i.
-    rigid2d::applyPairImpulse(bodies_[i], bodies_[j], c.point, c.normal, pairRestitution(i, j), settings_.formulas);
-    rigid2d::correctPairPositions(bodies_[i], bodies_[j], c.depth, c.normal, settings_.formulas);
+    rigid2d::applyPairImpulse(bodies_[i], bodies_[j], c.point, c.normal, pairRestitution(i, j), variant_.formulas);
+    rigid2d::correctPairPositions(bodies_[i], bodies_[j], c.depth, c.normal, variant_.formulas);
     refresh(i);
     refresh(j);
   }
@@ -162,7 +163,7 @@ void RigidWorld::resolvePlanes() {
       const rigid2d::PlaneContact c = rigid2d::polygonPlaneContact(world_[i], planePoint_[k], planeNormal_[k]);  // F22
       if (!c.hit) continue;
       rigid2d::applyPlaneImpulse(bodies_[i], c.point, planeNormal_[k], planeRestitution_[i * planes + k],
-                                 settings_.formulas);  // F23
+                                 variant_.formulas);  // F23
       rigid2d::correctPlanePosition(bodies_[i], c.depth, planeNormal_[k]);
       refresh(i);
     }

@@ -14,7 +14,7 @@
 #include "crosscheck/metrics/metrics_oscillator.h"
 #include "crosscheck/metrics/metrics_scene.h"
 #include "crosscheck/oracle/analytic_rigid.h"
-#include "crosscheck/run/profile_registry.h"
+#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/run/runner.h"
 #include "crosscheck/scene/expr.h"
 #include "crosscheck/scene/names.h"
@@ -98,7 +98,7 @@ std::vector<Item> measureOscillator(const CheckSpec& c, const Scene& s, const Tr
   if (!o) return *failure = c.metric + ": " + why, std::vector<Item>{};
   if (c.metric == "period") return period(tr, *o);
   if (c.metric == "amplitude_growth") return amplitudeGrowth(tr, *o);
-  if (profile == "analytic") return *failure = "stability_limit: a closed form has no step map", std::vector<Item>{};
+  if (profileInfo(profile).uses & kClosedForm) return *failure = "stability_limit: a closed form has no step map", std::vector<Item>{};
   const OneStep step = [&profile](const Scene& scene) { return stepOnce(profile, scene); };
   return stabilityLimit(s, *o, step, failure);
 }
@@ -298,7 +298,7 @@ std::vector<Row> rowsAt(const SceneFile& file, std::size_t index, RunCache& runs
 std::vector<Row> rowsFor(const SceneFile& file, std::size_t index, RunCache& runs, const std::string& profile,
                          bool informational) {
   const CheckSpec& c = file.checks[index];
-  if (c.passes.empty() || profile.rfind("core", 0) != 0) return rowsAt(file, index, runs, profile, informational);
+  if (c.passes.empty() || !isCoreProfile(profile)) return rowsAt(file, index, runs, profile, informational);
   std::vector<Row> rows;
   for (int n : c.passes) {
     runs.setCorePasses(n);

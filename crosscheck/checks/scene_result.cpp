@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/scene/names.h"
 
 namespace pba::crosscheck {

@@ -15,15 +15,23 @@
 #include <memory>
 #include <random>
 
+#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/report/report_folder.h"
-#include "crosscheck/run/profile_registry.h"
 #include "crosscheck/scene/loader.h"
 
 namespace pba::crosscheck {
 namespace {
 constexpr double kRadius = 0.05;
-// What bench can run: core with each broad phase, and the engines it compares core with.
-const std::vector<std::string> kBenchEngines = {"core:grid", "core:sap", "core:brute", "bullet", "ode", "box2d"};
+// Core with each broad phase: what bench always can run.
+const std::vector<std::string> kCoreBenchNames = {"core:grid", "core:sap", "core:brute"};
+
+// What bench can run: core with each broad phase, then the profiles the registry lets bench compare core with.
+std::vector<std::string> benchNames(ProfileUse use) {
+  std::vector<std::string> names = kCoreBenchNames;
+  for (const std::string& p : profilesFor(use)) names.push_back(p);
+  return names;
+}
+const std::vector<std::string> kBenchEngines = benchNames(kBenchCompared);
 const std::vector<std::string> kScenarios = {"spheres", "boxes"};
 // Bounds of the command line: far above the runs of docs/bench.md (100000 bodies, 200 steps), below a run of days or of more
 // memory than a machine has (about 1 kB per body).
@@ -39,7 +47,7 @@ std::unique_ptr<Engine> benchEngine(const std::string& name, Scene& scene) {
     const std::string kind = name.substr(5);
     scene.core.broadPhase = kind == "grid" ? BroadPhaseKind::Grid
                             : kind == "sap" ? BroadPhaseKind::SweepAndPrune : BroadPhaseKind::BruteForce;
-    return makeEngine("core-symplectic");
+    return makeEngine(coreProfileName({Integrator::SymplecticEuler}));
   }
   return makeEngine(name);
 }
@@ -84,6 +92,8 @@ bool inChild(const std::function<void(double*)>& work, double out[2], long* kb) 
   return got == static_cast<ssize_t>(2 * sizeof(double)) && WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 }  // namespace
+
+std::vector<std::string> defaultBenchEngines() { return benchNames(kBenchDefault); }
 
 Scene benchScene(int n, bool settled) {
   Scene s;
@@ -218,7 +228,7 @@ int runBench(const BenchOptions& o) {
     }
   }
   // The ratios are against the engine the issue names for the scenario: Bullet for spheres, Box2D for boxes.
-  const std::string baseline = o.scenario == "boxes" ? "box2d" : "bullet";
+  const std::string baseline = profilesFor(o.scenario == "boxes" ? kBenchBoxesBase : kBenchSpheresBase).front();
   const std::string Baseline = o.scenario == "boxes" ? "Box2D" : "Bullet";
   std::string md = "| engine | N | active ns/body/step | settled ns/body/step | active: " + Baseline +
                    " / engine | settled: " + Baseline + " / engine | peak memory B/body |\n|---|---|---|---|---|---|---|\n";

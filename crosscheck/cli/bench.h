@@ -9,10 +9,14 @@
 
 namespace pba::crosscheck {
 
+/// The engines bench times when --engines is not given: core with each broad phase, and the registry's
+/// kBenchDefault profiles.
+std::vector<std::string> defaultBenchEngines();
+
 struct BenchOptions {
   std::vector<int> sizes = {1000, 10000, 100000};
-  /// core:grid, core:sap, core:brute (core-symplectic with that broad phase), bullet, ode, box2d
-  std::vector<std::string> engines = {"core:grid", "core:sap", "core:brute", "bullet", "ode"};
+  /// core:grid, core:sap, core:brute (core-symplectic with that broad phase), and profiles bench may compare
+  std::vector<std::string> engines = defaultBenchEngines();
   int steps = 20;            ///< measured steps per phase
   int bruteMax = 10000;      ///< brute force is O(N²): not run above this N
   std::string out = "reports";

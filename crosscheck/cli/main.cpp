@@ -20,7 +20,7 @@
 #include "crosscheck/report/report.h"
 #include "crosscheck/report/report_folder.h"
 #include "crosscheck/run/number_format.h"
-#include "crosscheck/run/profile_registry.h"
+#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/scene/loader.h"
 #include "crosscheck/scene/names.h"
 #include "crosscheck/scene/suite.h"
@@ -31,6 +31,13 @@ using namespace pba::crosscheck;
 namespace {
 volatile std::sig_atomic_t gInterrupted = 0;
 void onStopSignal(int) { gInterrupted = 1; }
+
+// `list --profiles`: the report's profiles, one name a line, for scripts (tests/suite_tests.cmake makes the ctest
+// cases suite.<scene>.<profile> from it); no scene is read.
+int listProfiles() {
+  for (const std::string& p : profileNames()) std::cout << p << "\n";
+  return 0;
+}
 
 int listCommand(const std::string& scenesDir) {
   const std::vector<SceneFile> files = loadSuite({}, scenesDir);  // every problem of every file before any output
@@ -45,7 +52,7 @@ int listCommand(const std::string& scenesDir) {
   }
   std::cout << "profiles:\n";
   for (const std::string& p : profileNames()) {
-    std::cout << "  " << p << (profileBuilt(p) ? "" : "  (not built)") << (profileInfo(p).informational ? "  [informational]" : "")
+    std::cout << "  " << p << (profileBuilt(p) ? "" : "  (not built)") << (profileInfo(p).informational() ? "  [informational]" : "")
               << "\n";
   }
   return 0;
@@ -98,6 +105,8 @@ int main(int argc, char** argv) {
   std::string scenesDir = PBA_SCENES_DIR;
   app.add_option("--scenes", scenesDir, "folder of the suite's scene files")->capture_default_str();
   CLI::App* list = app.add_subcommand("list", "scenes and engine profiles");
+  bool profilesOnly = false;
+  list->add_flag("--profiles", profilesOnly, "only the report's profile names, one a line (built or not)");
   CLI::App* run = app.add_subcommand("run", "run scenes (all by default) and write the report");
   std::vector<std::string> targets, engines;
   std::string out = "reports";
@@ -150,7 +159,7 @@ int main(int argc, char** argv) {
   for (int sig : kStopSignals) std::signal(sig, onStopSignal);
   std::signal(SIGXFSZ, SIG_IGN);  // a file size limit (ulimit -f) is then EFBIG from write(), reported, not a kill
   try {
-    if (*list) return listCommand(scenesDir);
+    if (*list) return profilesOnly ? listProfiles() : listCommand(scenesDir);
     if (*bench) return runBench(benchOptions);
     if (*verify) {
       verifyOptions.scenesDir = scenesDir;

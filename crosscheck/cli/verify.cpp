@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "crosscheck/checks/checks.h"
+#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/run/number_format.h"
 #include "crosscheck/scene/loader.h"
 #include "crosscheck/scene/names.h"
@@ -17,7 +18,27 @@ namespace pba::crosscheck {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string other(const std::string& as) { return as == "core" ? "core-symplectic" : "core"; }
+// The other profile a solver's CSV may claim (the registry's kVerifyAs profiles are an explicit and a semi-implicit
+// Euler core).
+std::string other(const std::string& as) {
+  for (const std::string& p : profilesFor(kVerifyAs))
+    if (p != as) return p;
+  return as;
+}
+
+// The registry's hint model of `as` with a classic mistake.
+const std::string& withMistake(const std::string& as, Mistake mistake) {
+  return coreProfileName({profileInfo(as).core->integrator, FormulaVariant::Corrected, mistake});
+}
+
+// "a or b", "a, b or c": the profiles `verify --as` accepts.
+std::string verifyChoices() {
+  const std::vector<std::string> names = profilesFor(kVerifyAs);
+  std::string s;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    s += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  return s;
+}
 
 // What a failed check of this metric usually means when no model explains the trajectory better.
 std::string metricHint(const std::string& metric) {
@@ -32,7 +53,7 @@ std::string metricHint(const std::string& metric) {
            "the time step";
   if (metric == "final_velocity" || metric == "total_momentum_change" || metric == "total_energy_change")
     return "look at the pair impulse (F14, F27): equal and opposite, along the unit normal, only while approaching";
-  return "compare your trajectory with reports/trajectories/<scene>/" + std::string("core.csv") + " step by step";
+  return "compare your trajectory with reports/trajectories/<scene>/" + coreProfileName({}) + ".csv step by step";
 }
 
 std::string formatDistance(double d) {
@@ -44,18 +65,20 @@ std::string formatDistance(double d) {
 
 std::vector<HintModel> hintModels(const std::string& as) {
   const std::string o = other(as);
+  const bool explicitEuler = profileInfo(as).core->integrator == Integrator::ExplicitEuler;
+  const CoreVariant printedForms{Integrator::ExplicitEuler, FormulaVariant::Printed};
   return {
       {as, "your trajectory follows the course's scheme (" + as + ") closely; the difference is in a detail"},
-      {o, as == "core" ? "your positions move with the NEW velocity (x += v_new dt, semi-implicit Euler); the "
+      {o, explicitEuler ? "your positions move with the NEW velocity (x += v_new dt, semi-implicit Euler); the "
                          "course's F4 moves them with the old one: x += v_old dt, then v += F/m dt (or grade it "
                          "with --as core-symplectic)"
                        : "your positions move with the OLD velocity (F4, explicit Euler: x += v_old dt); "
                          "semi-implicit Euler updates v first and moves x with the new v (or grade it with --as core)"},
-      {"core-printed", "you used a formula as printed where docs/formulas.md corrects it (F14 applied to separating "
+      {coreProfileName(printedForms), "you used a formula as printed where docs/formulas.md corrects it (F14 applied to separating "
                        "spheres, F15 along N/(N.N), F23/F27 omega += PG x jN, F28's mass weights swapped)"},
-      {as + "+no-correction", "no position correction after the impulse (F12 for planes, F15 or F28 for pairs): the "
+      {withMistake(as, Mistake::NoPositionCorrection), "no position correction after the impulse (F12 for planes, F15 or F28 for pairs): the "
                               "body stays behind the plane, or inside the other body, until its velocity carries it out"},
-      {as + "+whole-restitution", "restitution on the wrong component: F11 reverses and scales only the normal "
+      {withMistake(as, Mistake::WholeVelocityRestitution), "restitution on the wrong component: F11 reverses and scales only the normal "
                                   "velocity, v_new = v_T - e v_N; reversing the whole velocity also turns the "
                                   "tangential motion back"},
   };
@@ -71,8 +94,9 @@ double rmsDistance(const Trajectory& a, const Trajectory& b) {
 }
 
 int runVerify(const VerifyOptions& o, std::ostream& out) {
-  if (o.as != "core" && o.as != "core-symplectic")
-    throw InputError({"(command line):1:1: --as: expected core or core-symplectic, found '" + o.as + "'"});
+  const ProfileInfo* claimed = findProfile(o.as);
+  if (!claimed || !(claimed->uses & kVerifyAs))
+    throw InputError({"(command line):1:1: --as: expected " + verifyChoices() + ", found '" + o.as + "'"});
   const std::vector<SceneFile> files = loadSuite({o.scene}, o.scenesDir);
   const SceneFile& file = files.front();
   const Scene& scene = file.scene;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/run/runner.h"
 
 namespace pba::crosscheck {
@@ -13,13 +14,14 @@ namespace pba::crosscheck {
 struct VerifyOptions {
   std::string scene;              ///< a scene name of the suite, or a path to a .toml file
   std::string trajectory;         ///< the CSV written by the solver under test (trajectory_csv.h)
-  std::string as = "core";        ///< the profile whose checks judge it: core (F4) or core-symplectic
+  /// The profile whose checks judge it: one the registry marks kVerifyAs (core, F4, by default; or core-symplectic).
+  std::string as = profilesFor(kVerifyAs).front();
   std::string scenesDir;
 };
 
 /// A model of what the solver under test may have done: a core profile, or core with a classic mistake.
 struct HintModel {
-  std::string engine;             ///< makeCoreEngine name, e.g. "core-symplectic", "core+no-correction"
+  std::string engine;             ///< a profile or hint model of the registry, e.g. core-symplectic, core+no-correction
   std::string cause;              ///< the hint printed when the trajectory is closest to this model
 };
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The `analytic` profile: closed forms sampled at t = n dt (F2, linear drag under F7, event-exact bounces F11).
 #pragma once
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "core/api/engine.h"
@@ -27,7 +29,9 @@ void freeMotion(const Vec3& x0, const Vec3& v0, const Vec3& g, double k, double 
 
 class AnalyticEngine final : public Engine {
  public:
-  std::string name() const override { return "analytic"; }
+  /// `name` is what name() reports (the harness's profile name).
+  explicit AnalyticEngine(std::string name = {}) : name_(std::move(name)) {}
+  std::string name() const override { return name_; }
   bool supports(const Scene& scene, std::string* whyNot) const override;
   void load(const Scene& scene) override;
   void step() override { ++stepIndex_; }
@@ -35,6 +39,7 @@ class AnalyticEngine final : public Engine {
   std::string settings() const override;
 
  private:
+  std::string name_;
   struct Track {
     int plane = -1;            // the one plane this body can hit, or -1
     BounceSequence bounce;     // normal motion against that plane

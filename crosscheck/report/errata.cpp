@@ -2,6 +2,7 @@
 // The errata report (see errata.h).
 #include "crosscheck/report/errata.h"
 
+#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/run/number_format.h"
 
 namespace pba::crosscheck {
@@ -9,9 +10,9 @@ namespace pba::crosscheck {
 const std::vector<Erratum>& errata() {
   static const std::vector<Erratum> list = {
       {"F8", "spring force", "F(1->2) = -k (x2 - x1 - l_rest)", "F on 2 = -k (|x2 - x1| - l_rest) u, u = (x2 - x1)/|x2 - x1|",
-       "spring_oscillator", "trajectory", "max_deviation", "core-rk4"},
+       "spring_oscillator", "trajectory", "max_deviation", Integrator::RungeKutta4},
       {"F9", "gravitational attraction", "F = -G m1 m2 (x2 - x1) / |x2 - x1| (a 1/r law)",
-       "F on 2 = -G m1 m2 (x2 - x1) / |x2 - x1|^3 (Newton's 1/r^2)", "orbit", "period", "", "core-rk4"},
+       "F on 2 = -G m1 m2 (x2 - x1) / |x2 - x1|^3 (Newton's 1/r^2)", "orbit", "period", "", Integrator::RungeKutta4},
       {"F15", "sphere position correction", "p += (1+e) m2/(m1+m2) D N/(N.N)", "p += (1+e) m2/(m1+m2) D n, n = N/|N|",
        "head_on_small", "trajectory", "max_deviation"},
       {"F23", "polygon vs plane: angular update", "omega += PG x jN", "omega += (GP x jN) / I_G", "box_drop_tilted",
@@ -55,7 +56,9 @@ std::string describe(const Row* row) {
 }  // namespace
 
 std::string erratumMeasured(const std::vector<SceneResult>& results, const Erratum& e, bool printed) {
-  return describe(printed ? find(results, e, "core-printed", true) : find(results, e, e.corrected_engine, false));
+  const CoreVariant printedForms{Integrator::ExplicitEuler, FormulaVariant::Printed};
+  if (printed) return describe(find(results, e, coreProfileName(printedForms), true));
+  return describe(find(results, e, coreProfileName({e.corrected_integrator}), false));
 }
 
 std::string errataMarkdown(const std::vector<SceneResult>& results) {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/api/scene.h"
 #include "crosscheck/checks/scene_result.h"
 
 namespace pba::crosscheck {
@@ -18,13 +19,14 @@ struct Erratum {
   std::string scene;       ///< the scene whose `differ` check pins it
   std::string metric;      ///< the metric of that check
   std::string quantity;    ///< the item shown (e.g. "omega")
-  std::string corrected_engine = "core";  ///< the profile shown with the corrected form
+  /// The integrator of the core profile shown with the corrected form (F4 by default: the profile `core`).
+  Integrator corrected_integrator = Integrator::ExplicitEuler;
 };
 
 const std::vector<Erratum>& errata();
 
 /// What the suite measured for an erratum: the printed form's row (core-printed, its differ check) or the corrected
-/// form's (its corrected_engine): "measured unit against reference (check), deviation d: verdict", or why not.
+/// form's (the core profile of its corrected_integrator): "measured unit against reference (check), deviation d: verdict", or why not.
 std::string erratumMeasured(const std::vector<SceneResult>& results, const Erratum& e, bool printed);
 
 /// The markdown section: a table with, per erratum, the printed and corrected forms, the scene, the printed

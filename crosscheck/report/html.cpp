@@ -17,7 +17,7 @@
 #include "crosscheck/report/report.h"
 #include "crosscheck/report/summary.h"
 #include "crosscheck/run/number_format.h"
-#include "crosscheck/run/profile_registry.h"
+#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/scene/names.h"
 #include "crosscheck/report/report_assets.h"  // generated from report_assets/: kReportCss, kReportJs
 

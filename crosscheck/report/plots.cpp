@@ -7,6 +7,7 @@
 #include <string>
 
 #include "crosscheck/metrics/metrics.h"
+#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/scene/names.h"
 
 namespace pba::crosscheck {

@@ -34,7 +34,7 @@
 #include "crosscheck/report/report_folder.h"
 #include "crosscheck/report/summary.h"
 #include "crosscheck/run/number_format.h"
-#include "crosscheck/run/profile_registry.h"
+#include "crosscheck/profiles/profile_registry.h"
 
 namespace fs = std::filesystem;
 

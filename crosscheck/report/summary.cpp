@@ -12,7 +12,7 @@
 #include "crosscheck/report/plots.h"
 #include "crosscheck/report/report.h"
 #include "crosscheck/run/number_format.h"
-#include "crosscheck/run/profile_registry.h"
+#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/scene/expr.h"
 #include "crosscheck/scene/names.h"
 

@@ -10,8 +10,8 @@
 #include <cstdlib>
 #include <exception>
 
+#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/run/number_format.h"
-#include "crosscheck/run/profile_registry.h"
 
 namespace pba::crosscheck {
 namespace {
@@ -114,7 +114,7 @@ void RunCache::inject(const std::string& profile, Trajectory tr) {
 
 const Trajectory& RunCache::get(const std::string& profile, double dt) {
   const auto injected = injected_.find(profile);
-  const int passes = profile.rfind("core", 0) == 0 && injected == injected_.end() ? passes_ : 0;
+  const int passes = isCoreProfile(profile) && injected == injected_.end() ? passes_ : 0;
   Scene s = windowed(dt);
   if (injected != injected_.end()) {
     const auto key = std::make_tuple(profile, dt, 0, s.stepCount);

@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "core/rigid2d/polygon.h"
+#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/scene/input_file.h"
 #include "crosscheck/scene/loader_fields.h"
 #include "crosscheck/scene/loader_forces.h"
@@ -260,7 +261,7 @@ void readTriangle(const TableReader& r, Scene& s, ObjectNames& names) {
 std::string coreProfiles() {
   std::vector<std::string> core;
   for (const std::string& p : profileNames())
-    if (p.rfind("core", 0) == 0) core.push_back(p);
+    if (isCoreProfile(p)) core.push_back(p);
   return detail::joinNames(core);
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/api/engine.h"
+#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/scene/loader_fields.h"
 #include "crosscheck/scene/names.h"
 

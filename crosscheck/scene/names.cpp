@@ -4,15 +4,6 @@
 #include <algorithm>
 
 namespace pba::crosscheck {
-const std::vector<std::string>& profileNames() {
-  // The Runge-Kutta profiles come last: a profile's place sets its column and its plot style in every report, so
-  // appending them left the earlier reports as they were.
-  static const std::vector<std::string> names = {"analytic", "core", "core-symplectic", "core-printed", "bullet",
-                                                 "bullet-defaults", "ode", "ode-defaults", "box2d",
-                                                 "box2d-defaults", "core-midpoint", "core-rk4"};
-  return names;
-}
-
 namespace {
 /// One metric: whether it is taken over all bodies, the labels of its items as a check's `quantities` names them
 /// (metrics*.cpp and checks.cpp give them these labels; a pattern ends in <n>: 1, 2, ...; <t>: a time; <dt>: a dt of

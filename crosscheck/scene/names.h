@@ -1,12 +1,10 @@
 // SPDX-License-Identifier: MIT
-// Names the scene loader validates against: profiles and metrics.
+// Names the scene loader validates against: metrics (profiles: crosscheck/profiles/profile_registry.h).
 #pragma once
 #include <string>
 #include <vector>
 
 namespace pba::crosscheck {
-/// Every profile name the harness knows (built or not), in report order.
-const std::vector<std::string>& profileNames();
 /// Every metric a check may name.
 const std::vector<std::string>& metricNames();
 /// Metrics taken over all bodies of the scene: their checks have no `body`.

@@ -12,6 +12,7 @@
 #include "core/broadphase/broadphase.h"
 #include "core/collision/polygon_contact.h"
 #include "core/rigid2d/rigid_body.h"
+#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/scene/loader_fields.h"
 #include "crosscheck/scene/names.h"
 
@@ -117,7 +118,7 @@ namespace {
 // One run RunCache::get would make (runner.cpp): profile, dt, core passes (0: the scene's), steps.
 using RunKey = std::tuple<std::string, double, int, long long>;
 
-bool isCore(const std::string& profile) { return profile.rfind("core", 0) == 0; }
+bool isCore(const std::string& profile) { return isCoreProfile(profile); }
 
 // The runs check c asks for beyond the scene's own (rowsAt, measure, referenceItems, sweepErrors in checks.cpp):
 // each judged or shown profile and its reference, at the scene's dt or each dt of the sweep, at each pass count

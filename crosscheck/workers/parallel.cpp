@@ -22,6 +22,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/scene/names.h"
 #include "crosscheck/workers/result_codec.h"
 

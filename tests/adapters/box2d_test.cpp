@@ -56,7 +56,7 @@ TEST(Box2dEngine, FreeSpinDriftsFromExactAngleByFloatRounding) {
   Scene s = freeBoxScene(kH, 10.0);
   s.bodies[0].angle = 0.3;
   s.bodies[0].angularVelocity = 2.0;
-  auto engine = makeBox2dEngine(EngineProfile::Textbook);
+  auto engine = makeBox2dEngine(EngineProfile::Textbook, "box2d");
   const double drift = runSteps(*engine, s, s.stepCount).angle - (0.3 + 2.0 * s.duration());
   EXPECT_GT(std::abs(drift), 1e-4) << drift;
   EXPECT_LT(std::abs(drift), 1e-3) << drift;
@@ -69,7 +69,7 @@ TEST(Box2dEngine, TextbookRestingBoxKeepsBouncingByGravityStep) {
   s.bodies.push_back(box2D("box", Vec2(1.0, 1.0), 1.0, Vec3(0.0, 0.5 + kSkinBox, 0.0)));
   s.planes.push_back(groundLine());
   s.materials.push_back({"box", "ground", 0.5, 0.0});
-  auto engine = makeBox2dEngine(EngineProfile::Textbook);
+  auto engine = makeBox2dEngine(EngineProfile::Textbook, "box2d");
   engine->load(s);
   double fastest = 0.0;
   for (int n = 0; n < s.stepCount; ++n) {
@@ -82,14 +82,14 @@ TEST(Box2dEngine, TextbookRestingBoxKeepsBouncingByGravityStep) {
 // Oracle: with μ = 0 nothing acts along the ground, so the speed stays 2 m/s (to float rounding).
 TEST(Box2dEngine, TextbookSlidingBoxKeepsItsSpeed) {
   const Scene s = slidingBoxScene();
-  auto engine = makeBox2dEngine(EngineProfile::Textbook);
+  auto engine = makeBox2dEngine(EngineProfile::Textbook, "box2d");
   EXPECT_NEAR(runSteps(*engine, s, s.stepCount).velocity.x(), 2.0, kFloatSpeed);
 }
 
 // Oracle: Coulomb friction at Box2D's default μ = sqrt(0.2 · 0.2): v = 2 - μ g t until it stops.
 TEST(Box2dEngine, DefaultsFrictionDeceleratesAtMuG) {
   const Scene s = slidingBoxScene();
-  auto engine = makeBox2dEngine(EngineProfile::Defaults);
+  auto engine = makeBox2dEngine(EngineProfile::Defaults, "box2d-defaults");
   const int half = s.stepCount / 2;
   EXPECT_NEAR(runSteps(*engine, s, half).velocity.x(), 2.0 - 0.2 * kG * half * kH, 1e-4);
 }
@@ -100,10 +100,10 @@ TEST(Box2dEngine, OnlyDefaultsPutASlowBodyToSleep) {
   Scene s = freeBoxScene(kH, 1.0);
   s.bodies[0].velocity = Vec3(0.005, 0.0, 0.0);
   const int beforeSleep = static_cast<int>(0.9 * kSleepTime / kH);
-  auto defaults = makeBox2dEngine(EngineProfile::Defaults);
+  auto defaults = makeBox2dEngine(EngineProfile::Defaults, "box2d-defaults");
   EXPECT_NEAR(runSteps(*defaults, s, beforeSleep).velocity.x(), 0.005, kFloatRel * 0.005);
   EXPECT_EQ(runSteps(*defaults, s, s.stepCount).velocity.x(), 0.0);
-  auto textbook = makeBox2dEngine(EngineProfile::Textbook);
+  auto textbook = makeBox2dEngine(EngineProfile::Textbook, "box2d");
   EXPECT_NEAR(runSteps(*textbook, s, s.stepCount).velocity.x(), 0.005, kFloatRel * 0.005);
 }
 
@@ -118,7 +118,7 @@ TEST(Box2dEngine, LoadKeepsCentreAngleAndVelocity) {
   circle.shape = Shape::Sphere;
   circle.radius = 0.25;
   s.bodies = {hexagon, circle, box2D("box", Vec2(2.0, 0.5), 3.0, Vec3(0.0, 5.0, 0.0), -0.2)};
-  auto engine = makeBox2dEngine(EngineProfile::Textbook);
+  auto engine = makeBox2dEngine(EngineProfile::Textbook, "box2d");
   engine->load(s);  // throws if Box2D's mass (from density) or centre differs from the scene's
   const std::vector<BodyState> states = engine->state();
   for (std::size_t i = 0; i < s.bodies.size(); ++i) {
@@ -130,7 +130,7 @@ TEST(Box2dEngine, LoadKeepsCentreAngleAndVelocity) {
 
 // Oracle: what a 2D float engine cannot express, each refused with its reason (and load throws).
 TEST(Box2dEngine, SupportsRefusesWhatBox2dCannotExpress) {
-  auto engine = makeBox2dEngine(EngineProfile::Textbook);
+  auto engine = makeBox2dEngine(EngineProfile::Textbook, "box2d");
   std::string why;
   EXPECT_TRUE(engine->supports(tiltedBoxDropScene(kH), &why)) << why;
   Scene octagon = tiltedBoxDropScene(kH);

@@ -52,7 +52,7 @@ std::vector<Vec2> dropTriangle() {
 // Oracle: the product rule's algebra: three spheres meeting with ε = 1 force 1 per sphere, so their grounds
 // cannot differ (a ball between two planes, one free scale, can have any two values: engine_facts_test.cpp).
 TEST(BulletEngine, SupportsOnlyRestitutionsThatFactor) {
-  auto engine = makeBulletEngine(EngineProfile::Textbook);
+  auto engine = makeBulletEngine(EngineProfile::Textbook, "bullet");
   std::string why;
   Scene s = dropScene(0.8, 1e-3);
   s.bodies.push_back(ball("b", 0.5, Vec3(3.0, 10.5, 0.0)));
@@ -71,7 +71,7 @@ TEST(BulletEngine, TextbookFlatBoxBouncesLikeTheBall) {
   s.planes.push_back(groundLine());
   s.materials.push_back({"box", "ground", 0.5, 0.0});
   const double vImpact = std::sqrt(2.0 * kG * 10.0);
-  auto engine = makeBulletEngine(EngineProfile::Textbook);
+  auto engine = makeBulletEngine(EngineProfile::Textbook, "bullet");
   EXPECT_NEAR(firstApex(*engine, s) - 0.5, 2.5, vImpact * kH + kApexSlack);
 }
 
@@ -88,7 +88,7 @@ TEST(BulletEngine, TriangleTurnsWithThePolygonInertia) {
   const std::vector<Vec2>& v = triangle.vertices;
   const double sides = (v[1] - v[0]).squaredNorm() + (v[2] - v[1]).squaredNorm() + (v[0] - v[2]).squaredNorm();
   const double inertia = 1.0 * sides / 36.0;
-  auto engine = makeBulletEngine(EngineProfile::Textbook);
+  auto engine = makeBulletEngine(EngineProfile::Textbook, "bullet");
   EXPECT_NEAR(runSteps(*engine, s, 1).angularVelocity, 0.3 * kH / inertia, 1e-9 * 0.3 * kH / inertia);
 }
 
@@ -104,7 +104,7 @@ TEST(BulletEngine, PolygonPrismRestsAtItsOwnSize) {
   s.planes.push_back(groundLine());
   s.materials.push_back({"square", "ground", 0.0, 0.0});
   for (EngineProfile profile : {EngineProfile::Textbook, EngineProfile::Defaults}) {
-    auto engine = makeBulletEngine(profile);
+    auto engine = makeBulletEngine(profile, profile == EngineProfile::Textbook ? "bullet" : "bullet-defaults");
     const double y = runSteps(*engine, s, s.stepCount).position.y();
     EXPECT_GE(y, 0.5 - kRestSink) << engine->name();
     EXPECT_LE(y, 0.5) << engine->name();
@@ -114,7 +114,7 @@ TEST(BulletEngine, PolygonPrismRestsAtItsOwnSize) {
 // Oracle: what the planar path cannot express, each refused with its reason (and load throws): spheres or
 // particles among boxes, static triangles (3D surfaces), a first step that turns past Bullet's π/4 cap.
 TEST(BulletEngine, SupportsRefusesWhatThePlanarPathCannotExpress) {
-  auto engine = makeBulletEngine(EngineProfile::Textbook);
+  auto engine = makeBulletEngine(EngineProfile::Textbook, "bullet");
   std::string why;
   EXPECT_TRUE(engine->supports(tiltedBoxDropScene(kH), &why)) << why;
   EXPECT_TRUE(why.empty()) << why;
@@ -131,8 +131,8 @@ TEST(BulletEngine, SupportsRefusesWhatThePlanarPathCannotExpress) {
 
 // Oracle: the profile contract: each settings() line records the planar choices (factors, depth, margin).
 TEST(BulletEngine, SettingsRecordThePlanarChoices) {
-  const std::string textbook = makeBulletEngine(EngineProfile::Textbook)->settings();
-  const std::string defaults = makeBulletEngine(EngineProfile::Defaults)->settings();
+  const std::string textbook = makeBulletEngine(EngineProfile::Textbook, "bullet")->settings();
+  const std::string defaults = makeBulletEngine(EngineProfile::Defaults, "bullet-defaults")->settings();
   for (const char* fact : {"boxes and polygons", "setLinearFactor(1,1,0)", "setAngularFactor(0,0,1)", "d=1 m",
                            "margin 0.001 m", "F19", "setPlaneConvexMultipointIterations"})
     EXPECT_NE(textbook.find(fact), std::string::npos) << fact;

@@ -67,7 +67,9 @@ inline EngineUnderTest bulletUnderTest() {
   EngineUnderTest e;
   e.name = "Bullet";
   e.profile = "bullet";
-  e.make = makeBulletEngine;
+  e.make = [](EngineProfile p) {
+    return makeBulletEngine(p, p == EngineProfile::Textbook ? "bullet" : "bullet-defaults");
+  };
   e.spheres3D = e.planar = true;
   e.freeFall = e.freeFallSpeed = {1e-12, "Bullet's free flight is the double recurrence (docs/findings.md)"};
   e.dampingRel = {1e-9, "F = -k v matches (1 - k h/m)^N (docs/findings.md, §7.10)"};
@@ -98,7 +100,9 @@ inline EngineUnderTest odeUnderTest() {
   EngineUnderTest e;
   e.name = "Ode";
   e.profile = "ode";
-  e.make = makeOdeEngine;
+  e.make = [](EngineProfile p) {
+    return makeOdeEngine(p, p == EngineProfile::Textbook ? "ode" : "ode-defaults");
+  };
   e.spheres3D = true;
   e.freeFall = e.freeFallSpeed = {1e-12, "ODE's free flight is the double recurrence (docs/findings.md)"};
   e.dampingRel = {1e-9, "F = -k v matches (1 - k h/m)^N (docs/findings.md, §7.10)"};
@@ -123,7 +127,9 @@ inline EngineUnderTest box2dUnderTest() {
   EngineUnderTest e;
   e.name = "Box2d";
   e.profile = "box2d";
-  e.make = makeBox2dEngine;
+  e.make = [](EngineProfile p) {
+    return makeBox2dEngine(p, p == EngineProfile::Textbook ? "box2d" : "box2d-defaults");
+  };
   e.planar = true;
   e.floatState = true;
   e.freeFall = {1e-5, "float positions against the double recurrence over 1 s (docs/findings.md: ≤ 1.8e-6 m)"};

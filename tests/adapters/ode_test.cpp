@@ -29,7 +29,7 @@ constexpr double kSpringRel = 1e-6;    ///< relative: QuickStep rest depth (meas
 TEST(OdeEngine, DefaultsRestDepthIsSoftCfmSpring) {
   Scene s = dropScene(0.0, 1e-3);
   s.bodies[0].position = Vec3(0.0, 1.0, 0.0);
-  auto engine = makeOdeEngine(EngineProfile::Defaults);
+  auto engine = makeOdeEngine(EngineProfile::Defaults, "ode-defaults");
   engine->load(s);
   for (int n = 0; n < 2000; ++n) engine->step();
   const double depth = 1.0 * kG * s.timeStep * 0.01 / 0.2;
@@ -38,7 +38,7 @@ TEST(OdeEngine, DefaultsRestDepthIsSoftCfmSpring) {
 
 // Oracle: the textbook stepper rule, dWorldStep up to 20 dynamic bodies and dWorldQuickStep above, as reported.
 TEST(OdeEngine, SettingsReportThisScenesStepper) {
-  auto engine = makeOdeEngine(EngineProfile::Textbook);
+  auto engine = makeOdeEngine(EngineProfile::Textbook, "ode");
   engine->load(dropScene(0.8, 1e-3));
   EXPECT_NE(engine->settings().find("this scene (1 dynamic bodies): dWorldStep(w,dt)"), std::string::npos)
       << engine->settings();
@@ -51,13 +51,13 @@ TEST(OdeEngine, SettingsReportThisScenesStepper) {
 // Oracle: the shared shape check accepts boxes only when asked (Bullet); ODE, which calls it without, refuses them.
 TEST(OdeEngine, KeepsRefusingBoxes) {
   std::string why;
-  EXPECT_FALSE(makeOdeEngine(EngineProfile::Textbook)->supports(tiltedBoxDropScene(1.0 / 240.0), &why));
+  EXPECT_FALSE(makeOdeEngine(EngineProfile::Textbook, "ode")->supports(tiltedBoxDropScene(1.0 / 240.0), &why));
 }
 
 // The states of a box of 200 spheres after 150 steps, once they touch (QuickStep, which shuffles its constraints).
 std::vector<pba::BodyState> settleStates() {
   const Scene s = boxScene(200, 0.5);
-  auto engine = makeOdeEngine(EngineProfile::Textbook);
+  auto engine = makeOdeEngine(EngineProfile::Textbook, "ode");
   engine->load(s);
   for (int n = 0; n < 150; ++n) engine->step();
   return engine->state();

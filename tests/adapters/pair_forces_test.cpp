@@ -83,7 +83,7 @@ TEST(PairForces, Box2dRefusesWithTheReason) {
   Scene s = coupledScene();
   s.dimension = 2;
   std::string why;
-  EXPECT_FALSE(pba::adapters::makeBox2dEngine(EngineProfile::Textbook)->supports(s, &why));
+  EXPECT_FALSE(pba::adapters::makeBox2dEngine(EngineProfile::Textbook, "box2d")->supports(s, &why));
   EXPECT_NE(why.find("Box2D"), std::string::npos) << why;
 }
 #endif

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The mistake models of SolverSettings::mistake do what they say (they let `crosscheck verify` name a bug).
+// The mistake models of CoreVariant::mistake do what they say (they let `crosscheck verify` name a bug).
 #include <gtest/gtest.h>
 
 #include "core/engine/core_engine.h"
@@ -27,7 +27,9 @@ Scene crossingScene(double e) {
 // leaves it behind. The velocity is reflected by F11 in both.
 TEST(Mistake, NoPositionCorrectionLeavesTheBodyBehindThePlane) {
   const double e = 0.5;
-  const std::unique_ptr<Engine> right = makeCoreEngine("core"), wrong = makeCoreEngine("core+no-correction");
+  const auto right = std::make_unique<CoreEngine>("right", CoreVariant{});
+  const auto wrong = std::make_unique<CoreEngine>(
+      "no correction", CoreVariant{Integrator::ExplicitEuler, FormulaVariant::Corrected, Mistake::NoPositionCorrection});
   right->load(crossingScene(e));
   wrong->load(crossingScene(e));
   right->step();
@@ -41,7 +43,9 @@ TEST(Mistake, NoPositionCorrectionLeavesTheBodyBehindThePlane) {
 // Oracle: F11 keeps the tangential velocity (1, 0, 0); the mistake -ε v reverses it too.
 TEST(Mistake, WholeVelocityRestitutionReversesTheSlide) {
   const double e = 0.5;
-  const std::unique_ptr<Engine> wrong = makeCoreEngine("core-symplectic+whole-restitution");
+  const auto wrong = std::make_unique<CoreEngine>(
+      "whole restitution",
+      CoreVariant{Integrator::SymplecticEuler, FormulaVariant::Corrected, Mistake::WholeVelocityRestitution});
   wrong->load(crossingScene(e));
   wrong->step();
   EXPECT_EQ(wrong->state()[0].velocity, Vec3(-0.5, 1.0, 0.0));

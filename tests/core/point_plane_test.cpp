@@ -59,7 +59,7 @@ Scene dropScene(double e) {
 // Oracle: conservation at ε = 1 under semi-implicit Euler: the F12 mirror keeps the ball above the
 // plane and the F11 reflection keeps |v|, so the first bounce speed matches the impact speed within g dt.
 TEST(CoreEngine, BounceReflectsAtTheStepThatCrosses) {
-  CoreEngine core("core-symplectic", Integrator::SymplecticEuler, FormulaVariant::Corrected);
+  CoreEngine core("core-symplectic", {Integrator::SymplecticEuler, FormulaVariant::Corrected});
   core.load(dropScene(1.0));
   double minBottom = 1e9, vBefore = 0.0, vAfter = 0.0;
   for (int i = 0; i < 2000; ++i) {
@@ -76,7 +76,7 @@ TEST(CoreEngine, BounceReflectsAtTheStepThatCrosses) {
 
 // Oracle: ε = 0 with F12: the ball ends exactly on the plane, velocity's normal part removed.
 TEST(CoreEngine, ZeroRestitutionLandsOnThePlane) {
-  CoreEngine core("core", Integrator::ExplicitEuler, FormulaVariant::Corrected);
+  CoreEngine core("core", {Integrator::ExplicitEuler, FormulaVariant::Corrected});
   core.load(dropScene(0.0));
   for (int i = 0; i < 1500; ++i) core.step();  // impact near 1.428 s
   EXPECT_NEAR(core.state()[0].position.y(), 0.5, 9.81 * 1e-6 + 1e-12);  // at most one step of g dt² below

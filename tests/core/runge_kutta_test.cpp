@@ -81,7 +81,7 @@ TEST(CoreEngine, EulerSchemesAreBitIdenticalToTheDirectLoop) {
   s.dampings = {LinearDamping{"p", 0.7}};
   s.timeStep = 0.001;
   for (const Integrator integrator : {Integrator::ExplicitEuler, Integrator::SymplecticEuler}) {
-    CoreEngine core("core", integrator, FormulaVariant::Corrected);
+    CoreEngine core("core", {integrator, FormulaVariant::Corrected});
     core.load(s);
     PointMass p{b.position, b.velocity, 1.0 / b.mass};
     for (int i = 0; i < 500; ++i) {
@@ -95,20 +95,6 @@ TEST(CoreEngine, EulerSchemesAreBitIdenticalToTheDirectLoop) {
   }
 }
 
-// Oracle: profileNames (crosscheck/scene/names.cpp) and the hint models of `crosscheck verify`.
-TEST(CoreEngine, ProfileAndHintModelNames) {
-  for (const char* name : {"core", "core-symplectic", "core-printed", "core-midpoint", "core-rk4",
-                           "core+no-correction", "core+whole-restitution", "core-symplectic+no-correction",
-                           "core-symplectic+whole-restitution"}) {
-    const std::unique_ptr<Engine> e = makeCoreEngine(name);
-    ASSERT_TRUE(e) << name;
-    EXPECT_EQ(e->name(), name);
-  }
-  for (const char* name : {"core-rk4+no-correction", "core+typo", "core-rk5", "bullet"})
-    EXPECT_FALSE(makeCoreEngine(name)) << name;
-  EXPECT_NE(makeCoreEngine("core+no-correction")->settings().find("MISTAKE"), std::string::npos);
-}
-
 // Oracle: the rigid-body loop (F20, F21) has Euler forms only: RK4 and midpoint say so instead of running Euler.
 TEST(CoreEngine, RungeKuttaRefusesBoxes) {
   Scene s;
@@ -119,9 +105,9 @@ TEST(CoreEngine, RungeKuttaRefusesBoxes) {
   b.size = Vec2(1, 1);
   s.bodies = {b};
   std::string why;
-  EXPECT_FALSE(makeCoreEngine("core-rk4")->supports(s, &why));
+  EXPECT_FALSE(CoreEngine("rk4", {Integrator::RungeKutta4}).supports(s, &why));
   EXPECT_NE(why.find("midpoint and RK4"), std::string::npos) << why;
-  EXPECT_TRUE(makeCoreEngine("core-symplectic")->supports(s, nullptr));
+  EXPECT_TRUE(CoreEngine("symplectic", {Integrator::SymplecticEuler}).supports(s, nullptr));
 }
 
 }  // namespace

@@ -12,7 +12,7 @@
 #include "crosscheck/checks/scene_result.h"
 #include "crosscheck/metrics/metrics.h"
 #include "crosscheck/metrics/metrics_scene.h"
-#include "crosscheck/run/profile_registry.h"
+#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/run/runner.h"
 #include "crosscheck/scene/loader.h"
 #include "crosscheck/scene/names.h"

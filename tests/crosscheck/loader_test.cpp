@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The scene loader: every key read back, every problem reported with file:line:col and its key (docs/bad-inputs.md).
+#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/scene/loader.h"
 
 #include <gtest/gtest.h>
@@ -334,7 +335,7 @@ TEST(Loader, MaterialPairOfTwoStaticObjectsIsRejected) {
                                       "('ground' is a plane, 'rock' a static sphere)"}));
 }
 
-// Oracle: the brief: integrator and formula variant come from the profile (profile_registry.cpp, makeCoreEngine).
+// Oracle: the brief: integrator and formula variant come from the profile (the profile registry: crosscheck/profiles/profile_registry.cpp).
 TEST(Loader, IntegratorInCoreTableNamesTheProfiles) {
   const std::vector<std::string> e =
       errorsOf(staticSceneWith("collision_passes = 4", "integrator = \"symplectic\"\nformulas = \"printed\""));

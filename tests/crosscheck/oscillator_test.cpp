@@ -10,6 +10,7 @@
 #include "crosscheck/metrics/metrics_oscillator.h"
 #include "crosscheck/metrics/metrics_scene.h"
 #include "crosscheck/oracle/analytic_engine.h"
+#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/run/runner.h"
 
 namespace pba::crosscheck {
@@ -160,7 +161,7 @@ TEST(OscillatorMetrics, StabilityLimitByBisection) {
   std::string why;
   EXPECT_NEAR(stabilityLimit(s, o, symplectic, &why).at(0).value, 2.0 / 5.0, 1e-12);
   const OneStep rk4 = [](const Scene& sc) {
-    const std::unique_ptr<Engine> e = makeCoreEngine("core-rk4");
+    const std::unique_ptr<Engine> e = makeEngine("core-rk4");
     e->load(sc);
     e->step();
     return std::optional<BodyState>(e->state()[0]);

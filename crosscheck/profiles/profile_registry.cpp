@@ -1,0 +1,175 @@
+// SPDX-License-Identifier: MIT
+// The profile registry: each profile's name, kind, uses, description and engine, in one table (see the header).
+#include "crosscheck/profiles/profile_registry.h"
+
+#include <stdexcept>
+#include <utility>
+
+#include "adapters/profile.h"
+#include "core/engine/core_engine.h"
+#include "crosscheck/oracle/analytic_engine.h"
+#ifdef PBA_HAVE_BULLET
+#include "adapters/bullet/bullet_engine.h"
+#endif
+#ifdef PBA_HAVE_ODE
+#include "adapters/ode/ode_engine.h"
+#endif
+#ifdef PBA_HAVE_BOX2D
+#include "adapters/box2d/box2d_engine.h"
+#endif
+
+namespace pba::crosscheck {
+namespace {
+using adapters::EngineProfile;
+constexpr EngineProfile Textbook = EngineProfile::Textbook, Defaults = EngineProfile::Defaults;
+constexpr ProfileKind Judged = ProfileKind::Judged, Informational = ProfileKind::Informational;
+
+// The adapters' factories, or nullptr where the engine's package was not found at configure time.
+using AdapterFactory = std::unique_ptr<Engine> (*)(EngineProfile, std::string);
+#ifdef PBA_HAVE_BULLET
+constexpr AdapterFactory kBullet = adapters::makeBulletEngine;
+#else
+constexpr AdapterFactory kBullet = nullptr;
+#endif
+#ifdef PBA_HAVE_ODE
+constexpr AdapterFactory kOde = adapters::makeOdeEngine;
+#else
+constexpr AdapterFactory kOde = nullptr;
+#endif
+#ifdef PBA_HAVE_BOX2D
+constexpr AdapterFactory kBox2d = adapters::makeBox2dEngine;
+#else
+constexpr AdapterFactory kBox2d = nullptr;
+#endif
+
+ProfileInfo analytic(std::string name, std::string description) {
+  EngineFactory make = [](const std::string& n) { return std::make_unique<AnalyticEngine>(n); };
+  return {std::move(name), Judged, kClosedForm, std::nullopt, std::move(make), std::move(description)};
+}
+
+ProfileInfo core(std::string name, unsigned uses, CoreVariant variant, std::string description,
+                 ProfileKind kind = Judged) {
+  EngineFactory make = [variant](const std::string& n) { return std::make_unique<CoreEngine>(n, variant); };
+  return {std::move(name), kind, uses, variant, std::move(make), std::move(description)};
+}
+
+ProfileInfo adapter(std::string name, ProfileKind kind, unsigned uses, AdapterFactory factory, EngineProfile setup,
+                    std::string description) {
+  EngineFactory make;
+  if (factory) make = [factory, setup](const std::string& n) { return factory(setup, n); };
+  return {std::move(name), kind, uses, std::nullopt, std::move(make), std::move(description)};
+}
+
+// A model of `crosscheck verify`: `base`'s integrator with a classic mistake (particles and spheres only).
+ProfileInfo hintModel(std::string name, Integrator base, Mistake mistake, std::string description) {
+  return core(std::move(name), kNoOtherUse, {base, FormulaVariant::Corrected, mistake}, std::move(description),
+              ProfileKind::HintModel);
+}
+}  // namespace
+
+const std::vector<ProfileInfo>& profileTable() {
+  // The Runge-Kutta profiles come after the engines: a profile's place sets its column and its plot style in every
+  // report, so appending them left the earlier reports as they were. The hint models come last (no column).
+  static const std::vector<ProfileInfo> table = {
+      analytic("analytic",
+               "closed forms: F2, linear drag, event-exact bounce sequence, harmonic oscillator (F8, F7), circular "
+               "orbit (F9)"),
+      core("core", kVerifyAs, {}, "the course as taught: explicit Euler F4, corrected formulas"),
+      core("core-symplectic", kVerifyAs, {Integrator::SymplecticEuler},
+           "core with semi-implicit Euler, the integrator of Bullet, ODE and Box2D"),
+      core("core-printed", kNoOtherUse, {Integrator::ExplicitEuler, FormulaVariant::Printed},
+       "core (explicit Euler) with the formulas exactly as printed where docs/formulas.md lists a correction: F14 "
+       "applied even to separating spheres, F15 along N/(N.N), which moves them by D/|N| instead of D; F8 with "
+       "l_rest taken from every component of x2 - x1; F9 as -G m1 m2 (x2 - x1)/|x2 - x1| (constant magnitude)"),
+      adapter("bullet", Judged, kBenchCompared | kBenchDefault | kBenchSpheresBase, kBullet, Textbook,
+       "Bullet 3.24 (double) set up as the textbook scene: one dt per step, no speculative contacts, split "
+       "impulse always on, restitution threshold 0, no sleeping, friction 0"),
+      adapter("bullet-defaults", Informational, kNoOtherUse, kBullet, Defaults,
+       "Bullet as shipped. Speculative contacts (processing threshold BT_LARGE_FLOAT) are solved while the gap "
+       "is still open, giving v_out = e v_in - gap/dt; penetrations under 4 cm are pushed out by Baumgarte "
+       "(0.2 depth/dt) inside the velocity solve; bounces under 0.2 m/s get no restitution; bodies sleep after "
+       "2 s below 0.8 m/s; friction 0.5 per body; damping through setDamping (exponential law)"),
+      adapter("ode", Judged, kBenchCompared | kBenchDefault, kOde, Textbook,
+       "ODE 0.16 (double) set up as the textbook scene: dWorldStep, world CFM 1e-10, dContactBounce with "
+       "bounce_vel 0, mu 0, F7 as an external force"),
+      adapter("ode-defaults", Informational, kNoOtherUse, kOde, Defaults,
+       "ODE as its demos set it up (ODE has no contact defaults): dWorldQuickStep, soft_cfm 0.01 (the contact "
+       "impulse is scaled by about 1/(1 + CFM/(h m_eff)), so bounces come back low), bounce_vel 0.1, "
+       "mu = infinity; damping through dBodySetLinearDamping, a per-step law that depends on dt"),
+      adapter("box2d", Judged, kBenchCompared | kBenchBoxesBase, kBox2d, Textbook,
+       "Box2D 2.4.1 (float) set up as the textbook scene: Step(dt, 8, 3), friction 0, the pair's restitution set "
+       "per contact, restitution threshold 0, no sleeping, mass through density. Left as Box2D has them: the "
+       "polygon skin of 0.01 m on every polygon and edge (a resting box floats 0.02 m high), restitution on the "
+       "velocity after this step's gravity, float positions and angles"),
+      adapter("box2d-defaults", Informational, kNoOtherUse, kBox2d, Defaults,
+       "Box2D as a user gets it: friction 0.2 per fixture (sqrt of the product), restitution on the body's "
+       "fixture with the 1 m/s threshold (slower impacts do not bounce), sleeping after 0.5 s below 0.01 m/s, "
+       "damping through linearDamping (v /= 1 + h c)"),
+      core("core-midpoint", kNoOtherUse, {Integrator::Midpoint},
+       "core with the explicit midpoint method (RK2, second order): the slope at t + dt/2, from a half Euler step, "
+       "moves the whole step; particles and spheres"),
+      core("core-rk4", kNoOtherUse, {Integrator::RungeKutta4},
+       "core with the classic Runge-Kutta 4 (fourth order): four slopes weighted 1, 2, 2, 1; particles and "
+       "spheres"),
+      hintModel("core+no-correction", Integrator::ExplicitEuler, Mistake::NoPositionCorrection,
+                "core without the position corrections F12 and F15: a hint model of `crosscheck verify`"),
+      hintModel("core+whole-restitution", Integrator::ExplicitEuler, Mistake::WholeVelocityRestitution,
+                "core with F11 on the whole velocity (-e v): a hint model of `crosscheck verify`"),
+      hintModel("core-symplectic+no-correction", Integrator::SymplecticEuler, Mistake::NoPositionCorrection,
+                "core-symplectic without the position corrections F12 and F15: a hint model of `crosscheck verify`"),
+      hintModel("core-symplectic+whole-restitution", Integrator::SymplecticEuler, Mistake::WholeVelocityRestitution,
+                "core-symplectic with F11 on the whole velocity (-e v): a hint model of `crosscheck verify`"),
+  };
+  return table;
+}
+
+const std::vector<std::string>& profileNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const ProfileInfo& p : profileTable())
+      if (p.reportColumn()) out.push_back(p.name);
+    return out;
+  }();
+  return names;
+}
+
+const ProfileInfo* findProfile(const std::string& name) {
+  for (const ProfileInfo& p : profileTable())
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+const ProfileInfo& profileInfo(const std::string& name) {
+  if (const ProfileInfo* p = findProfile(name)) return *p;
+  throw std::out_of_range("unknown profile '" + name + "'");
+}
+
+bool isCoreProfile(const std::string& name) {
+  const ProfileInfo* p = findProfile(name);
+  return p && p->core;
+}
+
+const std::string& coreProfileName(const CoreVariant& variant) {
+  for (const ProfileInfo& p : profileTable())
+    if (p.core && *p.core == variant) return p.name;
+  throw std::out_of_range("no core profile has this variant");
+}
+
+std::vector<std::string> profilesFor(ProfileUse use) {
+  std::vector<std::string> out;
+  for (const ProfileInfo& p : profileTable())
+    if (p.uses & use) out.push_back(p.name);
+  return out;
+}
+
+std::unique_ptr<Engine> makeEngine(const std::string& name) {
+  const ProfileInfo* p = findProfile(name);
+  return p && p->make ? p->make(p->name) : nullptr;
+}
+
+bool profileBuilt(const std::string& name) {
+  const ProfileInfo* p = findProfile(name);
+  return p && p->make;
+}
+
+}  // namespace pba::crosscheck
