@@ -32,8 +32,9 @@ using detail::Problems;
 using detail::Range;
 using detail::TableReader;
 
+const std::string kCoreTable = "core";  // not a profile: the scene file's [core] table, the key readCore reads
 const std::vector<std::string> kTopKeys = {"name",         "title",          "note",      "dimension", "gravity",
-                                           "dt",           "duration",       "sample_every", "core",   "default_material", "bodies",
+                                           "dt",           "duration",       "sample_every", kCoreTable, "default_material", "bodies",
                                            "planes",       "static_spheres", "triangles", "materials", "damping",
                                            "point_forces", "springs",        "attractions", "checks", "allow_initial_overlap"};
 const std::vector<std::string> kBodyKeys = {"name",     "shape",    "radius", "size",            "vertices", "mass",
@@ -297,12 +298,12 @@ void readDefaultMaterial(const toml::table& root, Problems& p, Scene& s) {
 
 /// The optional [core] table: the scene's choices for the in-house solver (F16 passes, F29 broad phase).
 void readCore(const toml::table& root, Problems& p, Scene& s) {
-  const toml::node* n = root.get("core");
+  const toml::node* n = root.get(kCoreTable);
   if (!n) return;
   if (const toml::table* t = n->as_table())
-    readCoreTable(TableReader(*t, "core", detail::posOf(t->source()), p), s);
+    readCoreTable(TableReader(*t, kCoreTable, detail::posOf(t->source()), p), s);
   else
-    p.add(detail::posOf(n->source()), "core", "expected a table ([core]), found " + detail::typeName(*n));
+    p.add(detail::posOf(n->source()), kCoreTable, "expected a table ([core]), found " + detail::typeName(*n));
 }
 
 void readMaterial(const TableReader& r, Scene& s, const ObjectNames& names, std::map<PairKey, std::string>& seen) {
