@@ -19,7 +19,7 @@ struct BodyState {
 class Engine {
  public:
   virtual ~Engine() = default;
-  /// Profile name, e.g. "core-symplectic", "bullet-defaults".
+  /// The profile name it was made with (the harness's registry gives it; core and the adapters spell none).
   virtual std::string name() const = 0;
   /// Whether this engine can express the scene; if not, `whyNot` says why (the report prints it).
   virtual bool supports(const Scene& scene, std::string* whyNot) const = 0;
