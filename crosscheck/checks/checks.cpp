@@ -11,7 +11,7 @@
 #include <stdexcept>
 
 #include "crosscheck/metrics/metric_registry.h"
-#include "crosscheck/run/profile_registry.h"
+#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/run/runner.h"
 #include "crosscheck/scene/expr.h"
 #include "crosscheck/scene/quantities.h"
@@ -110,7 +110,7 @@ std::vector<double> offsetSamples(const CheckSpec& c, const Scene& s, std::size_
 namespace {
 // One step of `profile` from a scene's initial state, for stability_limit; none for a closed form (no step map).
 OneStep stepMap(const std::string& profile) {
-  if (profile == "analytic") return OneStep();
+  if (profileInfo(profile).uses & kClosedForm) return OneStep();
   return [profile](const Scene& scene) { return stepOnce(profile, scene); };
 }
 
@@ -255,7 +255,7 @@ std::vector<Row> rowsAt(const SceneFile& file, std::size_t index, RunCache& runs
 std::vector<Row> rowsFor(const SceneFile& file, std::size_t index, RunCache& runs, const std::string& profile,
                          bool informational) {
   const CheckSpec& c = file.checks[index];
-  if (c.passes.empty() || profile.rfind("core", 0) != 0) return rowsAt(file, index, runs, profile, informational);
+  if (c.passes.empty() || !isCoreProfile(profile)) return rowsAt(file, index, runs, profile, informational);
   std::vector<Row> rows;
   for (int n : c.passes) {
     runs.setCorePasses(n);

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "crosscheck/metrics/metrics.h"
-#include "crosscheck/scene/names.h"
+#include "crosscheck/profiles/profile_registry.h"
 
 namespace pba::crosscheck {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "crosscheck/metrics/metric_registry.h"
-#include "crosscheck/scene/names.h"
+#include "crosscheck/profiles/profile_registry.h"
 
 namespace pba::crosscheck {
 namespace {

@@ -11,8 +11,8 @@
 
 #include "core/api/engine.h"
 #include "crosscheck/metrics/metric_registry.h"
+#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/scene/loader_fields.h"
-#include "crosscheck/scene/names.h"
 
 namespace pba::crosscheck::detail {
 

@@ -22,7 +22,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "crosscheck/scene/names.h"
+#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/scene/loader_fields.h"
 #include "crosscheck/workers/result_message.h"
 

@@ -13,7 +13,7 @@
 #include "crosscheck/metrics/metric_registry.h"
 #include "crosscheck/metrics/metrics.h"
 #include "crosscheck/metrics/metrics_scene.h"
-#include "crosscheck/run/profile_registry.h"
+#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/run/runner.h"
 #include "crosscheck/scene/loader.h"
 #include "loader_messages.h"
