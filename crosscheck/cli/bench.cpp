@@ -6,12 +6,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <algorithm>
-#include <map>
 #include <functional>
+#include <map>
 #include <memory>
 #include <random>
 
@@ -33,8 +33,8 @@ std::vector<std::string> benchNames(ProfileUse use) {
 }
 const std::vector<std::string> kBenchEngines = benchNames(kBenchCompared);
 const std::vector<std::string> kScenarios = {"spheres", "boxes"};
-// Bounds of the command line: far above the runs of docs/bench.md (100000 bodies, 200 steps), below a run of days or of more
-// memory than a machine has (about 1 kB per body).
+// Bounds of the command line: far above the runs of docs/bench.md (100000 bodies, 200 steps), below a run of days or of
+// more memory than a machine has (about 1 kB per body).
 constexpr long kMaxBodies = 1000000, kMaxSteps = 100000;
 
 struct Figures {
@@ -45,8 +45,9 @@ struct Figures {
 std::unique_ptr<Engine> benchEngine(const std::string& name, Scene& scene) {
   if (name.rfind("core:", 0) == 0) {
     const std::string kind = name.substr(5);
-    scene.core.broadPhase = kind == "grid" ? BroadPhaseKind::Grid
-                            : kind == "sap" ? BroadPhaseKind::SweepAndPrune : BroadPhaseKind::BruteForce;
+    scene.core.broadPhase = kind == "grid"  ? BroadPhaseKind::Grid
+                            : kind == "sap" ? BroadPhaseKind::SweepAndPrune
+                                            : BroadPhaseKind::BruteForce;
     return makeEngine(coreProfileName({Integrator::SymplecticEuler}));
   }
   return makeEngine(name);
@@ -106,8 +107,10 @@ Scene benchScene(int n, bool settled) {
   std::mt19937 rng(12345);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   auto jitter = [&] { return unit(rng); };  // m/s
-  s.planes = {{"floor", Vec3::Zero(), Vec3::UnitY()},       {"x0", Vec3(-half, 0, 0), Vec3::UnitX()},
-              {"x1", Vec3(half, 0, 0), -Vec3::UnitX()},     {"z0", Vec3(0, 0, -half), Vec3::UnitZ()},
+  s.planes = {{"floor", Vec3::Zero(), Vec3::UnitY()},
+              {"x0", Vec3(-half, 0, 0), Vec3::UnitX()},
+              {"x1", Vec3(half, 0, 0), -Vec3::UnitX()},
+              {"z0", Vec3(0, 0, -half), Vec3::UnitZ()},
               {"z1", Vec3(0, 0, half), -Vec3::UnitZ()}};
   for (int k = 0; k < n; ++k) {
     const int i = k % side, j = (k / side) % side, layer = k / (side * side);
@@ -134,7 +137,8 @@ Scene benchBoxScene(int n, bool settled) {
   const double spacing = settled ? kSide : 1.5 * kSide, half = columns * spacing / 2.0;
   std::mt19937 rng(12345);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  s.planes = {{"floor", Vec3::Zero(), Vec3::UnitY()}, {"x0", Vec3(-half, 0, 0), Vec3::UnitX()},
+  s.planes = {{"floor", Vec3::Zero(), Vec3::UnitY()},
+              {"x0", Vec3(-half, 0, 0), Vec3::UnitX()},
               {"x1", Vec3(half, 0, 0), -Vec3::UnitX()}};
   for (int k = 0; k < n; ++k) {
     const int i = k % columns, layer = k / columns;
@@ -190,8 +194,8 @@ void checkBenchOptions(const BenchOptions& o) {
   if (o.sizes.empty()) problems.push_back(at + "--sizes: no size given; give numbers of bodies, e.g. 1000,10000");
   for (int n : o.sizes) {
     if (n < 1 || n > kMaxBodies)
-      problems.push_back(at + "--sizes: must be a number of bodies from 1 to " + std::to_string(kMaxBodies) + ", found " +
-                         std::to_string(n));
+      problems.push_back(at + "--sizes: must be a number of bodies from 1 to " + std::to_string(kMaxBodies) +
+                         ", found " + std::to_string(n));
   }
   if (o.steps < 1 || o.steps > kMaxSteps)
     problems.push_back(at + "--steps: must be from 1 to " + std::to_string(kMaxSteps) + " measured steps, found " +
@@ -203,37 +207,51 @@ void checkBenchOptions(const BenchOptions& o) {
   if (!problems.empty()) throw InputError(problems);
 }
 
-int runBench(const BenchOptions& o) {
-  checkBenchOptions(o);
-  removeLeftovers(o.out);
-  std::map<std::pair<std::string, int>, Figures> fig;
+namespace {
+using FiguresByRun = std::map<std::pair<std::string, int>, Figures>;  // by (engine, N)
+
+// Each engine at each size, measured in a child process of its own; the memory is net of building the scenes.
+FiguresByRun measureAll(const BenchOptions& o) {
+  FiguresByRun fig;
   for (int n : o.sizes) {
     double none[2];
     long baseKb = 0;
     const bool boxes = o.scenario == "boxes";
     auto scene = [&](bool settled) { return boxes ? benchBoxScene(n, settled) : benchScene(n, settled); };
-    inChild([&](double*) { const Scene a = scene(false), b = scene(true); (void)a, (void)b; }, none, &baseKb);
+    inChild(
+        [&](double*) {
+          const Scene a = scene(false), b = scene(true);
+          (void)a, (void)b;
+        },
+        none, &baseKb);
     for (const std::string& e : o.engines) {
       if (e == "core:brute" && n > o.bruteMax) continue;
       double r[2];
       long kb = 0;
-      const bool ok = inChild([&](double* out) {
-        out[0] = nsPerBodyStep(e, scene(false), o.steps);
-        out[1] = nsPerBodyStep(e, scene(true), o.steps);
-      }, r, &kb);
+      const bool ok = inChild(
+          [&](double* out) {
+            out[0] = nsPerBodyStep(e, scene(false), o.steps);
+            out[1] = nsPerBodyStep(e, scene(true), o.steps);
+          },
+          r, &kb);
       Figures& f = fig[{e, n}];
       if (ok) f = {r[0], r[1], static_cast<double>(kb - baseKb) * 1024.0 / n};
       std::fprintf(stderr, "bench: %-10s N=%-7d active %10.1f  settled %10.1f ns/body/step  %8.0f B/body\n", e.c_str(),
                    n, f.activeNs, f.settledNs, f.bytesPerBody);
     }
   }
+  return fig;
+}
+
+// The figures as bench.md's tables (`md`) and bench.csv (`csv`), with the ratios to the scenario's baseline.
+void writeTables(const BenchOptions& o, FiguresByRun& fig, std::string& md, std::string& csv) {
   // The ratios are against the engine the issue names for the scenario: Bullet for spheres, Box2D for boxes.
   const std::string baseline = profilesFor(o.scenario == "boxes" ? kBenchBoxesBase : kBenchSpheresBase).front();
   const std::string Baseline = o.scenario == "boxes" ? "Box2D" : "Bullet";
-  std::string md = "| engine | N | active ns/body/step | settled ns/body/step | active: " + Baseline +
-                   " / engine | settled: " + Baseline + " / engine | peak memory B/body |\n|---|---|---|---|---|---|---|\n";
-  std::string csv = "engine,n,active_ns_per_body_step,settled_ns_per_body_step," + baseline + "_ratio_active," +
-                    baseline + "_ratio_settled,peak_bytes_per_body\n";
+  md = "| engine | N | active ns/body/step | settled ns/body/step | active: " + Baseline +
+       " / engine | settled: " + Baseline + " / engine | peak memory B/body |\n|---|---|---|---|---|---|---|\n";
+  csv = "engine,n,active_ns_per_body_step,settled_ns_per_body_step," + baseline + "_ratio_active," + baseline +
+        "_ratio_settled,peak_bytes_per_body\n";
   for (const std::string& e : o.engines) {
     for (int n : o.sizes) {
       if (!fig.count({e, n})) continue;
@@ -241,8 +259,9 @@ int runBench(const BenchOptions& o) {
       const bool base = fig.count({baseline, n}) > 0;
       const double ratioActive = base ? fig[{baseline, n}].activeNs / f.activeNs : NAN;
       const double ratio = base ? fig[{baseline, n}].settledNs / f.settledNs : NAN;
-      md += "| " + e + " | " + std::to_string(n) + " | " + cell(f.activeNs, "%.0f") + " | " + cell(f.settledNs, "%.0f") +
-            " | " + cell(ratioActive, "%.1f") + " | " + cell(ratio, "%.1f") + " | " + cell(f.bytesPerBody, "%.0f") + " |\n";
+      md += "| " + e + " | " + std::to_string(n) + " | " + cell(f.activeNs, "%.0f") + " | " +
+            cell(f.settledNs, "%.0f") + " | " + cell(ratioActive, "%.1f") + " | " + cell(ratio, "%.1f") + " | " +
+            cell(f.bytesPerBody, "%.0f") + " |\n";
       csv += e + "," + std::to_string(n) + "," + cell(f.activeNs, "%.1f") + "," + cell(f.settledNs, "%.1f") + "," +
              cell(ratioActive, "%.2f") + "," + cell(ratio, "%.2f") + "," + cell(f.bytesPerBody, "%.0f") + "\n";
     }
@@ -252,9 +271,19 @@ int runBench(const BenchOptions& o) {
     std::vector<int> ns;
     std::vector<double> active, settled;
     for (int n : o.sizes)
-      if (fig.count({e, n})) ns.push_back(n), active.push_back(fig[{e, n}].activeNs), settled.push_back(fig[{e, n}].settledNs);
+      if (fig.count({e, n}))
+        ns.push_back(n), active.push_back(fig[{e, n}].activeNs), settled.push_back(fig[{e, n}].settledNs);
     md += "| " + e + " | " + cell(exponent(ns, active), "%.2f") + " | " + cell(exponent(ns, settled), "%.2f") + " |\n";
   }
+}
+}  // namespace
+
+int runBench(const BenchOptions& o) {
+  checkBenchOptions(o);
+  removeLeftovers(o.out);
+  FiguresByRun fig = measureAll(o);
+  std::string md, csv;
+  writeTables(o, fig, md, csv);
   std::printf("%s", md.c_str());
   const std::string stem = o.scenario == "boxes" ? "bench_boxes" : "bench";
   StagedReport staged(o.out);
