@@ -17,7 +17,7 @@ class PairForces {
   explicit PairForces(const Scene& s) {
     for (const Spring& sp : s.springs)
       links_.push_back({sp.anchored() ? npos : index(s, sp.first), index(s, sp.anchored() ? sp.first : sp.second),
-                          sp.anchor, sp.k, sp.restLength, 0.0});
+                        sp.anchor, sp.k, sp.restLength, 0.0});
     for (const Attraction& a : s.attractions) {
       const std::size_t i = index(s, a.first), j = index(s, a.second);
       links_.push_back({i, j, Vec3::Zero(), 0.0, 0.0, a.G * s.bodies[i].mass * s.bodies[j].mass});

@@ -61,7 +61,9 @@ inline bool checkSceneShapes(const Scene& s, std::string* why, bool acceptRigid2
 /// Object ids shared by the adapters: bodies in scene order, then planes, static spheres, triangles.
 struct ObjectIds {
   explicit ObjectIds(const Scene& s)
-      : bodies(s.bodies.size()), planes(s.planes.size()), spheres(s.staticSpheres.size()),
+      : bodies(s.bodies.size()),
+        planes(s.planes.size()),
+        spheres(s.staticSpheres.size()),
         triangles(s.triangles.size()) {}
   std::size_t plane(std::size_t j) const { return bodies + j; }
   std::size_t sphere(std::size_t j) const { return bodies + planes + j; }

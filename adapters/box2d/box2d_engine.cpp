@@ -40,7 +40,8 @@ constexpr const char* kTextbookSettings =
     "and friction to its pair's scene values and its restitutionThreshold to 0 (instead of Box2D's max, "
     "sqrt(f1 f2), min mixing); sleeping off (SetAllowSleeping(false)); CCD on (default: TOI for dynamic vs "
     "static, no bullets); linear slop 0.005 m, Baumgarte 0.2, TOI Baumgarte 0.75, at most 2 m and pi/2 per step "
-    "(compiled-in defaults; scenes that start over the clamps are refused); F7 as ApplyForceToCenter(-k v) before each Step; "
+    "(compiled-in defaults; scenes that start over the clamps are refused); F7 as ApplyForceToCenter(-k v) before each "
+    "Step; "
     "point force as ApplyForce(F, GetWorldPoint(p), wake) before each Step that starts before its 'until' (F "
     "turned by the body's rotation if given in body axes); Step clears the forces";
 constexpr const char* kDefaultsSettings =
@@ -64,8 +65,8 @@ class PairMaterials final : public b2ContactListener {
   /// Material of the pair of objects `a`, `b` (ObjectIds order).
   const Material& pair(std::size_t a, std::size_t b) const { return index_.pair(nameIds_[a], nameIds_[b]); }
   void PreSolve(b2Contact* contact, const b2Manifold* /*oldManifold*/) override {
-    const Material& m = pair(contact->GetFixtureA()->GetUserData().pointer,
-                             contact->GetFixtureB()->GetUserData().pointer);
+    const Material& m =
+        pair(contact->GetFixtureA()->GetUserData().pointer, contact->GetFixtureB()->GetUserData().pointer);
     contact->SetRestitution(static_cast<float>(m.restitution));  // F11: ε of this pair
     contact->SetFriction(static_cast<float>(m.friction));
     contact->SetRestitutionThreshold(0.0f);  // ε at any approach speed, as in F11 (docs/findings.md)
@@ -107,15 +108,15 @@ class Box2dEngine final : public Engine {
   double defaultsRestitution(const Scene& scene, std::size_t i) const;
 
   EngineProfile profile_;
-  std::string name_;  // the profile name the harness gave it
-  double dt_ = 0.0;                     ///< s
-  std::int64_t steps_ = 0;              ///< steps taken since load; the next one starts at steps_ · dt
-  std::vector<double> k_;               ///< F7 coefficient per body for ApplyForceToCenter, N·s/m (Textbook)
+  std::string name_;        // the profile name the harness gave it
+  double dt_ = 0.0;         ///< s
+  std::int64_t steps_ = 0;  ///< steps taken since load; the next one starts at steps_ · dt
+  std::vector<double> k_;   ///< F7 coefficient per body for ApplyForceToCenter, N·s/m (Textbook)
   std::vector<BodyForce> forces_;
   // Declared before the world, so destroyed after it: the world keeps a pointer to the listener.
   std::unique_ptr<PairMaterials> materials_;
-  std::unique_ptr<b2World> world_;      ///< owns every body and fixture
-  std::vector<b2Body*> bodies_;         ///< scene order
+  std::unique_ptr<b2World> world_;  ///< owns every body and fixture
+  std::vector<b2Body*> bodies_;     ///< scene order
 };
 
 void Box2dEngine::clear() {

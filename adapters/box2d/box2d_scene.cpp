@@ -30,7 +30,8 @@ std::string areaProblem(const std::string& what, double area, double size) {
   char shown[32];
   std::snprintf(shown, sizeof shown, "%.3g", area);
   if (!(area >= least))
-    return what + " has an area of " + shown + " m^2; Box2D computes its mass in float and needs at "
+    return what + " has an area of " + shown +
+           " m^2; Box2D computes its mass in float and needs at "
            "least 10 b2_epsilon = 1.2e-6 m^2 (it asserts area > b2_epsilon)";
   if (!(area >= 1e-4 * size * size))
     return what + " is a sliver (area below 1e-4 of its size squared): Box2D's float hull would degenerate";
@@ -46,8 +47,8 @@ std::string polygonProblem(const Body& b) {
   const std::string what = "polygon '" + b.name + "'";
   if (n < 3) return what + " needs at least 3 vertices";
   if (n > b2_maxPolygonVertices)
-    return what + " has " + std::to_string(n) + " vertices; Box2D allows at most b2_maxPolygonVertices = " +
-           std::to_string(b2_maxPolygonVertices);
+    return what + " has " + std::to_string(n) +
+           " vertices; Box2D allows at most b2_maxPolygonVertices = " + std::to_string(b2_maxPolygonVertices);
   double extent = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 edge = v[(i + 1) % n] - v[i];
@@ -80,8 +81,9 @@ std::string polygonProblem(const Body& b) {
 std::string bodyProblem(const Body& b, double dt) {
   const std::string what = "body '" + b.name + "'";
   if (b.shape == Shape::Particle)
-    return what + " is a particle: Box2D has no point body, and a small circle would still meet the edges at "
-                  "b2_polygonRadius = 0.01 m (use a sphere, box or polygon)";
+    return what +
+           " is a particle: Box2D has no point body, and a small circle would still meet the edges at "
+           "b2_polygonRadius = 0.01 m (use a sphere, box or polygon)";
   if (!(b.mass > 0.0)) return what + " needs mass > 0";
   if (!(b.position.z() == 0.0) || !(b.velocity.z() == 0.0))
     return what + " must lie and move in the xy plane (position z and velocity z = 0) for Box2D";
@@ -91,8 +93,9 @@ std::string bodyProblem(const Body& b, double dt) {
   // Box2D keeps them in float: beyond its range b2Body's constructor asserts (bd->position.IsValid()).
   if (!inFloatRange(b.position) || !inFloatRange(b.velocity) || !inFloatRange(b.mass) ||
       !inFloatRange(b.radius + b.size.norm()))
-    return what + " has a position, velocity, mass or size beyond what Box2D's float holds here (|x| <= 1e30; "
-                  "float overflows at 3.4e38)";
+    return what +
+           " has a position, velocity, mass or size beyond what Box2D's float holds here (|x| <= 1e30; "
+           "float overflows at 3.4e38)";
   // Box2D clamps the motion of one step (b2_common.h:95,100), which would change the scene's physics silently.
   if (!(b.velocity.norm() * dt <= b2_maxTranslation))
     return what + " moves more than b2_maxTranslation = 2 m in one step; Box2D would clamp its speed";
@@ -108,7 +111,8 @@ std::string bodyProblem(const Body& b, double dt) {
 
 std::string staticsProblem(const Scene& s) {
   if (!s.triangles.empty())
-    return "triangle '" + s.triangles[0].name + "': static triangles are 3D surfaces; a 2D Box2D world has none "
+    return "triangle '" + s.triangles[0].name +
+           "': static triangles are 3D surfaces; a 2D Box2D world has none "
            "(use a plane, which becomes an edge)";
   for (const Plane& p : s.planes) {
     if (!(p.normal.z() == 0.0) || !(p.normal.head<2>().norm() > 0.0))
@@ -123,8 +127,7 @@ std::string staticsProblem(const Scene& s) {
 }
 
 std::string sceneProblem(const Scene& s) {
-  if (s.dimension != 2)
-    return "Box2D is a 2D engine and the scene has dimension " + std::to_string(s.dimension);
+  if (s.dimension != 2) return "Box2D is a 2D engine and the scene has dimension " + std::to_string(s.dimension);
   if (!(s.timeStep > 0.0)) return "timeStep must be > 0";
   if (!(s.gravity.z() == 0.0) || !s.gravity.allFinite()) return "gravity must be finite and in the xy plane (z = 0)";
   if (s.hasPairForces())

@@ -76,21 +76,21 @@ class BulletEngine final : public Engine {
   void addBody(const Body& b, double restitution, double friction, double k);
 
   EngineProfile profile_;
-  std::string name_;  // the profile name the harness gave it
-  double dt_ = 0.0;                 ///< s
-  std::int64_t steps_ = 0;          ///< steps taken since load; the next one starts at steps_ · dt
-  std::vector<double> k_;           ///< F7 coefficient per body for applyCentralForce, N·s/m (Textbook)
-  std::vector<BodyForce> forces_;   ///< F18
+  std::string name_;                        // the profile name the harness gave it
+  double dt_ = 0.0;                         ///< s
+  std::int64_t steps_ = 0;                  ///< steps taken since load; the next one starts at steps_ · dt
+  std::vector<double> k_;                   ///< F7 coefficient per body for applyCentralForce, N·s/m (Textbook)
+  std::vector<BodyForce> forces_;           ///< F18
   std::unique_ptr<PairForces> pairForces_;  ///< F8, F9 (both profiles: Bullet has no such force of its own)
-  std::vector<bool> planar_;        ///< per body: a box or polygon (angle tracked, z zeroed)
-  std::vector<UnwrappedAngle> angles_;  ///< per body (spheres keep 0)
+  std::vector<bool> planar_;                ///< per body: a box or polygon (angle tracked, z zeroed)
+  std::vector<UnwrappedAngle> angles_;      ///< per body (spheres keep 0)
   // Members are destroyed bottom-up, but clear() does it explicitly: the world (with its pairs) goes first.
   std::unique_ptr<btDefaultCollisionConfiguration> config_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
   std::unique_ptr<btDbvtBroadphase> broadphase_;
   std::unique_ptr<btSequentialImpulseConstraintSolver> solver_;
   std::unique_ptr<btDiscreteDynamicsWorld> world_;
-  std::vector<std::unique_ptr<btTriangleMesh>> meshes_;      ///< read by the triangle shapes
+  std::vector<std::unique_ptr<btTriangleMesh>> meshes_;  ///< read by the triangle shapes
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
   std::vector<std::unique_ptr<btRigidBody>> statics_;
   std::vector<std::unique_ptr<btRigidBody>> bodies_;  ///< scene order
@@ -186,8 +186,8 @@ void BulletEngine::createWorld(const Vec3& gravity, bool planar) {
   dispatcher_ = std::make_unique<btCollisionDispatcher>(config_.get());
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   solver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
-  world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
-                                                     config_.get());
+  world_ =
+      std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(), config_.get());
   world_->setGravity(toBt(gravity));  // F6; addRigidBody copies it into each dynamic body added later
   if (!textbook()) return;
   btContactSolverInfo& info = world_->getSolverInfo();
@@ -206,8 +206,8 @@ void BulletEngine::addStatics(const Scene& scene, const ObjectMaterials& m) {
   for (std::size_t j = 0; j < scene.planes.size(); ++j) {
     const Vec3 n = scene.planes[j].normal.normalized();
     for (int copy = 0; copy <= (particles ? 1 : 0); ++copy) {
-      shapes_.push_back(std::make_unique<btStaticPlaneShape>(toBt(n), n.dot(scene.planes[j].point) -
-                                                                          copy * kParticleRadius));
+      shapes_.push_back(
+          std::make_unique<btStaticPlaneShape>(toBt(n), n.dot(scene.planes[j].point) - copy * kParticleRadius));
       addStatic(shapes_.back().get(), Vec3::Zero(), m.e[ids.plane(j)], mu(ids.plane(j)), copy == 1);
     }
   }
@@ -236,8 +236,8 @@ void BulletEngine::addStatic(btCollisionShape* shape, const Vec3& origin, double
   btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape);
   info.m_startWorldTransform.setIdentity();
   info.m_startWorldTransform.setOrigin(toBt(origin));
-  info.m_restitution = e;                 // product rule: the pair's ε is this times the body's value
-  if (textbook()) info.m_friction = mu;   // the same for μ
+  info.m_restitution = e;                // product rule: the pair's ε is this times the body's value
+  if (textbook()) info.m_friction = mu;  // the same for μ
   statics_.push_back(std::make_unique<btRigidBody>(info));
   btRigidBody& object = *statics_.back();
   if (textbook()) object.setContactProcessingThreshold(0.0);
@@ -275,8 +275,7 @@ void BulletEngine::addBody(const Body& b, double restitution, double friction, d
   }
   planar_.push_back(planar);
   angles_.emplace_back(planar ? b.angle : 0.0, body.getWorldTransform());
-  world_->addRigidBody(&body, isParticle(b) ? kParticleBit : kSphereBit,
-                       isParticle(b) ? kParticleMask : kSphereMask);
+  world_->addRigidBody(&body, isParticle(b) ? kParticleBit : kSphereBit, isParticle(b) ? kParticleMask : kSphereMask);
   if (textbook()) {
     body.setContactProcessingThreshold(0.0);  // docs/findings.md: no speculative contacts
     body.setActivationState(DISABLE_DEACTIVATION);

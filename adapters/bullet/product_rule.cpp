@@ -51,11 +51,11 @@ class ProductSolver {
   const MaterialIndex& index_;
   double Material::*q_;
   std::vector<Class> cls_;
-  std::vector<std::size_t> classOf_;            ///< per object id
+  std::vector<std::size_t> classOf_;                   ///< per object id
   std::unordered_map<long long, std::size_t> lookup_;  ///< (name id, role) -> class
-  std::vector<Unknown> x_;                      ///< per class
-  std::vector<double> scale_, firstEdge_;       ///< per component: t (NaN while free), the root's first pair value
-  std::vector<double> value_;                   ///< per class
+  std::vector<Unknown> x_;                             ///< per class
+  std::vector<double> scale_, firstEdge_;  ///< per component: t (NaN while free), the root's first pair value
+  std::vector<double> value_;              ///< per class
 };
 
 ProductSolver::ProductSolver(const Scene& s, const MaterialIndex& index, double Material::*q)
@@ -82,7 +82,7 @@ bool ProductSolver::touches(std::size_t i, std::size_t j) const {
   const Class& a = cls_[i];
   const Class& b = cls_[j];
   if (a.role == Role::Static || b.role == Role::Static) return a.role != b.role;  // statics meet bodies only
-  if (a.role == Role::Particle && b.role == Role::Particle) return false;        // points never touch
+  if (a.role == Role::Particle && b.role == Role::Particle) return false;         // points never touch
   return i != j || a.count >= 2;  // a class of spheres meets itself once it has two members
 }
 

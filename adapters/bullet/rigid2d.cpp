@@ -20,7 +20,7 @@ double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x
 
 /// Area, centroid and second moments ∫x² dA, ∫y² dA about the centroid of a counter-clockwise outline.
 struct OutlineMoments {
-  double area = 0.0;        ///< m²
+  double area = 0.0;  ///< m²
   Vec2 centroid = Vec2::Zero();
   double xx = 0.0, yy = 0.0;  ///< m⁴
 };
@@ -99,7 +99,8 @@ std::string bodyProblem(const Body& b, double dt, double margin) {
 
 std::string staticsProblem(const Scene& s) {
   if (!s.triangles.empty())
-    return "triangle '" + s.triangles[0].name + "': static triangles are 3D surfaces; the planar adapter has none "
+    return "triangle '" + s.triangles[0].name +
+           "': static triangles are 3D surfaces; the planar adapter has none "
            "(use a plane)";
   for (const Plane& p : s.planes)
     if (!(p.normal.z() == 0.0) || !(p.normal.head<2>().norm() > 0.0) || !p.point.allFinite())
@@ -112,8 +113,8 @@ std::string staticsProblem(const Scene& s) {
 }  // namespace
 
 std::string rigid2DProblem(const Scene& s, double margin) {
-  if (s.dimension != 2) return "boxes and polygons need a 2D scene, and the scene has dimension " +
-                               std::to_string(s.dimension);
+  if (s.dimension != 2)
+    return "boxes and polygons need a 2D scene, and the scene has dimension " + std::to_string(s.dimension);
   if (!(s.gravity.z() == 0.0) || !s.gravity.allFinite()) return "gravity must be finite and in the xy plane (z = 0)";
   std::unordered_set<std::string> names;
   for (const Body& b : s.bodies) {

@@ -129,8 +129,8 @@ void OdeCollision::addBody(dBodyID body, const Body& b, std::size_t i) {
   dGeomSetBody(g, body);
   setTag(g, i);
   dGeomSetCategoryBits(g, particle ? kParticleBit : kSphereBit);
-  dGeomSetCollideBits(g, particle ? kSphereBit | kStaticForParticlesBit
-                                  : kSphereBit | kParticleBit | kStaticForSpheresBit);
+  dGeomSetCollideBits(
+      g, particle ? kSphereBit | kStaticForParticlesBit : kSphereBit | kParticleBit | kStaticForSpheresBit);
   bodies_.push_back(BodyGeom{g, collisionRadius(b), particle});
 }
 
@@ -171,7 +171,7 @@ void OdeCollision::collidePlanes() {
 void OdeCollision::collidePair(dGeomID a, dGeomID b) {
   dBodyID ba = dGeomGetBody(a);
   dBodyID bb = dGeomGetBody(b);
-  if (!ba && !bb) return;  // two static objects
+  if (!ba && !bb) return;                // two static objects
   dContact contacts[kMaxContacts] = {};  // dContact is plain data and not zeroed otherwise (docs/findings.md)
   const int n = dCollide(a, b, kMaxContacts, &contacts[0].geom, sizeof(dContact));
   if (n == 0) return;

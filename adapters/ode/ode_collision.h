@@ -47,13 +47,13 @@ class OdeCollision {
  private:
   struct PlaneGeom {
     dGeomID geom;
-    Vec3 normal;          ///< unit
-    double offset;        ///< m, normal · point of the (moved-back) plane
+    Vec3 normal;    ///< unit
+    double offset;  ///< m, normal · point of the (moved-back) plane
     bool forParticles;
   };
   struct BodyGeom {
     dGeomID geom;
-    double radius;        ///< m, the engine sphere's
+    double radius;  ///< m, the engine sphere's
     bool particle;
   };
   /// Vertex and index arrays a triangle's dTriMeshData points at (ODE does not copy them).
@@ -73,16 +73,16 @@ class OdeCollision {
 
   bool textbook_;
   MaterialIndex materials_;
-  std::vector<int> nameIds_;             ///< per object id, for materials_
-  std::vector<PlaneGeom> planes_;        ///< outside the space: destroyed by ~OdeCollision
-  std::vector<BodyGeom> bodies_;         ///< scene order
-  std::deque<TriangleArrays> arrays_;    ///< a deque never moves its elements
+  std::vector<int> nameIds_;              ///< per object id, for materials_
+  std::vector<PlaneGeom> planes_;         ///< outside the space: destroyed by ~OdeCollision
+  std::vector<BodyGeom> bodies_;          ///< scene order
+  std::deque<TriangleArrays> arrays_;     ///< a deque never moves its elements
   std::vector<dTriMeshDataID> meshData_;  ///< destroyed after the geoms that use them
   SweepAxes axes_;
   std::unique_ptr<dxSpace, SpaceDeleter> space_;
-  dWorldID world_ = nullptr;             ///< set for one collide() call
+  dWorldID world_ = nullptr;  ///< set for one collide() call
   dJointGroupID group_ = nullptr;
-  std::exception_ptr error_;             ///< first error inside nearCallback, rethrown after dSpaceCollide
+  std::exception_ptr error_;  ///< first error inside nearCallback, rethrown after dSpaceCollide
 };
 
 }  // namespace pba::adapters

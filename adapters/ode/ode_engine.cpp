@@ -93,16 +93,20 @@ bool checkMasses(const Scene& s, std::string* why) {
   for (const Body& b : s.bodies) {
     if (b.mass <= heaviest) continue;
     if (why)
-      *why = "body '" + b.name + "' of " + shortest(b.mass) + " kg is too heavy for ODE's world CFM = " +
-             shortest(kWorldCfm) + " at dt = " + shortest(s.timeStep) +
+      *why = "body '" + b.name + "' of " + shortest(b.mass) +
+             " kg is too heavy for ODE's world CFM = " + shortest(kWorldCfm) + " at dt = " + shortest(s.timeStep) +
              " s: its contacts would give way (ODE takes m CFM / dt <= 1e-4, here m <= " + shortest(heaviest) + " kg)";
     return false;
   }
   return true;
 }
 
-struct WorldDeleter { void operator()(dxWorld* w) const { dWorldDestroy(w); } };
-struct GroupDeleter { void operator()(dxJointGroup* g) const { dJointGroupDestroy(g); } };
+struct WorldDeleter {
+  void operator()(dxWorld* w) const { dWorldDestroy(w); }
+};
+struct GroupDeleter {
+  void operator()(dxJointGroup* g) const { dJointGroupDestroy(g); }
+};
 
 class OdeEngine final : public Engine {
  public:
@@ -126,12 +130,12 @@ class OdeEngine final : public Engine {
   void addBody(const Body& b, std::size_t i, double k);
 
   EngineProfile profile_;
-  std::string name_;  // the profile name the harness gave it
-  double dt_ = 0.0;                    ///< s
-  bool quickStep_ = false;             ///< this scene's stepper: dWorldQuickStep, else dWorldStep
+  std::string name_;        // the profile name the harness gave it
+  double dt_ = 0.0;         ///< s
+  bool quickStep_ = false;  ///< this scene's stepper: dWorldQuickStep, else dWorldStep
   bool loaded_ = false;
-  std::vector<double> k_;              ///< F7 coefficient per body for dBodyAddForce, N·s/m (Textbook)
-  std::vector<dBodyID> bodies_;        ///< scene order; owned by world_
+  std::vector<double> k_;                   ///< F7 coefficient per body for dBodyAddForce, N·s/m (Textbook)
+  std::vector<dBodyID> bodies_;             ///< scene order; owned by world_
   std::unique_ptr<PairForces> pairForces_;  ///< F8, F9 (both profiles)
   // Destroyed bottom-up: contact joints, then the geometry with its space, then the world with its bodies.
   std::unique_ptr<dxWorld, WorldDeleter> world_;
@@ -179,7 +183,7 @@ void OdeEngine::createWorld(const Vec3& gravity) {
   world_.reset(dWorldCreate());
   group_.reset(dJointGroupCreate(0));
   dWorldSetGravity(world_.get(), gravity.x(), gravity.y(), gravity.z());  // F6
-  if (!textbook()) return;  // Defaults: ODE's own world values
+  if (!textbook()) return;                                                // Defaults: ODE's own world values
   dWorldSetCFM(world_.get(), kWorldCfm);
   dWorldSetAutoDisableFlag(world_.get(), 0);  // already ODE's default; stated so a reader need not check
   dWorldSetQuickStepNumIterations(world_.get(), kQuickStepIterations);

@@ -10,10 +10,10 @@ namespace pba {
 
 /// State of one body, in scene order; world frame, centre of mass.
 struct BodyState {
-  Vec3 position = Vec3::Zero();     ///< m
-  Vec3 velocity = Vec3::Zero();     ///< m/s
-  double angle = 0.0;               ///< rad
-  double angularVelocity = 0.0;     ///< rad/s
+  Vec3 position = Vec3::Zero();  ///< m
+  Vec3 velocity = Vec3::Zero();  ///< m/s
+  double angle = 0.0;            ///< rad
+  double angularVelocity = 0.0;  ///< rad/s
 };
 
 class Engine {

@@ -11,10 +11,10 @@ using Vec3 = Eigen::Vector3d;
 }  // namespace pba
 
 /// Contract check in core: stays on in every build of this project (tests rely on it).
-#define PBA_ASSERT(cond)                                                              \
-  do {                                                                                \
-    if (!(cond)) {                                                                    \
+#define PBA_ASSERT(cond)                                                                \
+  do {                                                                                  \
+    if (!(cond)) {                                                                      \
       std::fprintf(stderr, "%s:%d: assertion failed: %s\n", __FILE__, __LINE__, #cond); \
-      std::abort();                                                                   \
-    }                                                                                 \
+      std::abort();                                                                     \
+    }                                                                                   \
   } while (0)

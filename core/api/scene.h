@@ -19,30 +19,30 @@ enum class Shape { Particle, Sphere, Box, Polygon };
 struct Body {
   std::string name;
   Shape shape = Shape::Sphere;
-  double radius = 0.0;              ///< m; 0 for a particle; unused by boxes and polygons
-  Vec2 size = Vec2::Zero();         ///< m, box only: l (along the body's x axis) × h
+  double radius = 0.0;       ///< m; 0 for a particle; unused by boxes and polygons
+  Vec2 size = Vec2::Zero();  ///< m, box only: l (along the body's x axis) × h
   /// Polygon only: the outline in the body frame, counter-clockwise, convex, with its area centroid at the
   /// origin (the loader shifts the given vertices so), so that `position` is the centre of mass G.
   std::vector<Vec2> vertices;
-  double mass = 1.0;                ///< kg, > 0
-  Vec3 position = Vec3::Zero();     ///< m, centre of mass
-  Vec3 velocity = Vec3::Zero();     ///< m/s
-  double angle = 0.0;               ///< rad, about z (boxes and polygons; spheres do not turn)
-  double angularVelocity = 0.0;     ///< rad/s
+  double mass = 1.0;             ///< kg, > 0
+  Vec3 position = Vec3::Zero();  ///< m, centre of mass
+  Vec3 velocity = Vec3::Zero();  ///< m/s
+  double angle = 0.0;            ///< rad, about z (boxes and polygons; spheres do not turn)
+  double angularVelocity = 0.0;  ///< rad/s
 };
 
 /// A static infinite plane through `point` with unit `normal` pointing to the free side (F10).
 struct Plane {
   std::string name;
-  Vec3 point = Vec3::Zero();        ///< m
-  Vec3 normal = Vec3::UnitY();      ///< unit
+  Vec3 point = Vec3::Zero();    ///< m
+  Vec3 normal = Vec3::UnitY();  ///< unit
 };
 
 /// A static sphere (point/sphere collisions; a dynamic sphere meets it at the sum of the radii).
 struct StaticSphere {
   std::string name;
-  Vec3 center = Vec3::Zero();       ///< m
-  double radius = 1.0;              ///< m, > 0
+  Vec3 center = Vec3::Zero();  ///< m
+  double radius = 1.0;         ///< m, > 0
 };
 
 /// A static triangle, one-sided: its free side is the one its normal (b - a) × (c - a) points to.
@@ -54,9 +54,9 @@ struct Triangle {
 
 /// Contact material of one pair of objects (body–body or body–plane), given once per pair.
 struct Material {
-  std::string first, second;        ///< object names (order does not matter)
-  double restitution = 1.0;         ///< ε in [0, 1] (F11)
-  double friction = 0.0;            ///< μ ≥ 0 (core is frictionless in this issue)
+  std::string first, second;  ///< object names (order does not matter)
+  double restitution = 1.0;   ///< ε in [0, 1] (F11)
+  double friction = 0.0;      ///< μ ≥ 0 (core is frictionless in this issue)
 };
 
 /// Whether a body is a 2D rigid body (box or polygon).
@@ -84,8 +84,8 @@ enum class BroadPhaseKind { BruteForce, SweepAndPrune, Grid };
 
 /// Numerical knobs of core that a scene chooses (defaults in the struct, a unit on each field).
 struct SolverSettings {
-  int collisionPasses = 1;                            ///< F16: sweeps over the contact pairs per step, ≥ 1
-  BroadPhaseKind broadPhase = BroadPhaseKind::Grid;   ///< F29; every kind returns the brute-force pair set
+  int collisionPasses = 1;                           ///< F16: sweeps over the contact pairs per step, ≥ 1
+  BroadPhaseKind broadPhase = BroadPhaseKind::Grid;  ///< F29; every kind returns the brute-force pair set
 };
 
 /// What a core profile chooses and a scene never does: the integrator, the form of the formulas and a mistake
@@ -104,12 +104,12 @@ inline bool operator==(const CoreVariant& a, const CoreVariant& b) {
 struct Scene {
   std::string name;
   std::string title;
-  std::string note;                 ///< what the scene teaches, printed in the report
-  int dimension = 3;                ///< 2 or 3
+  std::string note;                      ///< what the scene teaches, printed in the report
+  int dimension = 3;                     ///< 2 or 3
   Vec3 gravity = Vec3(0.0, -9.81, 0.0);  ///< m/s^2 (F6)
-  double timeStep = 1e-3;           ///< s, dt > 0
-  int stepCount = 1000;             ///< steps to run (duration / dt)
-  int sampleEvery = 10;             ///< steps between samples written to trajectory CSVs
+  double timeStep = 1e-3;                ///< s, dt > 0
+  int stepCount = 1000;                  ///< steps to run (duration / dt)
+  int sampleEvery = 10;                  ///< steps between samples written to trajectory CSVs
   std::vector<Body> bodies;
   std::vector<Plane> planes;
   std::vector<StaticSphere> staticSpheres;
@@ -117,10 +117,10 @@ struct Scene {
   std::vector<Material> materials;
   std::vector<LinearDamping> dampings;
   std::vector<PointForce> pointForces;
-  std::vector<Spring> springs;      ///< F8
+  std::vector<Spring> springs;          ///< F8
   std::vector<Attraction> attractions;  ///< F9
-  Material defaultMaterial;         ///< used for pairs without a [[materials]] entry: ε = 1, μ = 0
-  SolverSettings core;              ///< the scene's choices for core (passes, broad phase); CoreVariant the rest
+  Material defaultMaterial;             ///< used for pairs without a [[materials]] entry: ε = 1, μ = 0
+  SolverSettings core;                  ///< the scene's choices for core (passes, broad phase); CoreVariant the rest
 
   /// Material of the pair (a, b), or defaultMaterial.
   const Material& material(const std::string& a, const std::string& b) const;

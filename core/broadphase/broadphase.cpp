@@ -53,8 +53,10 @@ void countingPass(const std::vector<BodyPair>& from, std::size_t n, Key key, std
 void sortPairs(const std::vector<BodyPair>& found, std::size_t n, std::vector<std::size_t>& counts,
                std::vector<BodyPair>& scratch, std::vector<BodyPair>& pairs) {
   // Least significant key first: by j, then stably by i.
-  countingPass(found, n, [](const BodyPair& p) { return p.second; }, counts, scratch);
-  countingPass(scratch, n, [](const BodyPair& p) { return p.first; }, counts, pairs);
+  countingPass(
+      found, n, [](const BodyPair& p) { return p.second; }, counts, scratch);
+  countingPass(
+      scratch, n, [](const BodyPair& p) { return p.first; }, counts, pairs);
 }
 
 }  // namespace pba

@@ -8,8 +8,8 @@ namespace pba {
 /// F29 reference: tests all n(n-1)/2 pairs in (i, j) order, so its output is sorted as it is produced.
 class BruteForce final : public BroadPhase {
  public:
-  void findPairs(const double* x, const double* y, const double* z, const double* r, std::size_t n,
-                 double margin, std::vector<BodyPair>& pairs) override;
+  void findPairs(const double* x, const double* y, const double* z, const double* r, std::size_t n, double margin,
+                 std::vector<BodyPair>& pairs) override;
   std::size_t memoryBytes() const override { return 0; }
 };
 

@@ -14,8 +14,8 @@ namespace pba {
 /// little are re-sorted by insertion in about O(n).
 class SweepAndPrune final : public BroadPhase {
  public:
-  void findPairs(const double* x, const double* y, const double* z, const double* r, std::size_t n,
-                 double margin, std::vector<BodyPair>& pairs) override;
+  void findPairs(const double* x, const double* y, const double* z, const double* r, std::size_t n, double margin,
+                 std::vector<BodyPair>& pairs) override;
   std::size_t memoryBytes() const override;
 
  private:
@@ -28,14 +28,14 @@ class SweepAndPrune final : public BroadPhase {
   void sortByLowerEnd(std::size_t n);
   void sweep(const double* x, const double* y, const double* z, const double* r, std::size_t n, double margin);
 
-  std::vector<double> lo_, hi_;             ///< m, widened x projection of each body (+inf/−inf for outliers)
-  std::vector<std::int32_t> order_;         ///< bodies by (lo, index); reused as the next call's first guess
-  std::vector<double> sortedLo_;            ///< m, lo_ in sweep order
-  std::vector<Slot> slots_;                 ///< bodies in sweep order
-  std::vector<std::int32_t> outliers_;      ///< bodies whose projection is NaN: tested against all
-  std::vector<BodyPair> found_;             ///< pairs before ordering
-  std::vector<std::size_t> counts_;         ///< scratch of sortPairs
-  std::vector<BodyPair> scratch_;           ///< scratch of sortPairs
+  std::vector<double> lo_, hi_;         ///< m, widened x projection of each body (+inf/−inf for outliers)
+  std::vector<std::int32_t> order_;     ///< bodies by (lo, index); reused as the next call's first guess
+  std::vector<double> sortedLo_;        ///< m, lo_ in sweep order
+  std::vector<Slot> slots_;             ///< bodies in sweep order
+  std::vector<std::int32_t> outliers_;  ///< bodies whose projection is NaN: tested against all
+  std::vector<BodyPair> found_;         ///< pairs before ordering
+  std::vector<std::size_t> counts_;     ///< scratch of sortPairs
+  std::vector<BodyPair> scratch_;       ///< scratch of sortPairs
 };
 
 }  // namespace pba

@@ -19,7 +19,7 @@ constexpr double kCellSlack = 1e-5;
 constexpr double kCellsPerBody = 4.0;  // cap on the cell count (padding included), with a floor for tiny scenes
 constexpr double kCellsFloor = 64.0;
 constexpr double kCellsMax = 1073741824.0;  // 2³⁰: keys fit in uint32 and the rounding bound above holds
-constexpr double kUniformSizes = 4.0;  // r_max ≤ 4 mean r: every finite body goes into the grid
+constexpr double kUniformSizes = 4.0;       // r_max ≤ 4 mean r: every finite body goes into the grid
 // Cost estimate for r_cut, in exact tests: per grid body a fixed cost plus the bodies of 14 cells; per large
 // body one per row and one per body of the box its reach covers; the large bodies among themselves.
 constexpr double kCostPerBody = 8.0;
@@ -33,9 +33,7 @@ struct RadiusBins {
 double cellCap(double bodies) { return std::min(kCellsMax, std::max(kCellsFloor, kCellsPerBody * bodies)); }
 
 // Unpadded cells along an axis. An extent that overflowed gets one cell: every body shares it, never wrong.
-double cellsAlong(double extent, double cell) {
-  return std::isfinite(extent) ? std::floor(extent / cell) + 1.0 : 1.0;
-}
+double cellsAlong(double extent, double cell) { return std::isfinite(extent) ? std::floor(extent / cell) + 1.0 : 1.0; }
 
 // Cell width (m) at least `cellMin` (plus slack), enlarged until the cells with padding fit the cap; `cells`
 // receives the unpadded count per axis.

@@ -15,8 +15,8 @@ namespace pba {
 /// scan the cells their reach covers; bodies with non-finite data meet all others. Buffers persist.
 class UniformGrid final : public BroadPhase {
  public:
-  void findPairs(const double* x, const double* y, const double* z, const double* r, std::size_t n,
-                 double margin, std::vector<BodyPair>& pairs) override;
+  void findPairs(const double* x, const double* y, const double* z, const double* r, std::size_t n, double margin,
+                 std::vector<BodyPair>& pairs) override;
   std::size_t memoryBytes() const override;
 
  private:

@@ -10,21 +10,22 @@ namespace pba::rigid2d {
 
 /// F22 contact of a polygon with a plane (a line in 2D).
 struct PlaneContact {
-  bool hit = false;               ///< some vertex is strictly behind the plane
-  Vec2 point = Vec2::Zero();      ///< the deepest vertex; if several vertices are behind, their mean (F26's rule)
-  double depth = 0.0;             ///< m, ≥ 0: how far the deepest vertex is behind
-  int count = 0;                  ///< vertices behind the plane
+  bool hit = false;           ///< some vertex is strictly behind the plane
+  Vec2 point = Vec2::Zero();  ///< the deepest vertex; if several vertices are behind, their mean (F26's rule)
+  double depth = 0.0;         ///< m, ≥ 0: how far the deepest vertex is behind
+  int count = 0;              ///< vertices behind the plane
 };
 /// `normal` is unit and points to the free side; `vertices` are in world coordinates.
 PlaneContact polygonPlaneContact(const std::vector<Vec2>& vertices, const Vec2& planePoint, const Vec2& normal);
 
 /// F24 + F26 contact of two convex polygons A and B.
 struct PolygonContact {
-  bool overlap = false;           ///< the projections overlap on every edge normal by more than 0 (touching: false)
-  Vec2 normal = Vec2::Zero();     ///< unit; the axis of smallest overlap, pointing from B to A (moving A along it separates)
-  double depth = 0.0;             ///< m, the smallest overlap, ≥ 0
-  Vec2 point = Vec2::Zero();      ///< mean of the vertices of A inside B and of B inside A; if there is none (two
-                                  ///< bars crossing), the mean of the points where the edges cross
+  bool overlap = false;  ///< the projections overlap on every edge normal by more than 0 (touching: false)
+  Vec2 normal =
+      Vec2::Zero();    ///< unit; the axis of smallest overlap, pointing from B to A (moving A along it separates)
+  double depth = 0.0;  ///< m, the smallest overlap, ≥ 0
+  Vec2 point = Vec2::Zero();  ///< mean of the vertices of A inside B and of B inside A; if there is none (two
+                              ///< bars crossing), the mean of the points where the edges cross
 };
 /// Both outlines convex, counter-clockwise, in world coordinates.
 PolygonContact polygonContact(const std::vector<Vec2>& a, const std::vector<Vec2>& b);

@@ -21,8 +21,7 @@ bool projectsInsideTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const V
   // The projection is inside when it lies on the inner side of the three edges: each edge × (p − vertex)
   // points along the triangle's normal (same-side test; the component along the normal drops out).
   const Vec3 n = (b - a).cross(c - a);
-  return (b - a).cross(p - a).dot(n) >= 0.0 && (c - b).cross(p - b).dot(n) >= 0.0 &&
-         (a - c).cross(p - c).dot(n) >= 0.0;
+  return (b - a).cross(p - a).dot(n) >= 0.0 && (c - b).cross(p - b).dot(n) >= 0.0 && (a - c).cross(p - c).dot(n) >= 0.0;
 }
 
 }  // namespace pba

@@ -11,8 +11,7 @@
 
 namespace pba {
 
-CoreEngine::CoreEngine(std::string name, CoreVariant variant)
-    : name_(std::move(name)), variant_(variant) {}
+CoreEngine::CoreEngine(std::string name, CoreVariant variant) : name_(std::move(name)), variant_(variant) {}
 
 bool CoreEngine::supports(const Scene& scene, std::string* whyNot) const {
   if (!scene.hasRigid2D()) return true;  // particles and spheres
@@ -20,8 +19,9 @@ bool CoreEngine::supports(const Scene& scene, std::string* whyNot) const {
   const Integrator integrator = variant_.integrator;
   const bool euler = integrator == Integrator::ExplicitEuler || integrator == Integrator::SymplecticEuler;
   if (why.empty() && !euler)
-    why = "boxes and polygons integrate F20/F21 with explicit or semi-implicit Euler only; midpoint and RK4 are "
-          "for particles and spheres";
+    why =
+        "boxes and polygons integrate F20/F21 with explicit or semi-implicit Euler only; midpoint and RK4 are "
+        "for particles and spheres";
   if (why.empty() && variant_.mistake != Mistake::None)
     why = "the mistake models (F11 on the whole velocity, no F12/F15 correction) are for particles and spheres";
   if (why.empty() && scene.hasPairForces()) why = "springs (F8) and attractions (F9) act on particles and spheres";
@@ -49,7 +49,8 @@ void CoreEngine::load(const Scene& scene) {
     bodies_.push_back({b.position, b.velocity, 1.0 / b.mass});
     radius_.push_back(b.radius);
     for (const Plane& p : scene.planes) staticRestitution_.push_back(scene.material(b.name, p.name).restitution);
-    for (const StaticSphere& s : scene.staticSpheres) staticRestitution_.push_back(scene.material(b.name, s.name).restitution);
+    for (const StaticSphere& s : scene.staticSpheres)
+      staticRestitution_.push_back(scene.material(b.name, s.name).restitution);
     for (const Triangle& t : scene.triangles) staticRestitution_.push_back(scene.material(b.name, t.name).restitution);
   }
   explicitPairs_.clear();
@@ -59,7 +60,9 @@ void CoreEngine::load(const Scene& scene) {
       if (scene.bodies[i].name == m.first) a = static_cast<std::int64_t>(i);
       if (scene.bodies[i].name == m.second) b = static_cast<std::int64_t>(i);
     }
-    if (a >= 0 && b >= 0) explicitPairs_[static_cast<std::uint64_t>(std::min(a, b)) << 32 | static_cast<std::uint64_t>(std::max(a, b))] = m.restitution;
+    if (a >= 0 && b >= 0)
+      explicitPairs_[static_cast<std::uint64_t>(std::min(a, b)) << 32 | static_cast<std::uint64_t>(std::max(a, b))] =
+          m.restitution;
   }
   triangleNormals_.clear();
   for (const Triangle& t : scene.triangles) triangleNormals_.push_back(t.normal());
@@ -71,13 +74,14 @@ void CoreEngine::load(const Scene& scene) {
 // F5, one line per phase. The course's loop reads: t += dt; resolve collisions; compute F/m; integrate; display.
 // The same cycle here starts at the forces, so that the state sampled after a step (the display) is the one
 // the collisions corrected; the course's first resolution, before any motion, has nothing to do (the loader
-// refuses bodies that start overlapping or behind a plane). No force here depends on t, so this world keeps no clock for t += dt.
+// refuses bodies that start overlapping or behind a plane). No force here depends on t, so this world keeps no clock
+// for t += dt.
 void CoreEngine::step() {
   if (rigid_) return rigid_->step();
-  rememberPositions();   // x(t), for the plane-crossing test of triangles (F10)
-  computeForces();       // F6–F9 at t (midpoint and RK4 evaluate them at each of their stages instead)
-  integrate();           // F4, semi-implicit Euler, midpoint or RK4: the state at t + dt
-  resolveCollisions();   // F16 passes of: detect (F29, F13, F10), respond (F14, F11), correct positions (F15, F12)
+  rememberPositions();  // x(t), for the plane-crossing test of triangles (F10)
+  computeForces();      // F6–F9 at t (midpoint and RK4 evaluate them at each of their stages instead)
+  integrate();          // F4, semi-implicit Euler, midpoint or RK4: the state at t + dt
+  resolveCollisions();  // F16 passes of: detect (F29, F13, F10), respond (F14, F11), correct positions (F15, F12)
 }
 
 void CoreEngine::rememberPositions() {
@@ -152,8 +156,9 @@ void CoreEngine::respondStatic(std::size_t i, const Vec3& normal, double s, doub
   PointMass& p = bodies_[i];
   // F11 only while approaching: a body already leaving keeps its velocity.
   if (p.velocity.dot(normal) < 0.0) {
-    p.velocity = variant_.mistake == Mistake::WholeVelocityRestitution ? reflectWholeVelocity(p.velocity, restitution)
-                                                               : reflectVelocity(p.velocity, normal, restitution);
+    p.velocity = variant_.mistake == Mistake::WholeVelocityRestitution
+                     ? reflectWholeVelocity(p.velocity, restitution)
+                     : reflectVelocity(p.velocity, normal, restitution);
   }
   if (variant_.mistake == Mistake::NoPositionCorrection) return;
   p.position = correctPosition(p.position, normal, s, restitution);  // F12
@@ -223,8 +228,8 @@ std::string CoreEngine::settings() const {
   s += "; F6 weight, F7 -k v, F8 springs, F9 attraction, evaluated on the whole state at each stage; planes and "
        "static spheres: F10 (behind at t+dt), F11 (approaching only), F12; "
        "triangles: plane crossing then inside test; pairs: F13, F14, F15, " +
-       std::to_string(settings_.collisionPasses) + " pass(es) per step (F16); broad phase: " +
-       kBroad[static_cast<int>(settings_.broadPhase)] +
+       std::to_string(settings_.collisionPasses) +
+       " pass(es) per step (F16); broad phase: " + kBroad[static_cast<int>(settings_.broadPhase)] +
        " (F29); boxes and polygons: F18 moments, F20/F21, planes: F22 contact at the deepest vertex (the mean of "
        "the vertices behind when several are), F23 while approaching, then pushed out along the normal; pairs: "
        "bounding circles then boxes, F24 SAT, F26 contact, F27 while approaching, F28; double precision";

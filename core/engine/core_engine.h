@@ -31,13 +31,13 @@ class CoreEngine final : public Engine {
   std::string settings() const override;
 
  private:
-  void rememberPositions();         // x(t) into previousPositions_
-  bool usesStageForces() const;     // midpoint and RK4 evaluate F6–F9 at their stages, not once per step
-  void computeForces();             // F6–F9 on the state at t into forces_ (Euler schemes)
-  void integrate();                 // F4, semi-implicit, midpoint or RK4
-  void resolveCollisions();         // F16: settings_.collisionPasses sweeps of the two below
-  void resolveBodyPairs();          // F29 broad phase, F13 test, F14 impulse, F15 correction
-  void resolveStaticContacts();     // F10–F12 against planes, static spheres, triangles
+  void rememberPositions();      // x(t) into previousPositions_
+  bool usesStageForces() const;  // midpoint and RK4 evaluate F6–F9 at their stages, not once per step
+  void computeForces();          // F6–F9 on the state at t into forces_ (Euler schemes)
+  void integrate();              // F4, semi-implicit, midpoint or RK4
+  void resolveCollisions();      // F16: settings_.collisionPasses sweeps of the two below
+  void resolveBodyPairs();       // F29 broad phase, F13 test, F14 impulse, F15 correction
+  void resolveStaticContacts();  // F10–F12 against planes, static spheres, triangles
   void respondStatic(std::size_t i, const Vec3& normal, double s, double restitution);  // F11 + F12
   double pairRestitution(std::int32_t i, std::int32_t j) const;
 
@@ -47,17 +47,17 @@ class CoreEngine final : public Engine {
   Scene scene_;
   std::vector<PointMass> bodies_;
   std::vector<double> radius_;
-  ForceField forceField_;                      // F6–F9 on a whole state
-  std::vector<Vec3> forces_;                   // per step, the forces at the start of the step (Euler schemes)
-  RungeKuttaScratch scratch_;                  // stages of the midpoint and RK4 steps
-  std::vector<Vec3> previousPositions_;        // positions at t, for the triangle crossing test (F10)
-  std::vector<Vec3> triangleNormals_;          // unit normals of scene_.triangles, from load()
-  std::vector<double> staticRestitution_;      // [body * statics + k]: planes, then spheres, then triangles
+  ForceField forceField_;                  // F6–F9 on a whole state
+  std::vector<Vec3> forces_;               // per step, the forces at the start of the step (Euler schemes)
+  RungeKuttaScratch scratch_;              // stages of the midpoint and RK4 steps
+  std::vector<Vec3> previousPositions_;    // positions at t, for the triangle crossing test (F10)
+  std::vector<Vec3> triangleNormals_;      // unit normals of scene_.triangles, from load()
+  std::vector<double> staticRestitution_;  // [body * statics + k]: planes, then spheres, then triangles
   std::unordered_map<std::uint64_t, double> explicitPairs_;  // body–body ε given in the scene
   std::unique_ptr<BroadPhase> broadPhase_;
-  std::vector<double> sx_, sy_, sz_;            // broad-phase input (structure of arrays)
+  std::vector<double> sx_, sy_, sz_;  // broad-phase input (structure of arrays)
   std::vector<BodyPair> pairs_;
-  std::unique_ptr<RigidWorld> rigid_;          // set when the scene has boxes or polygons (F17–F28)
+  std::unique_ptr<RigidWorld> rigid_;  // set when the scene has boxes or polygons (F17–F28)
 };
 
 }  // namespace pba

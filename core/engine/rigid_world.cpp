@@ -58,14 +58,16 @@ void RigidWorld::load(const Scene& scene, const SolverSettings& settings, const 
   forces_.clear();
   for (const PointForce& f : scene.pointForces)
     for (std::size_t i = 0; i < n; ++i)
-      if (scene.bodies[i].name == f.body) forces_.push_back({i, f.force, f.point, f.frame == ForceFrame::Body, f.until});
+      if (scene.bodies[i].name == f.body)
+        forces_.push_back({i, f.force, f.point, f.frame == ForceFrame::Body, f.until});
   planePoint_.clear(), planeNormal_.clear(), planeRestitution_.clear();
   for (const Plane& p : scene.planes) {
     planePoint_.push_back(xy(p.point));
     planeNormal_.push_back(xy(p.normal).normalized());
   }
   for (std::size_t i = 0; i < n; ++i)
-    for (const Plane& p : scene.planes) planeRestitution_.push_back(scene.material(scene.bodies[i].name, p.name).restitution);
+    for (const Plane& p : scene.planes)
+      planeRestitution_.push_back(scene.material(scene.bodies[i].name, p.name).restitution);
   explicitPairs_.clear();
   for (const Material& m : scene.materials) {
     std::size_t a = n, b = n;
@@ -93,10 +95,10 @@ double RigidWorld::pairRestitution(std::size_t i, std::size_t j) const {
 // F5, one line per phase, in the order of CoreEngine::step (the course's cycle started at the forces, so that
 // the sampled state is the corrected one).
 void RigidWorld::step() {
-  computeForces();       // F6 weight, F7 damping, point forces and their moments (F18), at t
-  integrate();           // F20, F21 with F4 or semi-implicit Euler: the state at t + dt
-  ++steps_;              // t += dt (t is steps_ dt: a product, no summed round-off)
-  resolveCollisions();   // F16 passes of: detect (F29, F24, F26, F22), respond (F27, F23), correct (F28, push out)
+  computeForces();      // F6 weight, F7 damping, point forces and their moments (F18), at t
+  integrate();          // F20, F21 with F4 or semi-implicit Euler: the state at t + dt
+  ++steps_;             // t += dt (t is steps_ dt: a product, no summed round-off)
+  resolveCollisions();  // F16 passes of: detect (F29, F24, F26, F22), respond (F27, F23), correct (F28, push out)
 }
 
 void RigidWorld::computeForces() {
@@ -123,8 +125,7 @@ void RigidWorld::integrate() {
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     if (variant_.integrator == Integrator::ExplicitEuler)
       rigid2d::stepExplicitEuler(bodies_[i], force_[i], torque_[i], dt);  // F20, F21, F4
-    else
-      rigid2d::stepSymplecticEuler(bodies_[i], force_[i], torque_[i], dt);
+    else rigid2d::stepSymplecticEuler(bodies_[i], force_[i], torque_[i], dt);
     refresh(i);
   }
 }

@@ -30,13 +30,13 @@ class RigidWorld {
     std::size_t body;
     Vec2 force, point;  // N; m, body frame
     bool bodyFrame;
-    double until;       // s
+    double until;  // s
   };
-  void computeForces();      // F6, F7, F18 into force_ and torque_
-  void integrate();          // F20, F21
-  void resolveCollisions();  // F16 passes of the two below
-  void resolvePairs();       // F29, F24, F26, F27, F28
-  void resolvePlanes();      // F22, F23, push out
+  void computeForces();         // F6, F7, F18 into force_ and torque_
+  void integrate();             // F20, F21
+  void resolveCollisions();     // F16 passes of the two below
+  void resolvePairs();          // F29, F24, F26, F27, F28
+  void resolvePlanes();         // F22, F23, push out
   void refresh(std::size_t i);  // world vertices and bounding box of body i after it moved
   double pairRestitution(std::size_t i, std::size_t j) const;
 
@@ -46,16 +46,16 @@ class RigidWorld {
   long long steps_ = 0;  // steps taken
   std::vector<rigid2d::RigidBody> bodies_;
   std::vector<std::vector<Vec2>> local_, world_;  // outlines: body frame, and world frame at the current state
-  std::vector<Vec2> lo_, hi_;                      // world bounding boxes
+  std::vector<Vec2> lo_, hi_;                     // world bounding boxes
   std::vector<double> boundingRadius_, damping_;
   std::vector<AppliedForce> forces_;
   std::vector<Vec2> planePoint_, planeNormal_;
-  std::vector<double> planeRestitution_;           // [body * planes + k]
+  std::vector<double> planeRestitution_;  // [body * planes + k]
   std::unordered_map<std::uint64_t, double> explicitPairs_;
   std::unique_ptr<BroadPhase> broadPhase_;
   std::vector<double> sx_, sy_, sz_;
   std::vector<BodyPair> pairs_;
-  std::vector<Vec2> force_;     // per step: sum of forces (N) and of their moments about G (N m)
+  std::vector<Vec2> force_;  // per step: sum of forces (N) and of their moments about G (N m)
   std::vector<double> torque_;
 };
 

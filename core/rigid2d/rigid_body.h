@@ -9,12 +9,12 @@
 namespace pba::rigid2d {
 
 struct RigidBody {
-  Vec2 position = Vec2::Zero();   ///< G, m
-  Vec2 velocity = Vec2::Zero();   ///< v_G, m/s
-  double angle = 0.0;             ///< θ, rad
-  double angularVelocity = 0.0;   ///< ω, rad/s
-  double invMass = 1.0;           ///< 1/kg
-  double invInertia = 1.0;        ///< 1/(kg m²), 1 / I_G
+  Vec2 position = Vec2::Zero();  ///< G, m
+  Vec2 velocity = Vec2::Zero();  ///< v_G, m/s
+  double angle = 0.0;            ///< θ, rad
+  double angularVelocity = 0.0;  ///< ω, rad/s
+  double invMass = 1.0;          ///< 1/kg
+  double invInertia = 1.0;       ///< 1/(kg m²), 1 / I_G
 };
 
 /// Rotation matrix of angle θ.

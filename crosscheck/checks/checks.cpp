@@ -131,14 +131,15 @@ std::vector<Item> measure(const CheckSpec& c, RunCache& runs, const std::string&
     if (errors.empty()) return {};
     *note = sweepNote(c, errors, s.gravity.norm() > 0.0);
   }
-  const MeasureInput in{c.metric, s,      runs.get(profile), ref,  body, offset, c.dts, errors, stepMap(profile),
-                        note,     failure};
+  const MeasureInput in{c.metric, s,      runs.get(profile), ref,  body,   offset,
+                        c.dts,    errors, stepMap(profile),  note, failure};
   return metric.measure(in);
 }
 
 // Reference items: the reference profile's own measurement, or zeros for a deviation metric.
-std::vector<Item> referenceItems(const CheckSpec& c, RunCache& runs, std::size_t body, const std::vector<Item>& measured,
-                                 const std::vector<double>& offset, std::string* failure) {
+std::vector<Item> referenceItems(const CheckSpec& c, RunCache& runs, std::size_t body,
+                                 const std::vector<Item>& measured, const std::vector<double>& offset,
+                                 std::string* failure) {
   if (!c.expected.empty() || metricDef(c.metric).runs == MetricRuns::Deviation) {
     std::vector<Item> ref = measured;
     for (Item& it : ref) it.value = c.expected.empty() ? 0.0 : kNaN;  // expected is evaluated per item
@@ -157,7 +158,8 @@ std::vector<Item> select(const CheckSpec& c, std::vector<Item> items) {
   if (c.quantities.empty()) return items;
   std::vector<Item> out;
   for (Item& it : items)
-    if (std::find(c.quantities.begin(), c.quantities.end(), it.label) != c.quantities.end()) out.push_back(std::move(it));
+    if (std::find(c.quantities.begin(), c.quantities.end(), it.label) != c.quantities.end())
+      out.push_back(std::move(it));
   return out;
 }
 
@@ -165,7 +167,8 @@ Row baseRow(const SceneFile& file, const CheckSpec& c, std::size_t index, const 
   Row row;
   row.scene = file.scene.name;
   row.engine = profile;
-  row.check = c.metric + (c.body.empty() ? std::string(" ") : "(" + c.body + ") ") + (c.mode == CheckMode::Differ ? "differs from " : "vs ") +
+  row.check = c.metric + (c.body.empty() ? std::string(" ") : "(" + c.body + ") ") +
+              (c.mode == CheckMode::Differ ? "differs from " : "vs ") +
               (c.reference.empty() ? "expected" : c.reference);
   row.checkIndex = index;
   row.measured = row.reference = row.deviation = row.tolerance = kNaN;
@@ -188,7 +191,8 @@ void addNote(Row& row, const std::string& text) { row.note += (row.note.empty() 
 void judgeItem(Row& row, const CheckSpec& c, const Item* m, const Item* r, std::map<std::string, double> vars,
                bool informational) {
   for (const Item* it : {m, r}) {  // the reference's quantities win (v_impact of the exact motion)
-    if (it) for (const auto& [key, value] : it->vars) vars[key] = value;
+    if (it)
+      for (const auto& [key, value] : it->vars) vars[key] = value;
   }
   std::string why;
   if (r && c.expected.empty()) row.reference = r->value;
@@ -218,7 +222,8 @@ std::vector<Row> rowsAt(const SceneFile& file, std::size_t index, RunCache& runs
   Row base = baseRow(file, c, index, profile);
   const Trajectory& tr = runs.get(profile);
   const bool divergenceExpected = metricDef(c.metric).judgesDivergence && tr.status == RunStatus::Diverged;
-  if (!tr.ok() && !divergenceExpected) return base.verdict = statusVerdict(tr.status), base.note = tr.message, std::vector<Row>{base};
+  if (!tr.ok() && !divergenceExpected)
+    return base.verdict = statusVerdict(tr.status), base.note = tr.message, std::vector<Row>{base};
   std::string note = divergenceExpected ? tr.message : std::string(), failure;
   const std::vector<double> offset = offsetSamples(c, s, body, tr, &failure);
   if (!failure.empty()) {  // the offset is not a value: the check cannot be judged
@@ -233,7 +238,8 @@ std::vector<Row> rowsAt(const SceneFile& file, std::size_t index, RunCache& runs
   if (n == 0) {  // nothing to compare is a failure of the check, never a silent pass
     base.verdict = informational ? Verdict::Info : Verdict::Fail;
     base.note = "the metric found nothing to measure (" + std::to_string(meas.size()) + " measured item(s), " +
-                std::to_string(ref.size()) + " reference item(s)" + (c.until > 0 ? ", window until " + std::to_string(c.until) + " s" : "") + ")";
+                std::to_string(ref.size()) + " reference item(s)" +
+                (c.until > 0 ? ", window until " + std::to_string(c.until) + " s" : "") + ")";
     return {base};
   }
   const std::map<std::string, double> vars = sceneQuantities(s, body, s.timeStep);
@@ -244,8 +250,12 @@ std::vector<Row> rowsAt(const SceneFile& file, std::size_t index, RunCache& runs
     const Item* r = k < ref.size() ? &ref[k] : nullptr;
     const Item* m = k < meas.size() ? &meas[k] : nullptr;
     row.quantity = r ? r->label : (m ? m->label : "item_" + std::to_string(k + 1));
-    if (!m) row.note = "the profile produced " + std::to_string(meas.size()) + " item(s), the check needs " + std::to_string(n);
-    if (!r) row.note = "the reference produced " + std::to_string(ref.size()) + " item(s), the check needs " + std::to_string(n);
+    if (!m)
+      row.note =
+          "the profile produced " + std::to_string(meas.size()) + " item(s), the check needs " + std::to_string(n);
+    if (!r)
+      row.note =
+          "the reference produced " + std::to_string(ref.size()) + " item(s), the check needs " + std::to_string(n);
     judgeItem(row, c, m, r, vars, informational);
     rows.push_back(row);
   }

@@ -16,7 +16,7 @@ struct Row {
   double measured = 0.0, reference = 0.0, deviation = 0.0, tolerance = 0.0;  ///< NaN when not measured
   std::string unit;
   Verdict verdict = Verdict::Pass;  ///< a row verdict: pass, fail, info, n/a, error, diverged
-  std::string note;      ///< why n/a, the error, or extra detail
+  std::string note;                 ///< why n/a, the error, or extra detail
   std::size_t checkIndex = 0;
 };
 

@@ -17,8 +17,8 @@ struct BenchOptions {
   std::vector<int> sizes = {1000, 10000, 100000};
   /// core:grid, core:sap, core:brute (core-symplectic with that broad phase), and profiles bench may compare
   std::vector<std::string> engines = defaultBenchEngines();
-  int steps = 20;            ///< measured steps per phase
-  int bruteMax = 10000;      ///< brute force is O(N²): not run above this N
+  int steps = 20;        ///< measured steps per phase
+  int bruteMax = 10000;  ///< brute force is O(N²): not run above this N
   std::string out = "reports";
   std::string scenario = "spheres";  ///< "spheres" (3D, vs Bullet) or "boxes" (2D rigid boxes, vs Box2D)
 };

@@ -17,10 +17,10 @@
 
 #include "crosscheck/cli/bench.h"
 #include "crosscheck/cli/verify.h"
+#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/report/report.h"
 #include "crosscheck/report/report_folder.h"
 #include "crosscheck/run/number_format.h"
-#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/scene/loader.h"
 #include "crosscheck/scene/suite.h"
 #include "crosscheck/workers/parallel.h"
@@ -51,8 +51,8 @@ int listCommand(const std::string& scenesDir) {
   }
   std::cout << "profiles:\n";
   for (const std::string& p : profileNames()) {
-    std::cout << "  " << p << (profileBuilt(p) ? "" : "  (not built)") << (profileInfo(p).informational() ? "  [informational]" : "")
-              << "\n";
+    std::cout << "  " << p << (profileBuilt(p) ? "" : "  (not built)")
+              << (profileInfo(p).informational() ? "  [informational]" : "") << "\n";
   }
   return 0;
 }
@@ -113,7 +113,8 @@ CLI::App* addRunCommand(CLI::App& app, RunArgs& a) {
   run->add_option("-j,--jobs", a.options.jobs, "cases run at once, each in its own worker process")
       ->check(CLI::Validator(
           [](std::string& v) {
-            return v.find_first_not_of("0123456789") == std::string::npos && v.find_first_not_of('0') != std::string::npos
+            return v.find_first_not_of("0123456789") == std::string::npos &&
+                           v.find_first_not_of('0') != std::string::npos
                        ? std::string()
                        : "must be at least 1, found " + v;
           },
@@ -125,7 +126,8 @@ CLI::App* addRunCommand(CLI::App& app, RunArgs& a) {
 }
 
 CLI::App* addBenchCommand(CLI::App& app, BenchOptions& o) {
-  CLI::App* bench = app.add_subcommand("bench", "cost per body per step of each engine on N spheres in a box, or N 2D boxes in a container");
+  CLI::App* bench = app.add_subcommand(
+      "bench", "cost per body per step of each engine on N spheres in a box, or N 2D boxes in a container");
   // Their values are checked by checkBenchOptions (plain messages, every problem at once), not by CLI11.
   bench->add_option("--sizes", o.sizes, "numbers of bodies, 1 to 1000000")->delimiter(',')->capture_default_str();
   bench->add_option("--engines", o.engines, "core:grid core:sap core:brute bullet ode box2d")->delimiter(',');
@@ -138,7 +140,8 @@ CLI::App* addBenchCommand(CLI::App& app, BenchOptions& o) {
 }
 
 CLI::App* addVerifyCommand(CLI::App& app, VerifyOptions& o) {
-  CLI::App* verify = app.add_subcommand("verify", "grade a trajectory CSV written by your own solver against a scene's checks");
+  CLI::App* verify =
+      app.add_subcommand("verify", "grade a trajectory CSV written by your own solver against a scene's checks");
   verify->add_option("--scene", o.scene, "scene name or path to a .toml file")->required();
   verify->add_option("--trajectory", o.trajectory, "CSV with columns t,body,x,y (optional z,vx,vy,vz,angle,omega)")
       ->required();
@@ -151,9 +154,9 @@ CLI::App* addVerifyCommand(CLI::App& app, VerifyOptions& o) {
 int badCommandLine(CLI::App& app, const CLI::ParseError& e) {
   const std::vector<std::string> rest = app.remaining();
   if (app.get_subcommands().empty() && !rest.empty() && rest.front().rfind("-", 0) != 0)
-    std::cerr << "(command line):1:1: unknown command '" << rest.front() << "'; the commands are list, run, bench and verify\n";
-  else
-    std::cerr << "(command line):1:1: " << e.what() << "\n";
+    std::cerr << "(command line):1:1: unknown command '" << rest.front()
+              << "'; the commands are list, run, bench and verify\n";
+  else std::cerr << "(command line):1:1: " << e.what() << "\n";
   std::cerr << "crosscheck: bad input, nothing was run or written\n";
   return 4;
 }

@@ -35,8 +35,7 @@ const std::string& withMistake(const std::string& as, Mistake mistake) {
 std::string verifyChoices() {
   const std::vector<std::string> names = profilesFor(kVerifyAs);
   std::string s;
-  for (std::size_t i = 0; i < names.size(); ++i)
-    s += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  for (std::size_t i = 0; i < names.size(); ++i) s += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
   return s;
 }
 
@@ -71,18 +70,22 @@ std::vector<HintModel> hintModels(const std::string& as) {
   const CoreVariant printedForms{Integrator::ExplicitEuler, FormulaVariant::Printed};
   return {
       {as, "your trajectory follows the course's scheme (" + as + ") closely; the difference is in a detail"},
-      {o, explicitEuler ? "your positions move with the NEW velocity (x += v_new dt, semi-implicit Euler); the "
-                         "course's F4 moves them with the old one: x += v_old dt, then v += F/m dt (or grade it "
-                         "with --as core-symplectic)"
-                       : "your positions move with the OLD velocity (F4, explicit Euler: x += v_old dt); "
-                         "semi-implicit Euler updates v first and moves x with the new v (or grade it with --as core)"},
-      {coreProfileName(printedForms), "you used a formula as printed where docs/formulas.md corrects it (F14 applied to separating "
-                       "spheres, F15 along N/(N.N), F23/F27 omega += PG x jN, F28's mass weights swapped)"},
-      {withMistake(as, Mistake::NoPositionCorrection), "no position correction after the impulse (F12 for planes, F15 or F28 for pairs): the "
-                              "body stays behind the plane, or inside the other body, until its velocity carries it out"},
-      {withMistake(as, Mistake::WholeVelocityRestitution), "restitution on the wrong component: F11 reverses and scales only the normal "
-                                  "velocity, v_new = v_T - e v_N; reversing the whole velocity also turns the "
-                                  "tangential motion back"},
+      {o, explicitEuler
+              ? "your positions move with the NEW velocity (x += v_new dt, semi-implicit Euler); the "
+                "course's F4 moves them with the old one: x += v_old dt, then v += F/m dt (or grade it "
+                "with --as core-symplectic)"
+              : "your positions move with the OLD velocity (F4, explicit Euler: x += v_old dt); "
+                "semi-implicit Euler updates v first and moves x with the new v (or grade it with --as core)"},
+      {coreProfileName(printedForms),
+       "you used a formula as printed where docs/formulas.md corrects it (F14 applied to separating "
+       "spheres, F15 along N/(N.N), F23/F27 omega += PG x jN, F28's mass weights swapped)"},
+      {withMistake(as, Mistake::NoPositionCorrection),
+       "no position correction after the impulse (F12 for planes, F15 or F28 for pairs): the "
+       "body stays behind the plane, or inside the other body, until its velocity carries it out"},
+      {withMistake(as, Mistake::WholeVelocityRestitution),
+       "restitution on the wrong component: F11 reverses and scales only the normal "
+       "velocity, v_new = v_T - e v_N; reversing the whole velocity also turns the "
+       "tangential motion back"},
   };
 }
 
@@ -98,10 +101,10 @@ double rmsDistance(const Trajectory& a, const Trajectory& b) {
 namespace {
 /// The models of hintModels() nearest to a run (RMS distance of positions), for the hints of failed checks.
 struct NearestModel {
-  std::string engine, cause;                                 // the nearest, and what it says about a solver
+  std::string engine, cause;                                  // the nearest, and what it says about a solver
   double distance = std::numeric_limits<double>::infinity();  // its distance, m
-  double asDistance = kNaN;                                  // the distance to the scheme the solver claims
-  std::vector<std::pair<std::string, double>> distances;     // every model's, in the order of hintModels()
+  double asDistance = kNaN;                                   // the distance to the scheme the solver claims
+  std::vector<std::pair<std::string, double>> distances;      // every model's, in the order of hintModels()
 };
 
 NearestModel nearestModel(const Scene& scene, const Trajectory& mine, const std::string& as) {
@@ -121,14 +124,15 @@ bool printCheck(std::ostream& out, std::size_t i, const CheckSpec& c, bool shows
                 int& skipped) {
   out << "\ncheck " << i + 1 << ": " << c.metric << (c.body.empty() ? "" : " of " + c.body) << " "
       << (c.mode == CheckMode::Differ ? "must differ from " : "against ")
-      << (c.reference.empty() ? c.expected : c.reference) << (c.until > 0 ? " (up to t = " + formatNumber(c.until) + " s)" : "")
-      << ", tolerance " << c.tolerance << (shows ? " [shown, not judged]" : "") << "\n  why: " << c.why << "\n";
+      << (c.reference.empty() ? c.expected : c.reference)
+      << (c.until > 0 ? " (up to t = " + formatNumber(c.until) + " s)" : "") << ", tolerance " << c.tolerance
+      << (shows ? " [shown, not judged]" : "") << "\n  why: " << c.why << "\n";
   bool checkFailed = false;
   for (const Row& r : rows) {
-    out << "  " << verdictText(r.verdict) << "  " << r.quantity << ": measured " << formatNumber(r.measured) << ", reference "
-        << formatNumber(r.reference) << ", deviation " << formatNumber(r.deviation) << ", tolerance "
-        << formatNumber(r.tolerance) << (r.unit.empty() ? "" : " " + r.unit) << (r.note.empty() ? "" : " (" + r.note + ")")
-        << "\n";
+    out << "  " << verdictText(r.verdict) << "  " << r.quantity << ": measured " << formatNumber(r.measured)
+        << ", reference " << formatNumber(r.reference) << ", deviation " << formatNumber(r.deviation) << ", tolerance "
+        << formatNumber(r.tolerance) << (r.unit.empty() ? "" : " " + r.unit)
+        << (r.note.empty() ? "" : " (" + r.note + ")") << "\n";
     if (isFailure(r.verdict)) checkFailed = true;
     if (r.verdict == Verdict::NotApplicable) ++skipped;
   }
@@ -139,10 +143,9 @@ bool printCheck(std::ostream& out, std::size_t i, const CheckSpec& c, bool shows
 /// expects; else what the check's metric usually means.
 void printHint(std::ostream& out, const NearestModel& n, const CheckSpec& c, const std::string& as) {
   if (n.engine != as && n.distance < 0.5 * n.asDistance)
-    out << "  hint: " << n.cause << " (your run is " << formatDistance(n.distance) << " m RMS from " << n.engine
-        << ", " << formatDistance(n.asDistance) << " m from " << as << ")\n";
-  else
-    out << "  hint: " << metricHint(c.metric) << "\n";
+    out << "  hint: " << n.cause << " (your run is " << formatDistance(n.distance) << " m RMS from " << n.engine << ", "
+        << formatDistance(n.asDistance) << " m from " << as << ")\n";
+  else out << "  hint: " << metricHint(c.metric) << "\n";
 }
 }  // namespace
 

@@ -12,8 +12,8 @@
 namespace pba::crosscheck {
 
 struct VerifyOptions {
-  std::string scene;              ///< a scene name of the suite, or a path to a .toml file
-  std::string trajectory;         ///< the CSV written by the solver under test (trajectory_csv.h)
+  std::string scene;       ///< a scene name of the suite, or a path to a .toml file
+  std::string trajectory;  ///< the CSV written by the solver under test (trajectory_csv.h)
   /// The profile whose checks judge it: one the registry marks kVerifyAs (core, F4, by default; or core-symplectic).
   std::string as = profilesFor(kVerifyAs).front();
   std::string scenesDir;
@@ -21,8 +21,8 @@ struct VerifyOptions {
 
 /// A model of what the solver under test may have done: a core profile, or core with a classic mistake.
 struct HintModel {
-  std::string engine;             ///< a profile or hint model of the registry, e.g. core-symplectic, core+no-correction
-  std::string cause;              ///< the hint printed when the trajectory is closest to this model
+  std::string engine;  ///< a profile or hint model of the registry, e.g. core-symplectic, core+no-correction
+  std::string cause;   ///< the hint printed when the trajectory is closest to this model
 };
 
 /// The models compared with the trajectory when `as` is the profile it should match.

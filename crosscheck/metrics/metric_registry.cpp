@@ -120,14 +120,16 @@ const std::vector<MetricDef>& metricRegistry() {
       Entry("max_depth", kBody, {"max_depth"}, {"t", "k"}, deepest),
       Entry("time_to_rest", kBody, {"time_to_rest"}, {"t", "k", "v_rest"}, rest).hinting(H::PositionCorrection),
       Entry("trajectory", kBody, {"max_deviation", "rms_deviation"}, {"t", "k"}, deviation)
-          .deviation("m along g").hinting(H::Integration),
+          .deviation("m along g")
+          .hinting(H::Integration),
       Entry("energy_drift", kBody, {"energy_change"}, {"t", "k", "m", "v_impact"}, bodyEnergy).hinting(H::Integration),
       Entry("convergence_order", kBody, {"order"}, {}, order).sweep(3, false),  // an order needs two error ratios
       Entry("error_sign", kBody, {"sign_dt_<dt>"}, {"dt"}, signs).sweep(1, true),
       Entry("final_velocity", kBody, {"vx", "vy", "vz"}, {"t"}, velocity).rigid({"omega"}).hinting(H::PairImpulse),
       Entry("final_direction", kBody, {"angle"}, {"t"}, direction),
       Entry("rebound_velocity", kBody, {"vx", "vy", "vz", "speed"}, {"t", "v_impact"}, rebound)
-          .rigid({"omega"}).hinting(H::Bounce),
+          .rigid({"omega"})
+          .hinting(H::Bounce),
       Entry("angle", kBody, {"max_angle_deviation"}, {"t", "k"}, angleOff).deviation("rad").hinting(H::Integration),
       Entry("rest_tilt", kBody, {"rest_tilt"}, {"t", "k"}, tilt),
       Entry("displacement", kBody, {"dx", "dy", "dz"}, {"t"}, moved).rigid({"d_angle"}),

@@ -29,15 +29,15 @@ enum class MetricHint { None, Bounce, PositionCorrection, Integration, PairImpul
 struct MeasureInput {
   const std::string& metric;
   const Scene& scene;
-  const Trajectory& run;             ///< the profile's run at the scene's dt
-  const Trajectory* reference;       ///< MetricRuns::Deviation: the reference profile's run
-  std::size_t body;                  ///< the check's body (0 for a scene-wide metric)
-  const std::vector<double>& offset; ///< Deviation: the expected offset at each sample (empty: none)
-  const std::vector<double>& dts;    ///< DtSweep: the time steps, and the final error at each
+  const Trajectory& run;              ///< the profile's run at the scene's dt
+  const Trajectory* reference;        ///< MetricRuns::Deviation: the reference profile's run
+  std::size_t body;                   ///< the check's body (0 for a scene-wide metric)
+  const std::vector<double>& offset;  ///< Deviation: the expected offset at each sample (empty: none)
+  const std::vector<double>& dts;     ///< DtSweep: the time steps, and the final error at each
   const std::vector<double>& sweepErrors;
-  OneStep step;                      ///< one step of the profile (stability_limit); empty for a closed form
-  std::string* note;                 ///< extra detail for the rows
-  std::string* failure;              ///< why nothing could be measured
+  OneStep step;          ///< one step of the profile (stability_limit); empty for a closed form
+  std::string* note;     ///< extra detail for the rows
+  std::string* failure;  ///< why nothing could be measured
 };
 using MeasureFunction = std::vector<Item> (*)(const MeasureInput&);
 

@@ -62,8 +62,8 @@ std::vector<Item> apexHeights(const Trajectory& tr, const HeightFrame& f, std::s
     // The highest of samples i-1, i is the centre of the three-point parabola.
     const std::size_t c = f.height(tr.at(i - 1, body)) >= f.height(tr.at(i, body)) ? i - 1 : i;
     if (c == 0 || c + 1 >= n) continue;
-    const double peak = parabolaPeak(f.height(tr.at(c - 1, body)), f.height(tr.at(c, body)),
-                                     f.height(tr.at(c + 1, body)));
+    const double peak =
+        parabolaPeak(f.height(tr.at(c - 1, body)), f.height(tr.at(c, body)), f.height(tr.at(c + 1, body)));
     Item it = item("apex_" + std::to_string(out.size() + 1), peak, "m", tr.time(c), out.size() + 1);
     it.vars["v_impact"] = vImpact;
     out.push_back(it);

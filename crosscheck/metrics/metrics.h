@@ -12,9 +12,9 @@ namespace pba::crosscheck {
 
 /// One measured number with the quantities its tolerance may use (v_impact, t, k, ...).
 struct Item {
-  std::string label;                  ///< e.g. "apex_2"
+  std::string label;  ///< e.g. "apex_2"
   double value = 0.0;
-  std::string unit;                   ///< "m", "s", "J", "1"
+  std::string unit;  ///< "m", "s", "J", "1"
   std::map<std::string, double> vars;
 };
 

@@ -13,7 +13,9 @@
 
 namespace pba::crosscheck {
 namespace {
-Item item(const std::string& label, double value, const char* unit, double t) { return Item{label, value, unit, {{"t", t}}}; }
+Item item(const std::string& label, double value, const char* unit, double t) {
+  return Item{label, value, unit, {{"t", t}}};
+}
 
 std::vector<Item> components(const Vec3& v, double t, bool withSpeed) {
   std::vector<Item> out = {item("vx", v.x(), "m/s", t), item("vy", v.y(), "m/s", t), item("vz", v.z(), "m/s", t)};
@@ -132,8 +134,7 @@ std::vector<Item> maxPenetration(const Trajectory& tr, const Scene& scene) {
       r[i] = 0.0;
       for (const Vec2& v : outline(b)) r[i] = std::max(r[i], v.norm());  // bounding circle for the broad phase
       for (const Plane& pl : scene.planes)
-        for (const Vec2& v : world[i])
-          worst = std::max(worst, -((Vec3(v.x(), v.y(), 0.0) - pl.point).dot(pl.normal)));
+        for (const Vec2& v : world[i]) worst = std::max(worst, -((Vec3(v.x(), v.y(), 0.0) - pl.point).dot(pl.normal)));
       continue;
     }
     for (const Plane& pl : scene.planes) worst = std::max(worst, r[i] - (p - pl.point).dot(pl.normal));

@@ -14,9 +14,9 @@ enum class RunStatus { Ok, NotApplicable, NotBuilt, Diverged, Error };
 struct Trajectory {
   std::string profile;
   RunStatus status = RunStatus::Ok;
-  std::string message;            ///< why n/a, the error, or "diverged at step k (t = …)"
-  std::string settings;           ///< the engine's settings line
-  double dt = 0.0;                ///< s
+  std::string message;   ///< why n/a, the error, or "diverged at step k (t = …)"
+  std::string settings;  ///< the engine's settings line
+  double dt = 0.0;       ///< s
   std::size_t bodyCount = 0;
   std::vector<BodyState> states;  ///< (steps + 1) × bodyCount, step-major; step 0 is the initial state
 

@@ -15,9 +15,9 @@ namespace pba::crosscheck {
 /// Event-exact bounce sequence of a point in 1D: height s(t) ≥ 0 above a plane, acceleration a (< 0 to fall).
 struct BounceSequence {
   double s0 = 0.0, u0 = 0.0, a = 0.0, e = 1.0;
-  std::vector<double> impactTimes;   ///< s, every impact up to the horizon (or the Zeno limit)
-  std::vector<double> outSpeeds;     ///< m/s, normal speed just after each impact (ε times the incoming)
-  double restTime = -1.0;            ///< s, Zeno limit t_k + 2 ε u_k / (|a| (1 - ε)); < 0 if none before horizon
+  std::vector<double> impactTimes;  ///< s, every impact up to the horizon (or the Zeno limit)
+  std::vector<double> outSpeeds;    ///< m/s, normal speed just after each impact (ε times the incoming)
+  double restTime = -1.0;           ///< s, Zeno limit t_k + 2 ε u_k / (|a| (1 - ε)); < 0 if none before horizon
   /// Builds the sequence up to `horizon` seconds.
   static BounceSequence build(double s0, double u0, double a, double e, double horizon);
   /// Height and normal velocity at time t.
@@ -41,9 +41,9 @@ class AnalyticEngine final : public Engine {
  private:
   std::string name_;
   struct Track {
-    int plane = -1;            // the one plane this body can hit, or -1
-    BounceSequence bounce;     // normal motion against that plane
-    double offset = 0.0;       // height of the centre above the body's lowest point (radius, or a flat box's h/2)
+    int plane = -1;         // the one plane this body can hit, or -1
+    BounceSequence bounce;  // normal motion against that plane
+    double offset = 0.0;    // height of the centre above the body's lowest point (radius, or a flat box's h/2)
   };
   // Which closed form a scene of boxes and polygons takes: none (n/a), the flat drop, or the events.
   enum class RigidMode { None, Flat, Events };

@@ -16,7 +16,9 @@ namespace {
 constexpr double kNone = std::numeric_limits<double>::infinity();
 enum Kind { kPair = 0, kPlane = 1, kSphere = 2, kTriangle = 3 };
 
-Vec3 ballistic(const BodyState& s, const Vec3& g, double tau) { return s.position + s.velocity * tau + 0.5 * tau * tau * g; }
+Vec3 ballistic(const BodyState& s, const Vec3& g, double tau) {
+  return s.position + s.velocity * tau + 0.5 * tau * tau * g;
+}
 
 // First τ ≥ 0 with s0 + u τ + ½ a τ² = 0 while moving to s < 0; kNone if none (touching and approaching is 0).
 double quadraticContact(double s0, double u, double a) {
@@ -90,19 +92,22 @@ double EventSimulation::nextEvent(const Snapshot& s, double horizon, int* kind, 
     const double r = sc.bodies[i].radius;
     for (std::size_t j = i + 1; j < s.bodies.size(); ++j) {
       if (r == 0.0 && sc.bodies[j].radius == 0.0) continue;  // two points never meet
-      consider(pairContact(s.bodies[j].position - bi.position, s.bodies[j].velocity - bi.velocity, r + sc.bodies[j].radius),
-               kPair, i, j);
+      consider(
+          pairContact(s.bodies[j].position - bi.position, s.bodies[j].velocity - bi.velocity, r + sc.bodies[j].radius),
+          kPair, i, j);
     }
     for (std::size_t k = 0; k < sc.planes.size(); ++k) {
       const Plane& p = sc.planes[k];
-      consider(quadraticContact((bi.position - p.point).dot(p.normal) - r, bi.velocity.dot(p.normal), sc.gravity.dot(p.normal)),
+      consider(quadraticContact((bi.position - p.point).dot(p.normal) - r, bi.velocity.dot(p.normal),
+                                sc.gravity.dot(p.normal)),
                kPlane, i, k);
     }
     for (std::size_t k = 0; k < sc.triangles.size(); ++k) {  // the plane's crossing, then the inside test
       const Triangle& t = sc.triangles[k];
       const Vec3 n = t.normal();
       const double tau = quadraticContact((bi.position - t.a).dot(n) - r, bi.velocity.dot(n), sc.gravity.dot(n));
-      if (tau != kNone && projectsInsideTriangle(ballistic(bi, sc.gravity, tau), t.a, t.b, t.c)) consider(tau, kTriangle, i, k);
+      if (tau != kNone && projectsInsideTriangle(ballistic(bi, sc.gravity, tau), t.a, t.b, t.c))
+        consider(tau, kTriangle, i, k);
     }
     for (std::size_t k = 0; k < sc.staticSpheres.size(); ++k) {
       const StaticSphere& ss = sc.staticSpheres[k];
@@ -145,15 +150,17 @@ void EventSimulation::apply(Snapshot& s, int kind, std::size_t a, std::size_t b)
     return;
   }
   const bool plane = kind == kPlane, triangle = kind == kTriangle;
-  const Vec3 n = plane ? sc.planes[b].normal
-                       : (triangle ? sc.triangles[b].normal() : Vec3((p.position - sc.staticSpheres[b].center).normalized()));
+  const Vec3 n =
+      plane ? sc.planes[b].normal
+            : (triangle ? sc.triangles[b].normal() : Vec3((p.position - sc.staticSpheres[b].center).normalized()));
   const std::string& other = plane ? sc.planes[b].name : (triangle ? sc.triangles[b].name : sc.staticSpheres[b].name);
   const double e = sc.material(sc.bodies[a].name, other).restitution;
   p.velocity -= (1.0 + e) * p.velocity.dot(n) * n;  // F11 at the exact instant
 }
 
 std::vector<BodyState> EventSimulation::at(double t) const {
-  auto it = std::upper_bound(snapshots_.begin(), snapshots_.end(), t, [](double v, const Snapshot& s) { return v < s.t; });
+  auto it =
+      std::upper_bound(snapshots_.begin(), snapshots_.end(), t, [](double v, const Snapshot& s) { return v < s.t; });
   const Snapshot& s = *(it == snapshots_.begin() ? it : it - 1);
   std::vector<BodyState> out = s.bodies;
   const double tau = t - s.t;

@@ -37,8 +37,9 @@ bool fitsOscillator(const Scene& s, std::string* why) {
   const Vec3 u = d.normalized();
   const double scale = b.velocity.norm() + s.gravity.norm();
   if (across(b.velocity, u) > kParallel * scale || across(s.gravity, u) > kParallel * scale)
-    return no(why, "with rest_length > 0, F8 is linear only along the spring: the body must move and fall along "
-                   "the line through the anchor (a swinging spring has no closed form)");
+    return no(why,
+              "with rest_length > 0, F8 is linear only along the spring: the body must move and fall along "
+              "the line through the anchor (a swinging spring has no closed form)");
   // The motion must stay on one side of the anchor, where u keeps its sign: s_eq above the envelope at t = 0.
   const double omega = std::sqrt(sp.k / b.mass), omegaD = omega * std::sqrt(1.0 - zeta * zeta);
   const double sEq = sp.restLength + b.mass * s.gravity.dot(u) / sp.k, y0 = d.norm() - sEq;
@@ -56,11 +57,12 @@ bool fitsOrbit(const Scene& s, std::string* why) {
   const Vec3 r0 = b2.position - b1.position, w0 = b2.velocity - b1.velocity;
   const double r = r0.norm(), gm = a.G * (b1.mass + b2.mass);
   if (!(r > b1.radius + b2.radius)) return no(why, "the two bodies start in contact");
-  const bool circular = std::fabs(r0.dot(w0)) <= kCircular * r * w0.norm() &&
-                        std::fabs(w0.squaredNorm() - gm / r) <= kCircular * gm / r;
+  const bool circular =
+      std::fabs(r0.dot(w0)) <= kCircular * r * w0.norm() && std::fabs(w0.squaredNorm() - gm / r) <= kCircular * gm / r;
   if (!circular)
-    return no(why, "not a circular orbit (relative velocity not perpendicular to the separation, or |v|^2 != G (m1 + "
-                   "m2) / r): an eccentric Kepler orbit needs Kepler's equation, which is not implemented");
+    return no(why,
+              "not a circular orbit (relative velocity not perpendicular to the separation, or |v|^2 != G (m1 + "
+              "m2) / r): an eccentric Kepler orbit needs Kepler's equation, which is not implemented");
   return true;
 }
 }  // namespace

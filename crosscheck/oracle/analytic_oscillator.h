@@ -25,12 +25,12 @@ class ForceOracle {
 
  private:
   bool orbit_ = false;
-  std::size_t first_ = 0, second_ = 1;     // orbit: bodies of the attraction (r = x_second - x_first)
-  Vec3 equilibrium_ = Vec3::Zero();        // oscillator: x_eq, m
+  std::size_t first_ = 0, second_ = 1;          // orbit: bodies of the attraction (r = x_second - x_first)
+  Vec3 equilibrium_ = Vec3::Zero();             // oscillator: x_eq, m
   Vec3 y0_ = Vec3::Zero(), v0_ = Vec3::Zero();  // oscillator: x0 - x_eq (m), v0 (m/s); orbit: r0, w0 = v2 - v1
-  double omega_ = 0.0, zeta_ = 0.0;        // rad/s; oscillator ω and ζ, orbit Ω
+  double omega_ = 0.0, zeta_ = 0.0;             // rad/s; oscillator ω and ζ, orbit Ω
   Vec3 center0_ = Vec3::Zero(), centerVelocity_ = Vec3::Zero(), gravity_ = Vec3::Zero();
-  double share1_ = 0.5, share2_ = 0.5;     // orbit: m2/M and m1/M
+  double share1_ = 0.5, share2_ = 0.5;  // orbit: m2/M and m1/M
 };
 
 }  // namespace pba::crosscheck

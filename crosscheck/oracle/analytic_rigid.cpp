@@ -18,7 +18,7 @@ std::string shortNumber(double v) {
   std::snprintf(b, sizeof b, "%.4g", v);
   return b;
 }
-constexpr double kTouching = 1e-11;    // m: a vertex this close to a plane at a contact instant touches it
+constexpr double kTouching = 1e-11;  // m: a vertex this close to a plane at a contact instant touches it
 
 }  // namespace
 
@@ -41,7 +41,8 @@ bool RigidEventSimulation::fits(const Scene& scene, std::string* why) {
     if (why) *why = reason;
     return false;
   };
-  if (!scene.staticSpheres.empty() || !scene.triangles.empty()) return no("rigid bodies meet planes and each other only");
+  if (!scene.staticSpheres.empty() || !scene.triangles.empty())
+    return no("rigid bodies meet planes and each other only");
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
     const Body& b = scene.bodies[i];
     if (!isRigid2D(b)) return no("no closed form for circles among polygons");
@@ -50,8 +51,9 @@ bool RigidEventSimulation::fits(const Scene& scene, std::string* why) {
     for (const PointForce& f : scene.pointForces) {
       if (f.body != b.name) continue;
       if (f.frame != ForceFrame::Body || f.until < scene.duration())
-        return no("a point force other than a body-frame couple applied throughout has no closed form "
-                  "(the moment changes as the body turns)");
+        return no(
+            "a point force other than a body-frame couple applied throughout has no closed form "
+            "(the moment changes as the body turns)");
       net += f.force;
     }
     if (net.norm() > 1e-12 * (1.0 + net.norm()))
@@ -135,7 +137,8 @@ RigidEventSimulation::Snapshot RigidEventSimulation::initialState(const Scene& s
     const Body& b = scene.bodies[i];
     outlines_.push_back(outline(b));
     alpha_.push_back(angularAcceleration(scene, i));
-    s.bodies.push_back({xy(b.position), xy(b.velocity), b.angle, b.angularVelocity, 1.0 / b.mass, 1.0 / rigidInertia(b)});
+    s.bodies.push_back(
+        {xy(b.position), xy(b.velocity), b.angle, b.angularVelocity, 1.0 / b.mass, 1.0 / rigidInertia(b)});
   }
   return s;
 }
@@ -216,8 +219,8 @@ bool RigidEventSimulation::build(const Scene& scene, double horizon, std::string
 }
 
 std::vector<BodyState> RigidEventSimulation::at(double t) const {
-  auto it = std::upper_bound(snapshots_.begin(), snapshots_.end(), t,
-                             [](double v, const Snapshot& s) { return v < s.t; });
+  auto it =
+      std::upper_bound(snapshots_.begin(), snapshots_.end(), t, [](double v, const Snapshot& s) { return v < s.t; });
   const Snapshot& s = it == snapshots_.begin() ? snapshots_.front() : *(it - 1);
   const std::vector<rigid2d::RigidBody> b = advance(s, t);
   std::vector<BodyState> out(b.size());

@@ -72,53 +72,54 @@ const std::vector<ProfileInfo>& profileTable() {
   // report, so appending them left the earlier reports as they were. The hint models come last (no column).
   static const std::vector<ProfileInfo> table = {
       analytic("analytic",
-          "closed forms: F2, linear drag, event-exact bounce sequence, harmonic oscillator (F8, F7), circular "
-          "orbit (F9)"),
+               "closed forms: F2, linear drag, event-exact bounce sequence, harmonic oscillator (F8, F7), circular "
+               "orbit (F9)"),
       core("core", kVerifyAs, {}, "the course as taught: explicit Euler F4, corrected formulas"),
       core("core-symplectic", kVerifyAs, {Integrator::SymplecticEuler},
-          "core with semi-implicit Euler, the integrator of Bullet, ODE and Box2D"),
+           "core with semi-implicit Euler, the integrator of Bullet, ODE and Box2D"),
       core("core-printed", kNoOtherUse, {Integrator::ExplicitEuler, FormulaVariant::Printed},
-          "core (explicit Euler) with the formulas exactly as printed where docs/formulas.md lists a correction: F14 "
-          "applied even to separating spheres, F15 along N/(N.N), which moves them by D/|N| instead of D; F8 with "
-          "l_rest taken from every component of x2 - x1; F9 as -G m1 m2 (x2 - x1)/|x2 - x1| (constant magnitude)"),
+           "core (explicit Euler) with the formulas exactly as printed where docs/formulas.md lists a correction: F14 "
+           "applied even to separating spheres, F15 along N/(N.N), which moves them by D/|N| instead of D; F8 with "
+           "l_rest taken from every component of x2 - x1; F9 as -G m1 m2 (x2 - x1)/|x2 - x1| (constant magnitude)"),
       adapter("bullet", Judged, kBenchCompared | kBenchDefault | kBenchSpheresBase, kBullet, Textbook,
-          "Bullet 3.24 (double) set up as the textbook scene: one dt per step, no speculative contacts, split "
-          "impulse always on, restitution threshold 0, no sleeping, friction 0"),
+              "Bullet 3.24 (double) set up as the textbook scene: one dt per step, no speculative contacts, split "
+              "impulse always on, restitution threshold 0, no sleeping, friction 0"),
       adapter("bullet-defaults", Informational, kNoOtherUse, kBullet, Defaults,
-          "Bullet as shipped. Speculative contacts (processing threshold BT_LARGE_FLOAT) are solved while the gap "
-          "is still open, giving v_out = e v_in - gap/dt; penetrations under 4 cm are pushed out by Baumgarte "
-          "(0.2 depth/dt) inside the velocity solve; bounces under 0.2 m/s get no restitution; bodies sleep after "
-          "2 s below 0.8 m/s; friction 0.5 per body; damping through setDamping (exponential law)"),
+              "Bullet as shipped. Speculative contacts (processing threshold BT_LARGE_FLOAT) are solved while the gap "
+              "is still open, giving v_out = e v_in - gap/dt; penetrations under 4 cm are pushed out by Baumgarte "
+              "(0.2 depth/dt) inside the velocity solve; bounces under 0.2 m/s get no restitution; bodies sleep after "
+              "2 s below 0.8 m/s; friction 0.5 per body; damping through setDamping (exponential law)"),
       adapter("ode", Judged, kBenchCompared | kBenchDefault, kOde, Textbook,
-          "ODE 0.16 (double) set up as the textbook scene: dWorldStep, world CFM 1e-10, dContactBounce with "
-          "bounce_vel 0, mu 0, F7 as an external force"),
+              "ODE 0.16 (double) set up as the textbook scene: dWorldStep, world CFM 1e-10, dContactBounce with "
+              "bounce_vel 0, mu 0, F7 as an external force"),
       adapter("ode-defaults", Informational, kNoOtherUse, kOde, Defaults,
-          "ODE as its demos set it up (ODE has no contact defaults): dWorldQuickStep, soft_cfm 0.01 (the contact "
-          "impulse is scaled by about 1/(1 + CFM/(h m_eff)), so bounces come back low), bounce_vel 0.1, "
-          "mu = infinity; damping through dBodySetLinearDamping, a per-step law that depends on dt"),
-      adapter("box2d", Judged, kBenchCompared | kBenchBoxesBase, kBox2d, Textbook,
+              "ODE as its demos set it up (ODE has no contact defaults): dWorldQuickStep, soft_cfm 0.01 (the contact "
+              "impulse is scaled by about 1/(1 + CFM/(h m_eff)), so bounces come back low), bounce_vel 0.1, "
+              "mu = infinity; damping through dBodySetLinearDamping, a per-step law that depends on dt"),
+      adapter(
+          "box2d", Judged, kBenchCompared | kBenchBoxesBase, kBox2d, Textbook,
           "Box2D 2.4.1 (float) set up as the textbook scene: Step(dt, 8, 3), friction 0, the pair's restitution set "
           "per contact, restitution threshold 0, no sleeping, mass through density. Left as Box2D has them: the "
           "polygon skin of 0.01 m on every polygon and edge (a resting box floats 0.02 m high), restitution on the "
           "velocity after this step's gravity, float positions and angles"),
       adapter("box2d-defaults", Informational, kNoOtherUse, kBox2d, Defaults,
-          "Box2D as a user gets it: friction 0.2 per fixture (sqrt of the product), restitution on the body's "
-          "fixture with the 1 m/s threshold (slower impacts do not bounce), sleeping after 0.5 s below 0.01 m/s, "
-          "damping through linearDamping (v /= 1 + h c)"),
+              "Box2D as a user gets it: friction 0.2 per fixture (sqrt of the product), restitution on the body's "
+              "fixture with the 1 m/s threshold (slower impacts do not bounce), sleeping after 0.5 s below 0.01 m/s, "
+              "damping through linearDamping (v /= 1 + h c)"),
       core("core-midpoint", kNoOtherUse, {Integrator::Midpoint},
-          "core with the explicit midpoint method (RK2, second order): the slope at t + dt/2, from a half Euler step, "
-          "moves the whole step; particles and spheres"),
+           "core with the explicit midpoint method (RK2, second order): the slope at t + dt/2, from a half Euler step, "
+           "moves the whole step; particles and spheres"),
       core("core-rk4", kNoOtherUse, {Integrator::RungeKutta4},
-          "core with the classic Runge-Kutta 4 (fourth order): four slopes weighted 1, 2, 2, 1; particles and "
-          "spheres"),
+           "core with the classic Runge-Kutta 4 (fourth order): four slopes weighted 1, 2, 2, 1; particles and "
+           "spheres"),
       hintModel("core+no-correction", Integrator::ExplicitEuler, Mistake::NoPositionCorrection,
-          "core without the position corrections F12 and F15: a hint model of `crosscheck verify`"),
+                "core without the position corrections F12 and F15: a hint model of `crosscheck verify`"),
       hintModel("core+whole-restitution", Integrator::ExplicitEuler, Mistake::WholeVelocityRestitution,
-          "core with F11 on the whole velocity (-e v): a hint model of `crosscheck verify`"),
+                "core with F11 on the whole velocity (-e v): a hint model of `crosscheck verify`"),
       hintModel("core-symplectic+no-correction", Integrator::SymplecticEuler, Mistake::NoPositionCorrection,
-          "core-symplectic without the position corrections F12 and F15: a hint model of `crosscheck verify`"),
+                "core-symplectic without the position corrections F12 and F15: a hint model of `crosscheck verify`"),
       hintModel("core-symplectic+whole-restitution", Integrator::SymplecticEuler, Mistake::WholeVelocityRestitution,
-          "core-symplectic with F11 on the whole velocity (-e v): a hint model of `crosscheck verify`"),
+                "core-symplectic with F11 on the whole velocity (-e v): a hint model of `crosscheck verify`"),
   };
   return table;
 }

@@ -38,10 +38,10 @@ using EngineFactory = std::function<std::unique_ptr<Engine>(const std::string& n
 struct ProfileInfo {
   std::string name;
   ProfileKind kind = ProfileKind::Judged;
-  unsigned uses = kNoOtherUse;       ///< ProfileUse flags
-  std::optional<CoreVariant> core;   ///< a core profile's integrator, formulas and mistake; empty for other engines
-  EngineFactory make;                ///< empty when its engine was not built (its package missing at configure)
-  std::string description;           ///< what the profile is, and for -defaults why it departs from the textbook
+  unsigned uses = kNoOtherUse;      ///< ProfileUse flags
+  std::optional<CoreVariant> core;  ///< a core profile's integrator, formulas and mistake; empty for other engines
+  EngineFactory make;               ///< empty when its engine was not built (its package missing at configure)
+  std::string description;          ///< what the profile is, and for -defaults why it departs from the textbook
 
   bool informational() const { return kind == ProfileKind::Informational; }
   bool reportColumn() const { return kind != ProfileKind::HintModel; }

@@ -12,13 +12,13 @@ namespace pba::crosscheck {
 
 /// One correction of docs/formulas.md and where the suite measures it.
 struct Erratum {
-  std::string id;          ///< "F23"
-  std::string what;        ///< "polygon vs plane: angular update"
-  std::string printed;     ///< the form as printed
-  std::string corrected;   ///< the corrected form
-  std::string scene;       ///< the scene whose `differ` check pins it
-  std::string metric;      ///< the metric of that check
-  std::string quantity;    ///< the item shown (e.g. "omega")
+  std::string id;         ///< "F23"
+  std::string what;       ///< "polygon vs plane: angular update"
+  std::string printed;    ///< the form as printed
+  std::string corrected;  ///< the corrected form
+  std::string scene;      ///< the scene whose `differ` check pins it
+  std::string metric;     ///< the metric of that check
+  std::string quantity;   ///< the item shown (e.g. "omega")
   /// The integrator of the core profile shown with the corrected form (F4 by default: the profile `core`).
   Integrator corrected_integrator = Integrator::ExplicitEuler;
 };
@@ -26,7 +26,8 @@ struct Erratum {
 const std::vector<Erratum>& errata();
 
 /// What the suite measured for an erratum: the printed form's row (core-printed, its differ check) or the corrected
-/// form's (the core profile of its corrected_integrator): "measured unit against reference (check), deviation d: verdict", or why not.
+/// form's (the core profile of its corrected_integrator): "measured unit against reference (check), deviation d:
+/// verdict", or why not.
 std::string erratumMeasured(const std::vector<SceneResult>& results, const Erratum& e, bool printed);
 
 /// The markdown section: a table with, per erratum, the printed and corrected forms, the scene, the printed

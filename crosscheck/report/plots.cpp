@@ -44,28 +44,30 @@ std::string tick(double v) {
 
 std::string frame(const Axes& a, const std::string& xLabel, const std::string& yLabel, double xStep = 0.0) {
   std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(kW) + "\" height=\"" + num(kH) +
-                  "\" font-family=\"sans-serif\" font-size=\"11\">\n<rect width=\"" + num(kW) + "\" height=\"" + num(kH) +
-                  "\" fill=\"white\"/>\n";
+                  "\" font-family=\"sans-serif\" font-size=\"11\">\n<rect width=\"" + num(kW) + "\" height=\"" +
+                  num(kH) + "\" fill=\"white\"/>\n";
   s += "<rect x=\"" + num(kL) + "\" y=\"" + num(kT) + "\" width=\"" + num(kW - kL - kR) + "\" height=\"" +
        num(kH - kT - kB) + "\" fill=\"none\" stroke=\"#888\"/>\n";
   const double dx = xStep > 0.0 ? xStep : niceStep(a.x1 - a.x0), dy = niceStep(a.y1 - a.y0);
   for (double x = std::ceil(a.x0 / dx - 1e-9) * dx; x <= a.x1 + 1e-9 * dx; x += dx)
-    s += "<text x=\"" + num(a.px(x)) + "\" y=\"" + num(kH - kB + 14) + "\" text-anchor=\"middle\">" + tick(x) + "</text>\n";
+    s += "<text x=\"" + num(a.px(x)) + "\" y=\"" + num(kH - kB + 14) + "\" text-anchor=\"middle\">" + tick(x) +
+         "</text>\n";
   for (double y = std::ceil(a.y0 / dy - 1e-9) * dy; y <= a.y1 + 1e-9 * dy; y += dy) {
     s += "<text x=\"" + num(kL - 4) + "\" y=\"" + num(a.py(y) + 4) + "\" text-anchor=\"end\">" + tick(y) + "</text>\n";
     s += "<line x1=\"" + num(kL) + "\" x2=\"" + num(kW - kR) + "\" y1=\"" + num(a.py(y)) + "\" y2=\"" + num(a.py(y)) +
          "\" stroke=\"#eee\"/>\n";
   }
-  s += "<text x=\"" + num((kL + kW - kR) / 2) + "\" y=\"" + num(kH - 6) + "\" text-anchor=\"middle\">" + xLabel + "</text>\n";
-  s += "<text x=\"12\" y=\"" + num(kH / 2) + "\" transform=\"rotate(-90 12 " + num(kH / 2) + ")\" text-anchor=\"middle\">" +
-       yLabel + "</text>\n";
+  s += "<text x=\"" + num((kL + kW - kR) / 2) + "\" y=\"" + num(kH - 6) + "\" text-anchor=\"middle\">" + xLabel +
+       "</text>\n";
+  s += "<text x=\"12\" y=\"" + num(kH / 2) + "\" transform=\"rotate(-90 12 " + num(kH / 2) +
+       ")\" text-anchor=\"middle\">" + yLabel + "</text>\n";
   return s;
 }
 
 std::string legend(std::size_t slot, const std::string& name, const char* colour, const char* dash) {
   const double y = kT + 10 + 16 * static_cast<double>(slot);
-  return "<line x1=\"" + num(kW - kR + 10) + "\" y1=\"" + num(y) + "\" x2=\"" + num(kW - kR + 30) + "\" y2=\"" + num(y) +
-         "\" stroke=\"" + colour + "\" stroke-width=\"2\" stroke-dasharray=\"" + dash + "\"/><text x=\"" +
+  return "<line x1=\"" + num(kW - kR + 10) + "\" y1=\"" + num(y) + "\" x2=\"" + num(kW - kR + 30) + "\" y2=\"" +
+         num(y) + "\" stroke=\"" + colour + "\" stroke-width=\"2\" stroke-dasharray=\"" + dash + "\"/><text x=\"" +
          num(kW - kR + 34) + "\" y=\"" + num(y + 4) + "\">" + name + "</text>\n";
 }
 const char* kDashes[] = {"", "6 3", "2 2", "8 3 2 3"};
@@ -130,7 +132,8 @@ std::string curvesSvg(const SceneResult& r, PlotCurves ReportedRun::*series, con
     const char* colour = profileColour(tr.profile);
     const char* dash = profileDash(tr.profile);
     for (const std::vector<double>& c : (tr.*series).curves) {
-      svg += "<polyline fill=\"none\" stroke=\"" + std::string(colour) + "\" stroke-width=\"1.2\" stroke-dasharray=\"" + dash + "\" points=\"";
+      svg += "<polyline fill=\"none\" stroke=\"" + std::string(colour) + "\" stroke-width=\"1.2\" stroke-dasharray=\"" +
+             dash + "\" points=\"";
       std::vector<std::pair<double, double>> points;
       for (std::size_t k = 0; k < c.size(); ++k) points.emplace_back(a.px(tr.time(k * (tr.*series).every)), a.py(c[k]));
       svg += polylinePoints(points) + "\"/>\n";
@@ -143,7 +146,8 @@ std::string curvesSvg(const SceneResult& r, PlotCurves ReportedRun::*series, con
 }  // namespace
 
 std::string trajectorySvg(const SceneResult& r) {
-  return curvesSvg(r, &ReportedRun::heights, r.file.scene.gravity.norm() == 0.0 ? "x (m)" : "height of lowest point (m)");
+  return curvesSvg(r, &ReportedRun::heights,
+                   r.file.scene.gravity.norm() == 0.0 ? "x (m)" : "height of lowest point (m)");
 }
 
 std::string angleSvg(const SceneResult& r) {
@@ -162,8 +166,8 @@ bool ofApexCheck(const SceneResult& r, const Row& row) {
 std::vector<const Row*> apexRows(const SceneResult& r) {
   std::vector<const Row*> rows;
   for (const Row& row : r.rows) {
-    if (ofApexCheck(r, row) && row.check.find("differs") == std::string::npos &&
-        !std::isnan(row.reference) && row.checkIndex == r.rows.front().checkIndex)
+    if (ofApexCheck(r, row) && row.check.find("differs") == std::string::npos && !std::isnan(row.reference) &&
+        row.checkIndex == r.rows.front().checkIndex)
       rows.push_back(&row);
   }
   for (const Row& row : r.rows) {  // the first apex check may not be the first check
@@ -203,8 +207,9 @@ std::string apexPanel(const std::vector<const Row*>& rows, const std::string& yL
     if (row->engine != rows.front()->engine) continue;
     const double k = apexIndex(*row);
     const auto [lo, hi] = band(*row);
-    svg += "<rect x=\"" + num(a.px(k - 0.35)) + "\" y=\"" + num(a.py(hi)) + "\" width=\"" + num(a.px(k + 0.35) - a.px(k - 0.35)) +
-           "\" height=\"" + num(std::max(1.0, a.py(lo) - a.py(hi))) + "\" fill=\"#cccccc\"/>\n";
+    svg += "<rect x=\"" + num(a.px(k - 0.35)) + "\" y=\"" + num(a.py(hi)) + "\" width=\"" +
+           num(a.px(k + 0.35) - a.px(k - 0.35)) + "\" height=\"" + num(std::max(1.0, a.py(lo) - a.py(hi))) +
+           "\" fill=\"#cccccc\"/>\n";
   }
   svg += legend(0, "reference ± tolerance", "#cccccc", "");
   std::vector<std::string> engines = enginesOf(rows);
@@ -213,9 +218,11 @@ std::string apexPanel(const std::vector<const Row*>& rows, const std::string& yL
     const char* colour = profileColour(engines[e]);
     bool shown = false;
     for (const Row* row : rows) {
-      if (row->engine != engines[e] || std::isnan(row->measured) || (judgedOnly && row->verdict == Verdict::Info)) continue;
+      if (row->engine != engines[e] || std::isnan(row->measured) || (judgedOnly && row->verdict == Verdict::Info))
+        continue;
       const double k = apexIndex(*row) - 0.25 + 0.5 * static_cast<double>(e) / static_cast<double>(engines.size());
-      svg += "<circle cx=\"" + num(a.px(k)) + "\" cy=\"" + num(a.py(value(*row))) + "\" r=\"3.5\" fill=\"" + colour + "\"/>\n";
+      svg += "<circle cx=\"" + num(a.px(k)) + "\" cy=\"" + num(a.py(value(*row))) + "\" r=\"3.5\" fill=\"" + colour +
+             "\"/>\n";
       shown = true;
     }
     if (shown) svg += legend(slot++, engines[e], colour, "");
@@ -230,7 +237,8 @@ std::string apexSvg(const SceneResult& r) {
   const std::vector<const Row*> rows = apexRows(r);
   if (rows.empty()) return "";
   return apexPanel(
-      rows, "apex height (m)", [](const Row& w) { return std::make_pair(w.reference - w.tolerance, w.reference + w.tolerance); },
+      rows, "apex height (m)",
+      [](const Row& w) { return std::make_pair(w.reference - w.tolerance, w.reference + w.tolerance); },
       [](const Row& w) { return w.measured; }, false);
 }
 

@@ -29,12 +29,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/report/html.h"
 #include "crosscheck/report/plots.h"
 #include "crosscheck/report/report_folder.h"
 #include "crosscheck/report/summary.h"
 #include "crosscheck/run/number_format.h"
-#include "crosscheck/profiles/profile_registry.h"
 
 namespace fs = std::filesystem;
 
@@ -65,9 +65,9 @@ std::string checksCsv(const std::vector<SceneResult>& results) {
   std::string s = "scene,engine,check,quantity,measured,reference,deviation,tolerance,unit,verdict\n";
   for (const SceneResult& r : results) {
     for (const Row& w : r.rows) {
-      s += csvField(w.scene) + "," + w.engine + "," + csvField(w.check) + "," + w.quantity + "," + formatNumber(w.measured) +
-           "," + formatNumber(w.reference) + "," + formatNumber(w.deviation) + "," + formatNumber(w.tolerance) + "," +
-           w.unit + "," + verdictText(w.verdict) + "\n";
+      s += csvField(w.scene) + "," + w.engine + "," + csvField(w.check) + "," + w.quantity + "," +
+           formatNumber(w.measured) + "," + formatNumber(w.reference) + "," + formatNumber(w.deviation) + "," +
+           formatNumber(w.tolerance) + "," + w.unit + "," + verdictText(w.verdict) + "\n";
     }
   }
   return s;
@@ -96,12 +96,19 @@ nlohmann::ordered_json resultsJson(const std::vector<SceneResult>& results) {
   j["scenes"] = nlohmann::ordered_json::array();
   for (const SceneResult& r : results) {
     nlohmann::ordered_json sc = {{"name", r.file.scene.name}, {"title", r.file.scene.title}};
-    for (const ReportedRun& tr : r.runs) sc["runs"][tr.profile] = {{"status", static_cast<int>(tr.status)}, {"message", tr.message}};
+    for (const ReportedRun& tr : r.runs)
+      sc["runs"][tr.profile] = {{"status", static_cast<int>(tr.status)}, {"message", tr.message}};
     for (const Row& w : r.rows) {
-      sc["rows"].push_back({{"engine", w.engine}, {"check", w.check}, {"quantity", w.quantity},
-                            {"measured", formatNumber(w.measured)}, {"reference", formatNumber(w.reference)},
-                            {"deviation", formatNumber(w.deviation)}, {"tolerance", formatNumber(w.tolerance)},
-                            {"unit", w.unit}, {"verdict", verdictText(w.verdict)}, {"note", w.note}});
+      sc["rows"].push_back({{"engine", w.engine},
+                            {"check", w.check},
+                            {"quantity", w.quantity},
+                            {"measured", formatNumber(w.measured)},
+                            {"reference", formatNumber(w.reference)},
+                            {"deviation", formatNumber(w.deviation)},
+                            {"tolerance", formatNumber(w.tolerance)},
+                            {"unit", w.unit},
+                            {"verdict", verdictText(w.verdict)},
+                            {"note", w.note}});
     }
     j["scenes"].push_back(sc);
   }
@@ -120,7 +127,6 @@ Tally tally(const std::vector<SceneResult>& results) {
   }
   return t;
 }
-
 
 void writeReport(const std::vector<SceneResult>& results, const std::string& outDir) {
   StagedReport staged(outDir);

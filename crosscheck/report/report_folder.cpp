@@ -107,12 +107,9 @@ Walk walk(const fs::path& folder) {
     const fs::file_status st = it->symlink_status(ec);
     if (ec) break;
     const std::string rel = it->path().lexically_relative(folder).string();
-    if (fs::is_directory(st))
-      w.dirs.push_back(rel);
-    else if (fs::is_regular_file(st) || fs::is_symlink(st))
-      w.files.push_back(rel);
-    else
-      w.others.push_back(rel);
+    if (fs::is_directory(st)) w.dirs.push_back(rel);
+    else if (fs::is_regular_file(st) || fs::is_symlink(st)) w.files.push_back(rel);
+    else w.others.push_back(rel);
   }
   if (ec) w.error = "cannot read it: " + ec.message();
   for (std::vector<std::string>* v : {&w.files, &w.dirs, &w.others}) std::sort(v->begin(), v->end());
@@ -226,19 +223,15 @@ OutputFolder inspectOutputFolder(const std::string& out) {
     f.problem = "it is a file, not a folder";
   } else if (fs::exists(st)) {
     f.exists = true;
-    if (::access(f.target.c_str(), W_OK) != 0)
-      f.problem = "no permission to write in '" + f.target.string() + "'";
+    if (::access(f.target.c_str(), W_OK) != 0) f.problem = "no permission to write in '" + f.target.string() + "'";
     else if (::access(parent.c_str(), W_OK) != 0)
       f.problem = "no permission to write in '" + parent.string() + "' (the new report is written there first)";
-    else
-      f.problem = judgeFolder(f.target, &f.files);
+    else f.problem = judgeFolder(f.target, &f.files);
   } else {  // the nearest existing folder on the way must be one, and writable
     fs::path p = parent;
     while (!fs::exists(fs::symlink_status(p, ec)) && p.has_parent_path() && p != p.parent_path()) p = p.parent_path();
-    if (!fs::is_directory(p, ec))
-      f.problem = "'" + p.string() + "' is not a folder";
-    else if (::access(p.c_str(), W_OK) != 0)
-      f.problem = "no permission to write in '" + p.string() + "'";
+    if (!fs::is_directory(p, ec)) f.problem = "'" + p.string() + "' is not a folder";
+    else if (::access(p.c_str(), W_OK) != 0) f.problem = "no permission to write in '" + p.string() + "'";
   }
   return f;
 }
@@ -265,10 +258,8 @@ void removeLeftovers(const std::string& out) {
     if (::kill(pid, 0) != 0 && errno == ESRCH) dead.emplace_back(it->path(), tmp);
   }
   for (const auto& [folder, tmp] : dead) {
-    if (tmp)
-      fs::remove_all(folder, ec);  // a temporary folder holds only what its run wrote
-    else
-      removeOldReport(folder, ownFiles(folder));
+    if (tmp) fs::remove_all(folder, ec);  // a temporary folder holds only what its run wrote
+    else removeOldReport(folder, ownFiles(folder));
   }
 }
 

@@ -14,11 +14,12 @@ namespace pba::crosscheck {
 /// in the scene and its worst |deviation| / tolerance (1.00 = at the edge of the tolerance).
 struct MatrixCell {
   Verdict verdict = Verdict::Ran;  ///< any Verdict; ran: the profile ran, no check judged it
-  int passed = 0;         ///< judged rows that passed
-  int judged = 0;         ///< rows judged (pass or fail)
-  double worst = 0.0;     ///< of the judged rows, or of the info rows when none is judged
+  int passed = 0;                  ///< judged rows that passed
+  int judged = 0;                  ///< rows judged (pass or fail)
+  double worst = 0.0;              ///< of the judged rows, or of the info rows when none is judged
   bool diverged = false;  ///< the run diverged (as its divergence_step check predicts, unless verdict is "diverged")
-  std::string label() const;  ///< "pass 3 (0.42)", "FAIL 1/3 (2.10)", "info (5.00)", or the verdict alone; ", diverged" added when a judged run diverged
+  std::string label() const;  ///< "pass 3 (0.42)", "FAIL 1/3 (2.10)", "info (5.00)", or the verdict alone; ", diverged"
+                              ///< added when a judged run diverged
 };
 MatrixCell matrixCell(const SceneResult& r, const std::string& profile);
 /// Each profile that ran (its engine's settings line) or is not built ("not built"), in catalog order.

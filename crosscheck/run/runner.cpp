@@ -21,24 +21,27 @@ bool finite(const BodyState& s) {
 // A state past these bounds has exploded: no scene of the course goes that far (1e12 m is 7 astronomical units),
 // and an engine fed such numbers may overflow its broad phase or assert before it ever reaches a non-finite value.
 bool bounded(const BodyState& s) {
-  return s.position.lpNorm<Eigen::Infinity>() <= kExplosionBound && s.velocity.lpNorm<Eigen::Infinity>() <= kExplosionBound &&
-         std::fabs(s.angularVelocity) <= kExplosionBound;
+  return s.position.lpNorm<Eigen::Infinity>() <= kExplosionBound &&
+         s.velocity.lpNorm<Eigen::Infinity>() <= kExplosionBound && std::fabs(s.angularVelocity) <= kExplosionBound;
 }
 
-std::string vec(const Vec3& v) { return "(" + formatNumber(v.x()) + ", " + formatNumber(v.y()) + ", " + formatNumber(v.z()) + ")"; }
+std::string vec(const Vec3& v) {
+  return "(" + formatNumber(v.x()) + ", " + formatNumber(v.y()) + ", " + formatNumber(v.z()) + ")";
+}
 
 // "diverged at step k (t = …): body 'b' became non-finite; its last finite state (step k - 1): x = …, v = …".
 std::string divergence(const Scene& scene, int k, const std::vector<BodyState>& now, const Trajectory& tr) {
   std::size_t b = 0;
   while (b + 1 < now.size() && finite(now[b]) && bounded(now[b])) ++b;
-  std::string s = "diverged at step " + std::to_string(k) + " (t = " + formatNumber(k * scene.timeStep) + " s): body '" +
-                  scene.bodies[b].name + "' " +
+  std::string s = "diverged at step " + std::to_string(k) + " (t = " + formatNumber(k * scene.timeStep) +
+                  " s): body '" + scene.bodies[b].name + "' " +
                   (finite(now[b]) ? "left the bounds (a coordinate of x or v beyond 1e12)" : "became non-finite");
   if (tr.sampleCount() == 0) return s + " at its first state";
   const BodyState& last = tr.at(tr.sampleCount() - 1, b);
-  s += "; its last finite state (step " + std::to_string(k - 1) + "): x = " + vec(last.position) + " m, v = " +
-       vec(last.velocity) + " m/s";
-  if (isRigid2D(scene.bodies[b])) s += ", theta = " + formatNumber(last.angle) + " rad, omega = " + formatNumber(last.angularVelocity) + " rad/s";
+  s += "; its last finite state (step " + std::to_string(k - 1) + "): x = " + vec(last.position) +
+       " m, v = " + vec(last.velocity) + " m/s";
+  if (isRigid2D(scene.bodies[b]))
+    s += ", theta = " + formatNumber(last.angle) + " rad, omega = " + formatNumber(last.angularVelocity) + " rad/s";
   return s;
 }
 }  // namespace
@@ -102,14 +105,15 @@ Scene RunCache::windowed(double dt) const {
   Scene s = scene_;
   const double duration = until_ > 0.0 ? std::min(until_, scene_.duration()) : scene_.duration();
   s.timeStep = dt;
-  s.stepCount = dt == scene_.timeStep && !(until_ > 0.0) ? scene_.stepCount
-                                                          : static_cast<int>(std::llround(duration / dt));
+  s.stepCount =
+      dt == scene_.timeStep && !(until_ > 0.0) ? scene_.stepCount : static_cast<int>(std::llround(duration / dt));
   return s;
 }
 
 void RunCache::inject(const std::string& profile, Trajectory tr) {
   injected_[profile] = std::move(tr);
-  for (auto it = runs_.begin(); it != runs_.end();) it = std::get<0>(it->first) == profile ? runs_.erase(it) : std::next(it);
+  for (auto it = runs_.begin(); it != runs_.end();)
+    it = std::get<0>(it->first) == profile ? runs_.erase(it) : std::next(it);
 }
 
 const Trajectory& RunCache::get(const std::string& profile, double dt) {

@@ -24,8 +24,9 @@ const std::vector<Quantity>& knownQuantities() {
       {"expected", "the reference value of this item (for relative tolerances)"},
       {"alpha", "box or polygon: angular acceleration of its couples, sum of (point x force) / I_G, rad/s^2 (F18-F20)"},
       {"omega0", "box or polygon: angular velocity at t = 0, rad/s"},
-      {"omega", "body on a spring (F8): natural angular frequency sqrt(k/m), rad/s; in an orbit (F9): Kepler's "
-                "rate sqrt(G (m1 + m2) / r0^3), rad/s"},
+      {"omega",
+       "body on a spring (F8): natural angular frequency sqrt(k/m), rad/s; in an orbit (F9): Kepler's "
+       "rate sqrt(G (m1 + m2) / r0^3), rad/s"},
       {"zeta", "body on a spring to an anchor: damping ratio c / (2 sqrt(k m)) of its F7 coefficient c (0 without)"},
       {"amplitude", "body on a spring: the oscillation's envelope at t = 0 about its equilibrium, m; orbit: r0, m"},
       {"pi", "3.14159..."},
@@ -147,7 +148,8 @@ class Parser {
     auto n = std::make_shared<Expr::Node>();
     n->name = s_.substr(start, i_ - start);
     if (eat('(')) {
-      static const std::set<std::string> fns = {"sqrt", "abs", "log", "exp", "sin", "cos", "atan", "asin", "min", "max"};
+      static const std::set<std::string> fns = {"sqrt", "abs",  "log",  "exp", "sin",
+                                                "cos",  "atan", "asin", "min", "max"};
       if (!fns.count(n->name))
         fail("unknown function '" + n->name + "' (sqrt, abs, log, exp, sin, cos, atan, asin, min, max)");
       n->op = 'f';

@@ -32,12 +32,29 @@ using detail::Range;
 using detail::TableReader;
 
 const std::string kCoreTable = "core";  // not a profile: the scene file's [core] table, the key readCore reads
-const std::vector<std::string> kTopKeys = {"name",         "title",          "note",      "dimension", "gravity",
-                                           "dt",           "duration",       "sample_every", kCoreTable, "default_material", "bodies",
-                                           "planes",       "static_spheres", "triangles", "materials", "damping",
-                                           "point_forces", "springs",        "attractions", "checks", "allow_initial_overlap"};
-const std::vector<std::string> kBodyKeys = {"name",     "shape",    "radius", "size",            "vertices", "mass",
-                                            "position", "velocity", "angle",  "angular_velocity"};
+const std::vector<std::string> kTopKeys = {"name",
+                                           "title",
+                                           "note",
+                                           "dimension",
+                                           "gravity",
+                                           "dt",
+                                           "duration",
+                                           "sample_every",
+                                           kCoreTable,
+                                           "default_material",
+                                           "bodies",
+                                           "planes",
+                                           "static_spheres",
+                                           "triangles",
+                                           "materials",
+                                           "damping",
+                                           "point_forces",
+                                           "springs",
+                                           "attractions",
+                                           "checks",
+                                           "allow_initial_overlap"};
+const std::vector<std::string> kBodyKeys = {"name", "shape",    "radius",   "size",  "vertices",
+                                            "mass", "position", "velocity", "angle", "angular_velocity"};
 const std::vector<std::string> kPointForceKeys = {"body", "force", "point", "frame", "until"};
 const std::vector<std::string> kFrames = {"world", "body"};
 const std::vector<std::string> kPlaneKeys = {"name", "point", "normal"};
@@ -161,10 +178,8 @@ void readShape(const TableReader& r, Body& b) {
   if (!radius) return;
   if (particle && *radius != 0.0)
     r.report("radius", "must be 0 or absent for a particle, found " + formatShortest(*radius));
-  else if (!known && *radius < 0.0)
-    r.report("radius", "must be >= 0, found " + formatShortest(*radius));
-  else if (!sphere || detail::checkLength(r, "radius", *radius))
-    b.radius = *radius;
+  else if (!known && *radius < 0.0) r.report("radius", "must be >= 0, found " + formatShortest(*radius));
+  else if (!sphere || detail::checkLength(r, "radius", *radius)) b.radius = *radius;
 }
 
 /// In a 2D scene (x, y, angle about z) every z must be 0: a z component would be silently dropped by Box2D.
@@ -216,10 +231,8 @@ void readPlane(const TableReader& r, Scene& s, ObjectNames& names) {
     requirePlanar(r, "normal", *v, s.dimension);
     // F10 uses the unit normal; stableNorm avoids overflow for huge components.
     const double length = v->stableNorm();
-    if (length > 0.0)
-      p.normal = *v / length;
-    else
-      r.report("normal", "must be non-zero");
+    if (length > 0.0) p.normal = *v / length;
+    else r.report("normal", "must be non-zero");
   }
   s.planes.push_back(p);
 }
@@ -272,8 +285,7 @@ void readCoreTable(const TableReader& r, Scene& s) {
   if (auto v = r.integer("collision_passes", false, 1, detail::kMaxCollisionPasses, detail::kPassesWhy))
     s.core.collisionPasses = static_cast<int>(*v);
   if (auto v = r.string("broad_phase", false)) {
-    if (checkChoice(*v, r.posOfField("broad_phase"), r.keyOf("broad_phase"), kBroadPhases, "broad phase",
-                    r.problems()))
+    if (checkChoice(*v, r.posOfField("broad_phase"), r.keyOf("broad_phase"), kBroadPhases, "broad phase", r.problems()))
       s.core.broadPhase = *v == "brute_force"       ? BroadPhaseKind::BruteForce
                           : *v == "sweep_and_prune" ? BroadPhaseKind::SweepAndPrune
                                                     : BroadPhaseKind::Grid;
@@ -301,8 +313,7 @@ void readCore(const toml::table& root, Problems& p, Scene& s) {
   if (!n) return;
   if (const toml::table* t = n->as_table())
     readCoreTable(TableReader(*t, kCoreTable, detail::posOf(t->source()), p), s);
-  else
-    p.add(detail::posOf(n->source()), kCoreTable, "expected a table ([core]), found " + detail::typeName(*n));
+  else p.add(detail::posOf(n->source()), kCoreTable, "expected a table ([core]), found " + detail::typeName(*n));
 }
 
 void readMaterial(const TableReader& r, Scene& s, const ObjectNames& names, std::map<PairKey, std::string>& seen) {
@@ -313,8 +324,7 @@ void readMaterial(const TableReader& r, Scene& s, const ObjectNames& names, std:
     const auto found = seen.find(*pair);
     if (found != seen.end())
       r.report("pair", "the pair ('" + pair->first + "', '" + pair->second + "') is already given in " + found->second);
-    else
-      seen[*pair] = r.prefix();
+    else seen[*pair] = r.prefix();
     m.first = pair->first;
     m.second = pair->second;
   }

@@ -17,9 +17,9 @@
 namespace pba::crosscheck::detail {
 
 namespace {
-const std::vector<std::string> kCheckKeys = {"metric",   "body",   "count",     "profiles", "info", "reference",
-                                             "expected", "offset", "tolerance", "why",      "mode", "dts",
-                                             "passes",   "until",  "quantities"};
+const std::vector<std::string> kCheckKeys = {"metric",    "body",     "count",  "profiles",  "info",
+                                             "reference", "expected", "offset", "tolerance", "why",
+                                             "mode",      "dts",      "passes", "until",     "quantities"};
 const std::vector<std::string> kModes = {"agree", "differ"};
 
 /// The body a metric is taken on: required, except for scene-wide metrics, which must not name one.
@@ -125,8 +125,10 @@ double runLength(const CheckSpec& c, const Scene& s) {
 // steps, at most 1e8), at least one step, and a run no larger than one at the scene's dt may be.
 std::string sweepStepProblem(double dt, double length, const std::string& what, const Scene& s) {
   if (dt > length)
-    return "is larger than " + what + " = " + format15(length) + " s: a run at that dt has no step; the time steps "
-           "of a sweep are at most " + format15(length) + " s";
+    return "is larger than " + what + " = " + format15(length) +
+           " s: a run at that dt has no step; the time steps "
+           "of a sweep are at most " +
+           format15(length) + " s";
   long long steps = 0;
   const std::string why = stepsProblem(length, dt, what, &steps);
   if (why.rfind("is not", 0) == 0) {
@@ -135,10 +137,10 @@ std::string sweepStepProblem(double dt, double length, const std::string& what, 
   }
   if (!why.empty()) return why;
   if (runBytes(s, steps) <= kMaxTrajectoryBytes) return "";
-  return "the run at this dt keeps the state of every body at every step for the checks: " +
-         std::to_string(steps + 1) + " states x " + std::to_string(s.bodies.size()) + " bodies x " +
-         std::to_string(sizeof(BodyState)) + " bytes = " + formatBytes(runBytes(s, steps)) +
-         " per profile, more than the limit of " + formatBytes(kMaxTrajectoryBytes) + "; use a larger dt";
+  return "the run at this dt keeps the state of every body at every step for the checks: " + std::to_string(steps + 1) +
+         " states x " + std::to_string(s.bodies.size()) + " bodies x " + std::to_string(sizeof(BodyState)) +
+         " bytes = " + formatBytes(runBytes(s, steps)) + " per profile, more than the limit of " +
+         formatBytes(kMaxTrajectoryBytes) + "; use a larger dt";
 }
 
 // Each dt of a sweep once, and runnable (sweepStepProblem) over the check's length.
@@ -219,8 +221,8 @@ void readQuantities(const TableReader& r, CheckSpec& c, const Scene& s) {
   const std::optional<std::vector<std::string>> v = r.strings("quantities", false, true);
   if (!v || c.metric.empty()) return;  // an unknown metric is reported
   if (v->size() > kMaxQuantities) {
-    r.report("quantities", "has " + std::to_string(v->size()) + " entries, more than the limit of " +
-                               std::to_string(kMaxQuantities));
+    r.report("quantities",
+             "has " + std::to_string(v->size()) + " entries, more than the limit of " + std::to_string(kMaxQuantities));
     return;
   }
   bool rigid = false;

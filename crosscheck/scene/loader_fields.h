@@ -21,13 +21,13 @@
 namespace pba::crosscheck::detail {
 
 /// Limits of the counts a scene file gives (issue 12: nothing unbounded); each message states its limit and why.
-inline constexpr double kMaxSteps = 1e8;              ///< steps per run; more is a typo in dt or duration, not a scene
-inline constexpr int kMaxCollisionPasses = 1000;      ///< F16 sweeps per step ([core] collision_passes, passes)
-inline constexpr int kMaxCheckCount = 1000;           ///< items a check compares (count): a row of checks.csv each
-inline constexpr std::size_t kMaxSweepEntries = 20;   ///< entries of dts and of passes: each is a run of its own
-inline constexpr std::size_t kMaxQuantities = 100;    ///< entries of quantities
-inline constexpr std::size_t kMaxTables = 10000;      ///< tables of one [[array]]: bodies, checks, springs, …
-inline constexpr std::size_t kMaxNameLength = 64;     ///< characters of a scene or body name
+inline constexpr double kMaxSteps = 1e8;             ///< steps per run; more is a typo in dt or duration, not a scene
+inline constexpr int kMaxCollisionPasses = 1000;     ///< F16 sweeps per step ([core] collision_passes, passes)
+inline constexpr int kMaxCheckCount = 1000;          ///< items a check compares (count): a row of checks.csv each
+inline constexpr std::size_t kMaxSweepEntries = 20;  ///< entries of dts and of passes: each is a run of its own
+inline constexpr std::size_t kMaxQuantities = 100;   ///< entries of quantities
+inline constexpr std::size_t kMaxTables = 10000;     ///< tables of one [[array]]: bodies, checks, springs, …
+inline constexpr std::size_t kMaxNameLength = 64;    ///< characters of a scene or body name
 inline constexpr std::size_t kMaxPolygonVertices = 256;  ///< points of a polygon's outline
 inline constexpr const char* kPassesWhy =
     "each pass sweeps every contact pair once more per step; stacks settle within a few tens, and more passes only "
@@ -202,10 +202,8 @@ void forEachTable(const toml::table& root, const std::string& key, Problems& pro
   for (std::size_t i = 0; i < a->size(); ++i) {
     const std::string prefix = key + "[" + std::to_string(i) + "]";
     const toml::node& e = (*a)[i];
-    if (const toml::table* t = e.as_table())
-      fn(TableReader(*t, prefix, posOf(t->source()), problems));
-    else
-      problems.add(posOf(e.source()), prefix, "expected a table, found " + typeName(e));
+    if (const toml::table* t = e.as_table()) fn(TableReader(*t, prefix, posOf(t->source()), problems));
+    else problems.add(posOf(e.source()), prefix, "expected a table, found " + typeName(e));
   }
 }
 

@@ -99,8 +99,7 @@ std::string fileNameProblem(const std::string& name) {
   const std::string rule = "names use at most " + std::to_string(kMaxNameLength) +
                            " of the characters A-Z a-z 0-9 _ . - and do not start with a dot (the report names files "
                            "and folders after them)";
-  if (name.size() > kMaxNameLength)
-    return "is " + std::to_string(name.size()) + " characters long; " + rule;
+  if (name.size() > kMaxNameLength) return "is " + std::to_string(name.size()) + " characters long; " + rule;
   for (const char ch : name) {
     const unsigned char c = static_cast<unsigned char>(ch);
     if (std::isalnum(c) && c < 0x80) continue;

@@ -17,17 +17,19 @@ namespace {
 // far from the double underflow that aborts ODE and core. Bullet diverged only beyond 1e15 kg.
 constexpr double kMinMass = 1e-9, kMaxMass = 1e9;
 constexpr double kMinLength = 1e-4, kMaxLength = 1e4;
-const char* kMassWhy = "masses outside [1e-9, 1e9] kg give inertias and densities that leave the float range of Box2D "
-                       "or underflow in ODE and core (a mass of 1e300 aborts ODE and Box2D)";
-const char* kLengthWhy = "lengths outside [1e-4, 1e4] m give inertias m L^2 and densities m / L^2 that leave the float "
-                         "range of Box2D or round to 0 in ODE and core (a radius of 1e-300 aborts ODE, a box of "
-                         "1e-300 m core)";
+const char* kMassWhy =
+    "masses outside [1e-9, 1e9] kg give inertias and densities that leave the float range of Box2D "
+    "or underflow in ODE and core (a mass of 1e300 aborts ODE and Box2D)";
+const char* kLengthWhy =
+    "lengths outside [1e-4, 1e4] m give inertias m L^2 and densities m / L^2 that leave the float "
+    "range of Box2D or round to 0 in ODE and core (a radius of 1e-300 aborts ODE, a box of "
+    "1e-300 m core)";
 // Polygons. A corner of angle θ is set by two edges: a round-off ε of either moves its tip by ε / θ, so below 1e-3 rad
 // (0.057 degrees) the tip is more than 1000 times as uncertain as its edges (in Box2D's float, 6e-8 of the size d:
 // 6e-5 d). The area: Box2D's float round-off of it (6e-8 d²) must stay below 1e-3 of it, else its hull drops or
 // welds vertices (b2PolygonShape::Set asserts on a degenerate one) and the centroid and inertia (F19) lose their
 // digits. (A convex polygon with a corner θ has area <= θ d² / 2: the area rule refuses the thinnest needles first.)
-constexpr double kMinAreaRatio = 1e-4;   // area / d², d the diagonal of the bounding box
+constexpr double kMinAreaRatio = 1e-4;    // area / d², d the diagonal of the bounding box
 constexpr double kMinCornerAngle = 1e-3;  // rad
 
 bool inLengths(double v) { return v >= kMinLength && v <= kMaxLength; }
@@ -57,7 +59,8 @@ bool checkPolygonValues(const TableReader& r, const std::vector<Vec2>& v) {
   const double area = std::fabs(rigid2d::polygonArea(v));
   if (!(area >= kMinAreaRatio * d * d)) {
     r.report("vertices", "a sliver: its area " + formatShortest(area) + " m^2 is below 1e-4 of its size squared (" +
-                             formatShortest(d) + " m); Box2D's float hull would drop or weld its vertices and its "
+                             formatShortest(d) +
+                             " m); Box2D's float hull would drop or weld its vertices and its "
                              "centroid and inertia (F19) lose their digits");
     return false;
   }

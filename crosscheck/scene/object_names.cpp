@@ -75,8 +75,8 @@ std::optional<PairKey> readObjectPair(const TableReader& r, std::string_view key
     return std::nullopt;
   }
   if (!names.isBody(a) && !names.isBody(b)) {
-    r.report(key, "both are static: they never collide ('" + a + "' is a " + names.find(a)->kind + ", '" + b +
-                      "' a " + names.find(b)->kind + ")");
+    r.report(key, "both are static: they never collide ('" + a + "' is a " + names.find(a)->kind + ", '" + b + "' a " +
+                      names.find(b)->kind + ")");
     return std::nullopt;
   }
   return std::minmax(a, b);

@@ -65,8 +65,9 @@ std::string bytes(double v) {
   return b;
 }
 
-const char* kAllowHint = "; move it, or set allow_initial_overlap = true if the overlap is the point of the scene (a "
-                         "test of the position corrections F12, F15, F28)";
+const char* kAllowHint =
+    "; move it, or set allow_initial_overlap = true if the overlap is the point of the scene (a "
+    "test of the position corrections F12, F15, F28)";
 }  // namespace
 
 void checkStart(const Scene& s, const StartPositions& at, bool allowOverlap, Problems& problems) {
@@ -98,7 +99,8 @@ void checkStart(const Scene& s, const StartPositions& at, bool allowOverlap, Pro
                          kAllowHint);
     }
     for (const StaticSphere& c : s.staticSpheres) {
-      const double d = (isRigid2D(s.bodies[i]) ? 0.0 : s.bodies[i].radius + c.radius - (s.bodies[i].position - c.center).norm());
+      const double d =
+          (isRigid2D(s.bodies[i]) ? 0.0 : s.bodies[i].radius + c.radius - (s.bodies[i].position - c.center).norm());
       if (d > kOverlapSlack)
         problems.add(at.bodies[i], "bodies[" + std::to_string(i) + "].position",
                      "'" + s.bodies[i].name + "' starts " + metres(d) + " inside the static sphere '" + c.name + "'" +
@@ -126,9 +128,7 @@ bool isCore(const std::string& profile) { return isCoreProfile(profile); }
 void addCheckRuns(const Scene& s, const CheckSpec& c, std::set<RunKey>& runs) {
   const bool window = c.until > 0.0;
   const double length = window ? std::min(c.until, s.duration()) : s.duration();
-  auto steps = [&](double dt) {
-    return dt == s.timeStep && !window ? s.stepCount : std::llround(length / dt);
-  };
+  auto steps = [&](double dt) { return dt == s.timeStep && !window ? s.stepCount : std::llround(length / dt); };
   std::vector<double> dts = {s.timeStep};
   const MetricDef* metric = findMetric(c.metric);
   if (metric && metric->runs == MetricRuns::DtSweep) dts.insert(dts.end(), c.dts.begin(), c.dts.end());
@@ -146,12 +146,12 @@ void addCheckRuns(const Scene& s, const CheckSpec& c, std::set<RunKey>& runs) {
 void checkRunSize(const Scene& s, const std::vector<CheckSpec>& checks, SourcePos durationAt, Problems& problems) {
   const double need = runBytes(s, s.stepCount);
   if (need > kMaxTrajectoryBytes) {
-    problems.add(durationAt, "duration",
-                 "a run keeps the state of every body at every step for the checks: " +
-                     std::to_string(s.stepCount + 1) + " states x " + std::to_string(s.bodies.size()) + " bodies x " +
-                     std::to_string(sizeof(BodyState)) + " bytes = " + bytes(need) +
-                     " per profile, more than the limit of " + bytes(kMaxTrajectoryBytes) +
-                     "; use a larger dt, a shorter duration or fewer bodies");
+    problems.add(
+        durationAt, "duration",
+        "a run keeps the state of every body at every step for the checks: " + std::to_string(s.stepCount + 1) +
+            " states x " + std::to_string(s.bodies.size()) + " bodies x " + std::to_string(sizeof(BodyState)) +
+            " bytes = " + bytes(need) + " per profile, more than the limit of " + bytes(kMaxTrajectoryBytes) +
+            "; use a larger dt, a shorter duration or fewer bodies");
     return;
   }
   // Every run the scene's checks ask for stays in memory with the scene's own (one per profile) until the scene
@@ -169,7 +169,8 @@ void checkRunSize(const Scene& s, const std::vector<CheckSpec>& checks, SourcePo
     problems.add(checks[i].pos, "checks[" + std::to_string(i) + "]",
                  "with the runs of this check (" + std::to_string(runs.size() - before) +
                      " more: its time steps, pass counts and window for each profile and its reference) the scene "
-                     "keeps " + std::to_string(runs.size()) + " runs = " + bytes(total) +
+                     "keeps " +
+                     std::to_string(runs.size()) + " runs = " + bytes(total) +
                      " of states in memory, more than the limit of " + bytes(kMaxSceneRunBytes) + " (" +
                      std::to_string(profileNames().size()) + " runs of " + bytes(kMaxTrajectoryBytes) +
                      "); use fewer dts, pass counts or profiles, or a larger dt");

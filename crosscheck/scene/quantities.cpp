@@ -13,8 +13,11 @@
 namespace pba::crosscheck {
 
 std::map<std::string, double> sceneQuantities(const Scene& s, std::size_t body, double dt) {
-  std::map<std::string, double> v = {{"dt", dt}, {"g", s.gravity.norm()}, {"duration", s.duration()},
-                                     {"m", s.bodies[body].mass}, {"v_rest", restSpeed(s, body, dt)}};
+  std::map<std::string, double> v = {{"dt", dt},
+                                     {"g", s.gravity.norm()},
+                                     {"duration", s.duration()},
+                                     {"m", s.bodies[body].mass},
+                                     {"v_rest", restSpeed(s, body, dt)}};
   const HeightFrame f = HeightFrame::of(s, body);
   BodyState initial;
   initial.position = s.bodies[body].position;

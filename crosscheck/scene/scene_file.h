@@ -20,16 +20,16 @@ enum class CheckMode { Agree, Differ };
 
 /// One [[checks]] entry of a scene file (docs/scenes.md).
 struct CheckSpec {
-  std::string metric;                   ///< one of metricNames() (metrics/metric_registry.h)
-  std::string body;                     ///< body name the metric is taken on (empty for scene-wide metrics)
-  int count = 0;                        ///< how many items (apexes, impacts); 0 = metric's default
-  std::vector<std::string> profiles;    ///< profiles judged
-  std::vector<std::string> info;        ///< profiles reported, not judged (verdict `info`)
-  std::string reference;                ///< a profile name; empty when `expected` is used
-  std::string expected;                 ///< expression giving the reference value (when no profile)
-  std::string offset;                   ///< trajectory: expected signed deviation along gravity (m)
-  std::string tolerance;                ///< expression (named quantities) or a number
-  std::string why;                      ///< reason for the tolerance, printed in the report
+  std::string metric;                 ///< one of metricNames() (metrics/metric_registry.h)
+  std::string body;                   ///< body name the metric is taken on (empty for scene-wide metrics)
+  int count = 0;                      ///< how many items (apexes, impacts); 0 = metric's default
+  std::vector<std::string> profiles;  ///< profiles judged
+  std::vector<std::string> info;      ///< profiles reported, not judged (verdict `info`)
+  std::string reference;              ///< a profile name; empty when `expected` is used
+  std::string expected;               ///< expression giving the reference value (when no profile)
+  std::string offset;                 ///< trajectory: expected signed deviation along gravity (m)
+  std::string tolerance;              ///< expression (named quantities) or a number
+  std::string why;                    ///< reason for the tolerance, printed in the report
   CheckMode mode = CheckMode::Agree;
   std::vector<double> dts;              ///< convergence_order: the time steps of the sweep (s)
   std::vector<int> passes;              ///< F16: core collision pass counts to run the check at (empty: the scene's)
@@ -41,7 +41,7 @@ struct CheckSpec {
 
 /// A parsed, validated scene file.
 struct SceneFile {
-  std::string path;                     ///< as given
+  std::string path;  ///< as given
   Scene scene;
   std::vector<CheckSpec> checks;
 };

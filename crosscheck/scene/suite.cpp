@@ -44,8 +44,9 @@ void checkNamesUnique(const std::vector<SceneFile>& files, std::vector<std::stri
   for (const SceneFile& f : files) {
     const auto [found, added] = pathOf.emplace(f.scene.name, f.path);
     if (!added)
-      errors.push_back("(command line):1:1: scene: '" + found->second + "' and '" + f.path +
-                       "' are both the scene '" + f.scene.name + "'; the report names its files after the scene, so "
+      errors.push_back("(command line):1:1: scene: '" + found->second + "' and '" + f.path + "' are both the scene '" +
+                       f.scene.name +
+                       "'; the report names its files after the scene, so "
                        "one would overwrite the other: run them apart, or rename one (its file and its name)");
   }
 }

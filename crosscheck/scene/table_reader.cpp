@@ -10,10 +10,8 @@ namespace pba::crosscheck::detail {
 
 std::optional<double> readNumber(const toml::node& node, const std::string& key, Problems& problems) {
   double v = 0.0;
-  if (const auto* i = node.as_integer())
-    v = static_cast<double>(i->get());
-  else if (const auto* f = node.as_floating_point())
-    v = f->get();
+  if (const auto* i = node.as_integer()) v = static_cast<double>(i->get());
+  else if (const auto* f = node.as_floating_point()) v = f->get();
   else {
     problems.add(posOf(node.source()), key, "expected a number, found " + typeName(node));
     return std::nullopt;
@@ -150,8 +148,8 @@ std::optional<std::vector<double>> readNumbers(const toml::node& node, const std
     problems.add(posOf(node.source()), key, "expected " + count + " numbers, found " + std::to_string(a->size()));
     return std::nullopt;
   }
-  return readElements<double>(
-      *a, key, [&](const toml::node& e, const std::string& k) { return readNumber(e, k, problems); });
+  return readElements<double>(*a, key,
+                              [&](const toml::node& e, const std::string& k) { return readNumber(e, k, problems); });
 }
 }  // namespace
 
@@ -177,8 +175,8 @@ std::optional<std::vector<Vec2>> TableReader::vec2s(std::string_view key, bool r
     report(key, "expected at least " + std::to_string(minCount) + " points, found " + std::to_string(a->size()));
     return std::nullopt;
   }
-  return readElements<Vec2>(
-      *a, keyOf(key), [&](const toml::node& e, const std::string& k) { return readVec2(e, k, problems_); });
+  return readElements<Vec2>(*a, keyOf(key),
+                            [&](const toml::node& e, const std::string& k) { return readVec2(e, k, problems_); });
 }
 
 std::optional<Vec3> TableReader::vec3(std::string_view key, bool required) const {
@@ -194,8 +192,8 @@ std::optional<std::vector<Vec3>> TableReader::vec3s(std::string_view key, bool r
     report(key, "expected " + std::to_string(count) + " points, found " + std::to_string(a->size()));
     return std::nullopt;
   }
-  return readElements<Vec3>(
-      *a, keyOf(key), [&](const toml::node& e, const std::string& k) { return readVec3(e, k, problems_); });
+  return readElements<Vec3>(*a, keyOf(key),
+                            [&](const toml::node& e, const std::string& k) { return readVec3(e, k, problems_); });
 }
 
 std::optional<std::vector<int>> TableReader::integers(std::string_view key, bool required, bool nonEmpty, int lo,

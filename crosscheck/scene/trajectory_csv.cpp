@@ -46,12 +46,14 @@ class Problems {
   explicit Problems(std::string path) : path_(std::move(path)) {}
   void add(int line, int column, const std::string& key, const std::string& message) {
     if (messages_.size() < kMaxProblems)
-      messages_.push_back(path_ + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + key + ": " + message);
+      messages_.push_back(path_ + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + key + ": " +
+                          message);
     ++count_;
   }
   bool empty() const { return count_ == 0; }
   [[noreturn]] void raise() {
-    if (count_ > kMaxProblems) messages_.push_back(path_ + ": ... and " + std::to_string(count_ - kMaxProblems) + " more");
+    if (count_ > kMaxProblems)
+      messages_.push_back(path_ + ": ... and " + std::to_string(count_ - kMaxProblems) + " more");
     throw InputError(messages_);
   }
 
@@ -220,8 +222,9 @@ class TrajectoryReader {
     if (body == bodies_) {
       std::string names;
       for (const Body& b : scene_.bodies) names += (names.empty() ? "" : ", ") + b.name;
-      problems_.add(lineNo_, bf.column, "body", "unknown body '" + bf.text + "'; the scene's bodies are " + names +
-                                                    " (or their indices 0.." + std::to_string(bodies_ - 1) + ")");
+      problems_.add(lineNo_, bf.column, "body",
+                    "unknown body '" + bf.text + "'; the scene's bodies are " + names + " (or their indices 0.." +
+                        std::to_string(bodies_ - 1) + ")");
     }
     return body;
   }
@@ -232,8 +235,9 @@ class TrajectoryReader {
     const double dt = scene_.timeStep;
     const int tCol = tField.column;
     if (t < lastT_) {
-      problems_.add(lineNo_, tCol, "t", "times must not decrease: t = " + tField.text + " comes after t = " +
-                                            lastTText_ + " (line " + std::to_string(lastTLine_) + ")");
+      problems_.add(lineNo_, tCol, "t",
+                    "times must not decrease: t = " + tField.text + " comes after t = " + lastTText_ + " (line " +
+                        std::to_string(lastTLine_) + ")");
       return std::nullopt;
     }
     lastT_ = t, lastTLine_ = lineNo_, lastTText_ = tField.text;
@@ -243,14 +247,17 @@ class TrajectoryReader {
     }
     const double k = std::round(t / dt);
     if (std::fabs(t - k * dt) > 1e-6 * dt + 1e-12 * std::fabs(t)) {
-      problems_.add(lineNo_, tCol, "t", "t = " + tField.text + " is not a whole number of the scene's time steps (dt = " +
-                                            std::to_string(dt) + " s): write one row per body at every step t = k dt, "
-                                            "computed as k * dt (a wrong time step?)");
+      problems_.add(lineNo_, tCol, "t",
+                    "t = " + tField.text +
+                        " is not a whole number of the scene's time steps (dt = " + std::to_string(dt) +
+                        " s): write one row per body at every step t = k dt, "
+                        "computed as k * dt (a wrong time step?)");
       return std::nullopt;
     }
     if (k >= static_cast<double>(samples_)) {
-      problems_.add(lineNo_, tCol, "t", "t = " + tField.text + " is past the scene's duration, " +
-                                            std::to_string(scene_.duration()) + " s");
+      problems_.add(
+          lineNo_, tCol, "t",
+          "t = " + tField.text + " is past the scene's duration, " + std::to_string(scene_.duration()) + " s");
       return std::nullopt;
     }
     return static_cast<std::size_t>(k);
@@ -263,10 +270,10 @@ class TrajectoryReader {
         if (!seen_[k * bodies_ + b]) {
           char when[64];
           std::snprintf(when, sizeof when, "%.9g", static_cast<double>(k) * scene_.timeStep);
-          problems_.add(lineNo_, 1, "(file)", "no row for body '" + scene_.bodies[b].name + "' at t = " + when +
-                                                  " s (step " + std::to_string(k) + " of " +
-                                                  std::to_string(samples_ - 1) +
-                                                  "): the trajectory must cover every step of the scene");
+          problems_.add(lineNo_, 1, "(file)",
+                        "no row for body '" + scene_.bodies[b].name + "' at t = " + when + " s (step " +
+                            std::to_string(k) + " of " + std::to_string(samples_ - 1) +
+                            "): the trajectory must cover every step of the scene");
           break;
         }
   }
@@ -278,15 +285,15 @@ class TrajectoryReader {
       for (std::size_t b = 0; b < bodies_; ++b) {
         const std::size_t idx = k * bodies_ + b;
         if (hasVelocity_[idx]) continue;
-        states_[idx].velocity = k == 0 ? scene_.bodies[b].velocity
-                                       : Vec3((states_[idx].position - states_[idx - bodies_].position) / dt);
+        states_[idx].velocity =
+            k == 0 ? scene_.bodies[b].velocity : Vec3((states_[idx].position - states_[idx - bodies_].position) / dt);
       }
   }
 
   Problems problems_;
   const Scene& scene_;
   const std::size_t bodies_;
-  const std::size_t samples_;  // steps + 1: t = 0 to the scene's duration
+  const std::size_t samples_;              // steps + 1: t = 0 to the scene's duration
   std::map<std::string, std::size_t> at_;  // a column's name to its place in a row
   std::size_t width_ = 0;                  // fields a row has (the header's)
   int lineNo_ = 0;                         // the line being read
@@ -327,7 +334,8 @@ Trajectory readTrajectoryCsv(const std::string& path, const Scene& scene, const 
   }
   if (!f.problem.empty()) throw InputError({path + ":1:1: (file): " + f.problem});
   const std::string& s = f.text;
-  if (s.find('\0') != std::string::npos) throw InputError({path + ":1:1: (file): not a text file (it contains NUL bytes)"});
+  if (s.find('\0') != std::string::npos)
+    throw InputError({path + ":1:1: (file): not a text file (it contains NUL bytes)"});
   return parseTrajectoryCsv(s, path, scene, profile);
 }
 

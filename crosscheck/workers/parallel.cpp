@@ -32,7 +32,9 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-std::runtime_error systemError(const std::string& what) { return std::runtime_error(what + ": " + std::strerror(errno)); }
+std::runtime_error systemError(const std::string& what) {
+  return std::runtime_error(what + ": " + std::strerror(errno));
+}
 
 /// Thrown out of a wait when the caller's interruption flag is set.
 struct Interrupted {};
@@ -80,8 +82,7 @@ struct Workers {
     for (Worker& w : list) ::kill(w.pid, SIGKILL);
     for (Worker& w : list) {
       ::close(w.fd);
-      while (::waitpid(w.pid, nullptr, 0) < 0 && errno == EINTR) {
-      }
+      while (::waitpid(w.pid, nullptr, 0) < 0 && errno == EINTR) {}
       unmap(w.page);
     }
     list.clear();
@@ -356,7 +357,8 @@ std::vector<SceneResult> runWorkers(const std::vector<SceneFile>& files, const s
 }
 }  // namespace
 
-SceneResult internalErrorResult(const SceneFile& file, const std::vector<std::string>& engines, const std::string& message) {
+SceneResult internalErrorResult(const SceneFile& file, const std::vector<std::string>& engines,
+                                const std::string& message) {
   SceneResult r;
   r.file = file;
   for (const std::string& p : profileNames()) {

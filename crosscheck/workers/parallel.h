@@ -16,17 +16,17 @@ constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};
 
 /// A case that has just finished, as runCases() reports it (in completion order).
 struct CaseDone {
-  std::size_t index = 0;        ///< in `files`
-  std::size_t finished = 0;     ///< cases finished so far, this one included
-  std::size_t total = 0;        ///< cases in the run
-  std::size_t running = 0;      ///< workers still running
-  double seconds = 0.0;         ///< wall time of the case
-  bool internalError = false;   ///< an engine run of it crashed, or its worker failed otherwise (RunOutcome)
+  std::size_t index = 0;       ///< in `files`
+  std::size_t finished = 0;    ///< cases finished so far, this one included
+  std::size_t total = 0;       ///< cases in the run
+  std::size_t running = 0;     ///< workers still running
+  double seconds = 0.0;        ///< wall time of the case
+  bool internalError = false;  ///< an engine run of it crashed, or its worker failed otherwise (RunOutcome)
 };
 
 struct RunOptions {
-  int jobs = 1;                 ///< at most this many workers at once (below 1: 1)
-  bool inProcess = false;       ///< run the cases in this process, one after the other, as for gdb (no isolation)
+  int jobs = 1;            ///< at most this many workers at once (below 1: 1)
+  bool inProcess = false;  ///< run the cases in this process, one after the other, as for gdb (no isolation)
   /// Set by the caller's handler of kStopSignals. While runCases() waits on its workers they are blocked except
   /// inside its ppoll(), so a Ctrl-C, SIGTERM or SIGHUP wakes it at once: it kills and reaps every worker and returns.
   const volatile std::sig_atomic_t* interrupted = nullptr;
@@ -36,14 +36,15 @@ struct RunOptions {
 
 /// How a run of runCases() went.
 struct RunOutcome {
-  bool interrupted = false;       ///< stopped by `interrupted`; no result is returned
-  std::size_t internalErrors = 0; ///< cases where an engine run crashed or whose worker failed otherwise
+  bool interrupted = false;        ///< stopped by `interrupted`; no result is returned
+  std::size_t internalErrors = 0;  ///< cases where an engine run crashed or whose worker failed otherwise
 };
 
 /// Runs runScene(files[i], engines) for every i, each in a forked worker process (no exec) that sends
 /// encodeResult() of its result (what the report uses: rows, sampled states) back through a pipe, which the parent
 /// reads to its end, up to a bound of bytes, and decodes; results are in the order of `files` whatever the order of
-/// completion, so the output is the same for any `jobs`. A worker ignores kStopSignals and dies with the parent (PR_SET_PDEATHSIG, SIGKILL).
+/// completion, so the output is the same for any `jobs`. A worker ignores kStopSignals and dies with the parent
+/// (PR_SET_PDEATHSIG, SIGKILL).
 ///
 /// Crash isolation is per engine run: the worker notes each run it starts (RunWatch) in a page shared with the
 /// parent. A worker killed by a signal inside a run (an engine that aborts or segfaults; runProfile()'s test hook
@@ -60,7 +61,8 @@ std::vector<SceneResult> runCases(const std::vector<SceneFile>& files, const std
 
 /// A scene whose worker failed: the profiles runScene() would show, each run an Error with `message`, and one row
 /// per profile with check "internal", verdict "error" and `message` as its note.
-SceneResult internalErrorResult(const SceneFile& file, const std::vector<std::string>& engines, const std::string& message);
+SceneResult internalErrorResult(const SceneFile& file, const std::vector<std::string>& engines,
+                                const std::string& message);
 
 /// The progress of a run on stderr. On a terminal: one line, updated in place, "[k/N] <last finished scene>
 /// (<n> running)", ended by finish(); otherwise one line per finished case, "[k/N] <scene> (1.23 s)".

@@ -110,10 +110,10 @@ ReportedRun runOf(const Json& j, std::size_t bodies) {
 }
 
 Json rowJson(const Row& w) {
-  return {{"scene", w.scene},         {"engine", w.engine},         {"check", w.check},
-          {"quantity", w.quantity},   {"measured", w.measured},     {"reference", w.reference},
-          {"deviation", w.deviation}, {"tolerance", w.tolerance},   {"unit", w.unit},
-          {"verdict", verdictJson(w)}, {"note", w.note},            {"checkIndex", w.checkIndex}};
+  return {{"scene", w.scene},          {"engine", w.engine},       {"check", w.check},
+          {"quantity", w.quantity},    {"measured", w.measured},   {"reference", w.reference},
+          {"deviation", w.deviation},  {"tolerance", w.tolerance}, {"unit", w.unit},
+          {"verdict", verdictJson(w)}, {"note", w.note},           {"checkIndex", w.checkIndex}};
 }
 
 Row rowOf(const Json& j) {

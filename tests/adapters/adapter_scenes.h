@@ -94,8 +94,10 @@ inline Scene boxScene(int n, double e) {
   s.timeStep = 1.0 / 240.0;
   s.defaultMaterial.restitution = e;
   const double w = kBoxHalfWidth;
-  s.planes = {{"floor", Vec3::Zero(), Vec3::UnitY()},          {"left", Vec3(-w, 0, 0), Vec3::UnitX()},
-              {"right", Vec3(w, 0, 0), -Vec3::UnitX()},         {"back", Vec3(0, 0, -w), Vec3::UnitZ()},
+  s.planes = {{"floor", Vec3::Zero(), Vec3::UnitY()},
+              {"left", Vec3(-w, 0, 0), Vec3::UnitX()},
+              {"right", Vec3(w, 0, 0), -Vec3::UnitX()},
+              {"back", Vec3(0, 0, -w), Vec3::UnitZ()},
               {"front", Vec3(0, 0, w), -Vec3::UnitZ()}};
   std::mt19937 rng(12345);
   std::uniform_real_distribution<double> jitter(-0.02, 0.02);

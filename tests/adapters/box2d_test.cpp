@@ -33,12 +33,12 @@ using pba::adapters::testing::runSteps;
 using pba::adapters::testing::scene2D;
 using pba::adapters::testing::tiltedBoxDropScene;
 
-constexpr double kG = 9.81;               ///< m/s^2
-constexpr double kH = 1.0 / 240.0;        ///< s, the notes' step
-constexpr double kFloatSpeed = 1e-5;      ///< m/s: a float speed of order 1 over 240 steps, as free fall's heights
-constexpr double kFloatRel = 1e-6;        ///< relative: one float step of a quantity of order 1 (ulp 6e-8, a few)
-constexpr double kSkinBox = 0.02;         ///< m: b2_polygonRadius on the box plus on the edge (docs/findings.md)
-constexpr double kSleepTime = 0.5;        ///< s: b2_timeToSleep (b2_common.h:113)
+constexpr double kG = 9.81;           ///< m/s^2
+constexpr double kH = 1.0 / 240.0;    ///< s, the notes' step
+constexpr double kFloatSpeed = 1e-5;  ///< m/s: a float speed of order 1 over 240 steps, as free fall's heights
+constexpr double kFloatRel = 1e-6;    ///< relative: one float step of a quantity of order 1 (ulp 6e-8, a few)
+constexpr double kSkinBox = 0.02;     ///< m: b2_polygonRadius on the box plus on the edge (docs/findings.md)
+constexpr double kSleepTime = 0.5;    ///< s: b2_timeToSleep (b2_common.h:113)
 
 /// A 1 × 1 box resting on the skin of the ground (centre 0.5 + kSkinBox) and sliding at 2 m/s, ε = 0, μ = 0.
 Scene slidingBoxScene() {

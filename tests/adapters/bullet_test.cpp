@@ -34,10 +34,10 @@ using pba::adapters::testing::runSteps;
 using pba::adapters::testing::scene2D;
 using pba::adapters::testing::tiltedBoxDropScene;
 
-constexpr double kG = 9.81;            ///< m/s^2
-constexpr double kApexSlack = 0.002;   ///< m, on top of v_imp·dt: measured ≤ 0.003 at e = 0.8 (docs/findings.md)
+constexpr double kG = 9.81;           ///< m/s^2
+constexpr double kApexSlack = 0.002;  ///< m, on top of v_imp·dt: measured ≤ 0.003 at e = 0.8 (docs/findings.md)
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kH = 1.0 / 240.0;     ///< s, the notes' step
+constexpr double kH = 1.0 / 240.0;  ///< s, the notes' step
 /// m: a resting box or polygon sinks at most one step of gravity's travel, g h², before split impulse lifts it
 /// (measured 1.2e-4 at e = 0.5 in the textbook, 1.2e-8 in the defaults once asleep).
 constexpr double kRestSink = kG * kH * kH;

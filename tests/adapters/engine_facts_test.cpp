@@ -69,8 +69,8 @@ TEST_P(EveryEngine, FreeFallMatchesSemiImplicitRecurrence) {
       engine->step();
       v -= kG * kH;
       y += v * kH;
-      ASSERT_NEAR(engine->state()[0].position.y(), y, e.freeFall.value) << engine->name() << " step " << n
-                                                                        << ": " << e.freeFall.reason;
+      ASSERT_NEAR(engine->state()[0].position.y(), y, e.freeFall.value)
+          << engine->name() << " step " << n << ": " << e.freeFall.reason;
     }
     const BodyState b = engine->state()[0];
     EXPECT_NEAR(b.velocity.y(), v, e.freeFallSpeed.value) << engine->name() << ": " << e.freeFallSpeed.reason;

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "core/api/engine.h"
 #include "adapters/profile.h"
+#include "core/api/engine.h"
 #ifdef PBA_HAVE_BULLET
 #include "adapters/bullet/bullet_engine.h"
 #endif
@@ -23,7 +23,7 @@
 
 namespace pba::adapters::testing {
 
-inline constexpr double kG = 9.81;        ///< m/s^2
+inline constexpr double kG = 9.81;         ///< m/s^2
 inline constexpr double kH = 1.0 / 240.0;  ///< s, the notes' step
 
 /// A bound an engine meets on one fact, and why that engine needs that bound.
@@ -34,26 +34,26 @@ struct Bound {
 
 /// What the parameterized tests need to know about one engine.
 struct EngineUnderTest {
-  const char* name = "";  ///< the test parameter's name, as in the engine's own suite (Box2dEngine...)
+  const char* name = "";     ///< the test parameter's name, as in the engine's own suite (Box2dEngine...)
   const char* profile = "";  ///< name() of the Textbook profile; the Defaults profile's is this + "-defaults"
   std::unique_ptr<Engine> (*make)(EngineProfile) = nullptr;
-  bool spheres3D = false;  ///< runs 3D spheres, particles, static spheres and triangles (Bullet, ODE)
-  bool planar = false;     ///< runs 2D boxes and polygons (Bullet's planar path, Box2D)
+  bool spheres3D = false;   ///< runs 3D spheres, particles, static spheres and triangles (Bullet, ODE)
+  bool planar = false;      ///< runs 2D boxes and polygons (Bullet's planar path, Box2D)
   bool floatState = false;  ///< keeps its state in float (Box2D 2.4.1): bit-level oracles are float recurrences
 
-  Bound freeFall;          ///< m: free fall's height against the double semi-implicit recurrence, every step
-  Bound freeFallSpeed;     ///< m/s: its speed after 1 s
-  Bound dampingRel;        ///< relative: F7 as a force each step against v0 (1 - k h/m)^N
+  Bound freeFall;            ///< m: free fall's height against the double semi-implicit recurrence, every step
+  Bound freeFallSpeed;       ///< m/s: its speed after 1 s
+  Bound dampingRel;          ///< relative: F7 as a force each step against v0 (1 - k h/m)^N
   Bound defaultsDampingRel;  ///< relative: the Defaults profile against the engine's own damping law
   /// m/s after 2 s at 1/240 from 10 m/s with k = 0.5, m = 1, in the Defaults profile (the engine's own law).
   double (*defaultsDamped)() = nullptr;
   const char* defaultsDampingLaw = "";
-  Bound apexSlack;         ///< m, on top of v_imp·dt: a first apex against e² h0 (F11)
-  Bound forceRel;          ///< relative: one step of F/m and τ/I (F18, F20)
-  Bound impactRel;         ///< relative: ω just after the tilted box's corner impact (F23)
-  Bound spinAngle;         ///< rad: free spin against its oracle (floatState: the float recurrence; else θ0 + ω t)
+  Bound apexSlack;  ///< m, on top of v_imp·dt: a first apex against e² h0 (F11)
+  Bound forceRel;   ///< relative: one step of F/m and τ/I (F18, F20)
+  Bound impactRel;  ///< relative: ω just after the tilted box's corner impact (F23)
+  Bound spinAngle;  ///< rad: free spin against its oracle (floatState: the float recurrence; else θ0 + ω t)
   const char* defaultsApexReason = "";  ///< why the Defaults' first apex falls far short of e² h0 (spheres3D)
-  Bound restHeight;        ///< m: a resting sphere's centre at r, a particle's at 0 (spheres3D)
+  Bound restHeight;                     ///< m: a resting sphere's centre at r, a particle's at 0 (spheres3D)
 
   /// Where the tilted box comes to lie (planar): its angle within `restTilt` of a multiple of π/2, its centre
   /// between `restLow` and `restHigh`, speed and spin at most `restSpeed`, `restSpin`.
@@ -88,8 +88,9 @@ inline EngineUnderTest bulletUnderTest() {
   e.restLow = {0.5 - kG * kH * kH, "half the side, less g h² of sinking before split impulse lifts it"};
   e.restHigh = {0.5, "half the side: no skin"};
   e.restSpeed = {kG * kH, "micro-bounces start from at most g h"};
-  e.restSpin = {kG * kH / std::sqrt(0.5), "micro-bounces start from at most g h at a corner, √0.5 m from G "
-                                           "(measured 0.049 rad/s)"};
+  e.restSpin = {kG * kH / std::sqrt(0.5),
+                "micro-bounces start from at most g h at a corner, √0.5 m from G "
+                "(measured 0.049 rad/s)"};
   e.textbookSettings = e.defaultsSettings = {"stepSimulation(dt,1,dt)"};
   return e;
 }
@@ -100,9 +101,7 @@ inline EngineUnderTest odeUnderTest() {
   EngineUnderTest e;
   e.name = "Ode";
   e.profile = "ode";
-  e.make = [](EngineProfile p) {
-    return makeOdeEngine(p, p == EngineProfile::Textbook ? "ode" : "ode-defaults");
-  };
+  e.make = [](EngineProfile p) { return makeOdeEngine(p, p == EngineProfile::Textbook ? "ode" : "ode-defaults"); };
   e.spheres3D = true;
   e.freeFall = e.freeFallSpeed = {1e-12, "ODE's free flight is the double recurrence (docs/findings.md)"};
   e.dampingRel = {1e-9, "F = -k v matches (1 - k h/m)^N (docs/findings.md, §7.10)"};
@@ -110,8 +109,9 @@ inline EngineUnderTest odeUnderTest() {
   e.defaultsDamped = [] { return 10.0 * std::pow(1.0 - 0.5 * kH, 480); };
   e.defaultsDampingLaw = "v *= (1 - scale) per step with scale = k h/m: the same product as F7 (docs/findings.md)";
   e.apexSlack = {0.002, "ODE was 0.0022 low at e = 0.8 (docs/findings.md)"};
-  e.defaultsApexReason = "demo_boxstack's soft_cfm = 0.01 makes the contact a soft spring (measured apex 1.33 m "
-                         "at e = 0.8, dt 1/1000), like the world CFM of 1e-3 that took 2.49 m to 0.40 m (docs/findings.md)";
+  e.defaultsApexReason =
+      "demo_boxstack's soft_cfm = 0.01 makes the contact a soft spring (measured apex 1.33 m "
+      "at e = 0.8, dt 1/1000), like the world CFM of 1e-3 that took 2.49 m to 0.40 m (docs/findings.md)";
   e.restHeight = {1e-9, "ODE rest height with CFM 1e-10 (docs/findings.md)"};
   e.textbookSettings = {"dWorldStep(w,dt)"};
   e.defaultsSettings = {"dWorldQuickStep(w,dt)"};
@@ -121,8 +121,8 @@ inline EngineUnderTest odeUnderTest() {
 
 #ifdef PBA_HAVE_BOX2D
 inline EngineUnderTest box2dUnderTest() {
-  constexpr double kSkin = 0.02;   // m: b2_polygonRadius on the box plus on the edge (docs/findings.md)
-  constexpr double kSlop = 0.005;  // m: b2_linearSlop, the overlap Box2D's position pass leaves (docs/findings.md)
+  constexpr double kSkin = 0.02;      // m: b2_polygonRadius on the box plus on the edge (docs/findings.md)
+  constexpr double kSlop = 0.005;     // m: b2_linearSlop, the overlap Box2D's position pass leaves (docs/findings.md)
   constexpr double kFloatRel = 1e-6;  // one float step of a quantity of order 1 (ulp 6e-8, a few)
   EngineUnderTest e;
   e.name = "Box2d";

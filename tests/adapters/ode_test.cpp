@@ -21,8 +21,8 @@ using pba::adapters::testing::boxScene;
 using pba::adapters::testing::dropScene;
 using pba::adapters::testing::tiltedBoxDropScene;
 
-constexpr double kG = 9.81;            ///< m/s^2
-constexpr double kSpringRel = 1e-6;    ///< relative: QuickStep rest depth (measured 4e-11 here)
+constexpr double kG = 9.81;          ///< m/s^2
+constexpr double kSpringRel = 1e-6;  ///< relative: QuickStep rest depth (measured 4e-11 here)
 
 // Oracle: ODE's spring reading of ERP and CFM, k_p = ERP/(h CFM), so a resting body sinks m g h CFM / ERP
 // (4.905e-4 m here with soft_cfm 0.01, ERP 0.2, h 1/1000).

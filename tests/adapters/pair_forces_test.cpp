@@ -72,10 +72,10 @@ TEST_P(PairForceEngine, BothProfilesRunTheSemiImplicitRecurrence) {
 }
 
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(PairForceEngine);
-INSTANTIATE_TEST_SUITE_P(Adapters, PairForceEngine,
-                         ::testing::ValuesIn(pba::adapters::testing::builtEngines(
-                             &pba::adapters::testing::EngineUnderTest::spheres3D)),
-                         pba::adapters::testing::EngineName());
+INSTANTIATE_TEST_SUITE_P(
+    Adapters, PairForceEngine,
+    ::testing::ValuesIn(pba::adapters::testing::builtEngines(&pba::adapters::testing::EngineUnderTest::spheres3D)),
+    pba::adapters::testing::EngineName());
 
 #ifdef PBA_HAVE_BOX2D
 // Oracle: the brief: Box2D has no F8 (b2DistanceJoint is a soft constraint) and no F9; it says so.

@@ -44,11 +44,11 @@ double uniform(Rng& g, double lo, double hi) { return std::uniform_real_distribu
 
 double radiusFrom(Rng& g, int law) {
   switch (law) {
-    case 0: return 0.5;                                       // equal spheres
-    case 1: return uniform(g, 0.05, 1.0);                     // spread of sizes
+    case 0: return 0.5;                                                  // equal spheres
+    case 1: return uniform(g, 0.05, 1.0);                                // spread of sizes
     case 2: return std::exp(uniform(g, std::log(0.01), std::log(3.0)));  // heavy tail (log-uniform)
-    case 3: return 0.0;                                       // particles
-    default: return std::ldexp(std::floor(uniform(g, 1.0, 33.0)), -5);  // dyadic: exact arithmetic
+    case 3: return 0.0;                                                  // particles
+    default: return std::ldexp(std::floor(uniform(g, 1.0, 33.0)), -5);   // dyadic: exact arithmetic
   }
 }
 
@@ -131,8 +131,8 @@ Cloud randomScene(unsigned seed, std::size_t n) {
 std::size_t sceneSize(unsigned seed) {
   Rng g(seed + 100000u);
   if (seed == 8 || seed == 100) return 2000 + g() % 500;  // a few thousand: a lattice, a huge sphere
-  if (seed % 10 == 0) return g() % 6;                      // 0 .. 5
-  return seed % 5 == 1 ? 80 + g() % 200 : 2 + g() % 80;    // up to a few hundred
+  if (seed % 10 == 0) return g() % 6;                     // 0 .. 5
+  return seed % 5 == 1 ? 80 + g() % 200 : 2 + g() % 80;   // up to a few hundred
 }
 
 // Oracle: definition. An empty scene has no pairs, whatever the kind.
@@ -164,7 +164,7 @@ TEST(BroadPhase, TouchingPairIsReported) {
   EXPECT_EQ(allKindsAgree(c, 0.0), one);
   c.x[0] = 1.25;
   EXPECT_EQ(allKindsAgree(c, 0.5), one);  // 1.25 = 0.5 + 0.25 + 0.5
-  c.x[0] = -0.25;  // |(1, 2, 2)| · 0.25 = 0.75
+  c.x[0] = -0.25;                         // |(1, 2, 2)| · 0.25 = 0.75
   c.y[0] = -0.5;
   c.z[0] = 0.5;
   EXPECT_EQ(allKindsAgree(c, 0.0), one);

@@ -29,7 +29,8 @@ TEST(Mistake, NoPositionCorrectionLeavesTheBodyBehindThePlane) {
   const double e = 0.5;
   const auto right = std::make_unique<CoreEngine>("right", CoreVariant{});
   const auto wrong = std::make_unique<CoreEngine>(
-      "no correction", CoreVariant{Integrator::ExplicitEuler, FormulaVariant::Corrected, Mistake::NoPositionCorrection});
+      "no correction",
+      CoreVariant{Integrator::ExplicitEuler, FormulaVariant::Corrected, Mistake::NoPositionCorrection});
   right->load(crossingScene(e));
   wrong->load(crossingScene(e));
   right->step();

@@ -69,16 +69,16 @@ TEST(CoreEngine, BounceReflectsAtTheStepThatCrosses) {
     minBottom = std::min(minBottom, s.position.y() - 0.5);
     if (vy < 0.0 && s.velocity.y() > 0.0) vBefore = vy, vAfter = s.velocity.y();
   }
-  EXPECT_GE(minBottom, 0.0);                      // F12 never leaves the ball below the plane
+  EXPECT_GE(minBottom, 0.0);                            // F12 never leaves the ball below the plane
   EXPECT_NEAR(vAfter, -vBefore, 9.81 * 0.001 + 1e-12);  // one step of gravity at most (F11 on v after gravity)
-  EXPECT_GT(vAfter, 13.9);                        // sqrt(2 g 10) = 14.007 m/s
+  EXPECT_GT(vAfter, 13.9);                              // sqrt(2 g 10) = 14.007 m/s
 }
 
 // Oracle: ε = 0 with F12: the ball ends exactly on the plane, velocity's normal part removed.
 TEST(CoreEngine, ZeroRestitutionLandsOnThePlane) {
   CoreEngine core("core", {Integrator::ExplicitEuler, FormulaVariant::Corrected});
   core.load(dropScene(0.0));
-  for (int i = 0; i < 1500; ++i) core.step();  // impact near 1.428 s
+  for (int i = 0; i < 1500; ++i) core.step();                           // impact near 1.428 s
   EXPECT_NEAR(core.state()[0].position.y(), 0.5, 9.81 * 1e-6 + 1e-12);  // at most one step of g dt² below
 }
 

@@ -34,9 +34,9 @@ TEST(PlaneImpulse, BoxCornerReversesNormalVelocity) {
   const Vec2 p = lowerLeftCorner(b);
   const Vec2 pg = b.position - p;
   const Vec2 vp = b.velocity + b.angularVelocity * Vec2(b.position.y() - p.y(), p.x() - b.position.x());
-  ASSERT_LT(vp.y(), 0.0);  // the corner approaches the floor
-  const double s = pg.x() * n.y() - pg.y() * n.x();      // PG × N
-  const Vec2 sxpg(-s * pg.y(), s * pg.x());               // (PG × N) × PG
+  ASSERT_LT(vp.y(), 0.0);                            // the corner approaches the floor
+  const double s = pg.x() * n.y() - pg.y() * n.x();  // PG × N
+  const Vec2 sxpg(-s * pg.y(), s * pg.x());          // (PG × N) × PG
   const double jHand = -(1 + e) * vp.dot(n) / (1.0 / 2.0 + n.dot(sxpg) * 12.0 / 10.0);
   const double j = applyPlaneImpulse(b, p, n, e, FormulaVariant::Corrected);
   EXPECT_NEAR(j, jHand, kRoundoff);

@@ -39,7 +39,8 @@ std::vector<BadInputRow> documentedRows() {
     if (line.find("<!-- bad-inputs:end -->") != std::string::npos) inside = false;
     if (!inside || line.size() < 3 || line[0] != '|' || !std::isdigit(static_cast<unsigned char>(line[2]))) continue;
     std::vector<std::string> cells;
-    for (std::size_t a = 1, b; (b = line.find(" |", a)) != std::string::npos; a = b + 2) cells.push_back(unquote(line.substr(a, b - a)));
+    for (std::size_t a = 1, b; (b = line.find(" |", a)) != std::string::npos; a = b + 2)
+      cells.push_back(unquote(line.substr(a, b - a)));
     if (cells.size() != 5) continue;  // malformed: the count test below notices
     rows.push_back({std::stoi(cells[0]), cells[1], cells[2], cells[4], std::stoi(cells[3])});
   }
@@ -75,16 +76,19 @@ TEST_P(BadInput, Row) {
   SCOPED_TRACE("bad-inputs.md row " + std::to_string(row.number) + ": " + row.what);
   ASSERT_EQ(row.command.rfind("crosscheck ", 0), 0u) << row.command;
   const fs::path dir = pba::testing::freshDir("bad_input_" + std::to_string(row.number));
-  fs::copy(PBA_BAD_INPUTS_DIR, dir, fs::copy_options::recursive);  // sub-folders too (user_folder/: a folder of the user's)
+  fs::copy(PBA_BAD_INPUTS_DIR, dir,
+           fs::copy_options::recursive);  // sub-folders too (user_folder/: a folder of the user's)
   makeUncommittableFixtures(dir);
   // A row may name its own scenes folder (`crosscheck --scenes fifo_scenes list`); the others use the suite's.
   const bool ownScenes = row.command.find(" --scenes ") != std::string::npos;
   const std::string scenes = ownScenes ? "" : std::string(" --scenes '") + PBA_SCENES_DIR + "'";
   // timeout: a row that hangs (a FIFO read) fails with exit 124 instead of stopping the suite.
-  const pba::testing::Result r =
-      pba::testing::shell(dir, "timeout 120 '" + std::string(PBA_CROSSCHECK_EXE) + "'" + scenes + row.command.substr(10));
+  const pba::testing::Result r = pba::testing::shell(
+      dir, "timeout 120 '" + std::string(PBA_CROSSCHECK_EXE) + "'" + scenes + row.command.substr(10));
   EXPECT_EQ(r.code, row.exit) << r.out << r.err;
-  EXPECT_NE((r.err + r.out).find(row.message), std::string::npos) << "expected to see:\n" << row.message << "\ngot:\n" << r.err << r.out;
+  EXPECT_NE((r.err + r.out).find(row.message), std::string::npos) << "expected to see:\n"
+                                                                  << row.message << "\ngot:\n"
+                                                                  << r.err << r.out;
   if (row.exit == 4) {
     EXPECT_NE(r.err.find("crosscheck: bad input, nothing was run or written"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(dir / "reports")) << "bad input must write nothing";

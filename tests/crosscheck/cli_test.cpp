@@ -2,9 +2,9 @@
 // The CLI contract (docs/cli.md): exit codes, the closing line, and bad input leaving the report alone.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include "crosscheck/report/report_folder.h"
 #include "shell.h"
-#include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -64,10 +64,11 @@ TEST(Cli, PassingRunEndsWithClosingLine) {
 // Oracle: a failing check must make the run exit 1 (a test that the harness can fail).
 TEST(Cli, FailingCheckExitsOne) {
   const fs::path d = freshDir("fail");
-  std::ofstream(d / "wrong.toml") << "name = \"wrong\"\ntitle = \"t\"\nnote = \"n\"\ndt = 0.01\nduration = 1.0\n"
-                                     "[[bodies]]\nname = \"b\"\nshape = \"particle\"\nmass = 1.0\nposition = [0, 10, 0]\n"
-                                     "[[checks]]\nmetric = \"trajectory\"\nbody = \"b\"\nprofiles = [\"core\"]\n"
-                                     "reference = \"analytic\"\ntolerance = \"1e-6\"\nwhy = \"F4 is not exact: must fail\"\n";
+  std::ofstream(d / "wrong.toml")
+      << "name = \"wrong\"\ntitle = \"t\"\nnote = \"n\"\ndt = 0.01\nduration = 1.0\n"
+         "[[bodies]]\nname = \"b\"\nshape = \"particle\"\nmass = 1.0\nposition = [0, 10, 0]\n"
+         "[[checks]]\nmetric = \"trajectory\"\nbody = \"b\"\nprofiles = [\"core\"]\n"
+         "reference = \"analytic\"\ntolerance = \"1e-6\"\nwhy = \"F4 is not exact: must fail\"\n";
   const Result r = run(d, "run wrong.toml --out rep");
   EXPECT_EQ(r.code, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("crosscheck: 0 passed, 1 failed, 0 skipped"), std::string::npos) << r.out;

@@ -32,8 +32,9 @@ TEST(Divergence, ExplicitEulerStopsAtTheStepItExplodesWithItsLastFiniteState) {
   EXPECT_NEAR(tr.at(26, 0).position.x(), z.real(), 1e-9 * std::abs(z));
   EXPECT_NEAR(tr.at(26, 0).velocity.x(), -100.0 * z.imag(), 1e-7 * std::abs(z));
   EXPECT_EQ(tr.message.rfind("diverged at step 27 (t = 0.675 s): body 'bob' left the bounds", 0), 0u) << tr.message;
-  EXPECT_NE(tr.message.find("its last finite state (step 26): x = (1.3642804e+10, 0, 0) m, v = (6.9024323e+11, 0, 0) m/s"),
-            std::string::npos)
+  EXPECT_NE(
+      tr.message.find("its last finite state (step 26): x = (1.3642804e+10, 0, 0) m, v = (6.9024323e+11, 0, 0) m/s"),
+      std::string::npos)
       << tr.message;
 }
 

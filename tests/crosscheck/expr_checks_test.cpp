@@ -66,13 +66,17 @@ TEST(ExprChecks, NonFiniteOrNegativeConstantTolerancesAreRefusedAtLoad) {
 
 // Oracle: expected and offset must be finite as well (any sign).
 TEST(ExprChecks, NonFiniteExpectedAndOffsetAreRefused) {
-  const std::string expected = scene() + "\n[[checks]]\nmetric = \"rest_height\"\nbody = \"b\"\nprofiles = [\"core\"]\n"
+  const std::string expected = scene() +
+                               "\n[[checks]]\nmetric = \"rest_height\"\nbody = \"b\"\nprofiles = [\"core\"]\n"
                                "expected = \"1/0\"\ntolerance = 0.1\nwhy = \"w\"\n";
-  EXPECT_TRUE(hasMessage(errorsOf(expected), "t.toml:20:12: checks[0].expected: evaluates to inf (\"1/0\"); an "
-                                             "expected value must be a finite number"));
+  EXPECT_TRUE(hasMessage(errorsOf(expected),
+                         "t.toml:20:12: checks[0].expected: evaluates to inf (\"1/0\"); an "
+                         "expected value must be a finite number"));
   const std::vector<std::string> offset = errorsOf(scene() + check("trajectory", "0.1", "offset = \"0/0\"\n"));
-  EXPECT_TRUE(hasMessage(offset, "t.toml:23:10: checks[0].offset: evaluates to nan (\"0/0\"); an offset must be a "
-                                 "finite number")) << joined(offset);
+  EXPECT_TRUE(hasMessage(offset,
+                         "t.toml:23:10: checks[0].offset: evaluates to nan (\"0/0\"); an offset must be a "
+                         "finite number"))
+      << joined(offset);
   EXPECT_TRUE(errorsOf(scene() + check("trajectory", "0.1", "offset = \"-0.5 * g * dt * t\"\n")).empty());
   EXPECT_TRUE(errorsOf(expected.substr(0, expected.find("1/0")) + "-1\"\ntolerance = 0.1\nwhy = \"w\"\n").empty());
 }
@@ -81,10 +85,13 @@ TEST(ExprChecks, NonFiniteExpectedAndOffsetAreRefused) {
 // expected value cannot use itself.
 TEST(ExprChecks, QuantitiesMustBeDefinedByTheChecksMetricAndBody) {
   const std::vector<std::string> alpha = errorsOf(scene() + check("rest_height", "\"alpha * dt\""));
-  EXPECT_TRUE(hasMessageContaining(alpha, "t.toml:21:13: checks[0].tolerance: \"alpha * dt\" uses alpha (box or "
-                                          "polygon")) << joined(alpha);
-  EXPECT_TRUE(hasMessageContaining(alpha, "which the tolerance of metric 'rest_height' on 'b' does not define; it "
-                                          "defines dt, duration, e, expected, g, h0, k, m, pi, t, v_rest"));
+  EXPECT_TRUE(hasMessageContaining(alpha,
+                                   "t.toml:21:13: checks[0].tolerance: \"alpha * dt\" uses alpha (box or "
+                                   "polygon"))
+      << joined(alpha);
+  EXPECT_TRUE(hasMessageContaining(alpha,
+                                   "which the tolerance of metric 'rest_height' on 'b' does not define; it "
+                                   "defines dt, duration, e, expected, g, h0, k, m, pi, t, v_rest"));
   const std::string box = "shape = \"box\"\nsize = [1.0, 1.0]\nmass = 1.0\n";
   EXPECT_TRUE(errorsOf(scene(box) + check("rest_height", "\"abs(alpha) * dt + omega0\"")).empty());
   EXPECT_TRUE(hasMessageContaining(errorsOf(scene() + check("rest_height", "\"v_impact * dt\"")),
@@ -92,7 +99,8 @@ TEST(ExprChecks, QuantitiesMustBeDefinedByTheChecksMetricAndBody) {
   EXPECT_TRUE(errorsOf(scene() + check("apex_heights", "\"v_impact * dt\"")).empty());
   EXPECT_TRUE(hasMessageContaining(errorsOf(scene() + check("trajectory", "0.1", "offset = \"v_impact * t\"\n")),
                                    "checks[0].offset: \"v_impact * t\" uses v_impact"));
-  const std::string self = scene() + "\n[[checks]]\nmetric = \"rest_height\"\nbody = \"b\"\nprofiles = [\"core\"]\n"
+  const std::string self = scene() +
+                           "\n[[checks]]\nmetric = \"rest_height\"\nbody = \"b\"\nprofiles = [\"core\"]\n"
                            "expected = \"2 * expected\"\ntolerance = 0.1\nwhy = \"w\"\n";
   EXPECT_TRUE(hasMessageContaining(errorsOf(self), "checks[0].expected: \"2 * expected\" uses expected"));
 }
@@ -236,8 +244,7 @@ TEST(ValueRanges, ExtremeMassesAndLengthsAreRefusedWithTheRange) {
                                    "bodies[0].size: must be in [1e-4, 1e4] m, found 1e-300"));
   EXPECT_TRUE(hasMessageContaining(errorsOf(scene("shape = \"box\"\nsize = [1.0, 1e5]\nmass = 1.0\n")),
                                    "bodies[0].size: must be in [1e-4, 1e4] m, found 100000"));
-  for (const char* mass : {"1e-3", "1e3", "1e-9", "1e9"})
-    EXPECT_TRUE(errorsOf(sphere("0.5", mass)).empty()) << mass;
+  for (const char* mass : {"1e-3", "1e3", "1e-9", "1e9"}) EXPECT_TRUE(errorsOf(sphere("0.5", mass)).empty()) << mass;
   for (const char* radius : {"1e-2", "1e2"}) EXPECT_TRUE(errorsOf(sphere(radius, "1.0")).empty()) << radius;
   const std::string plank = "shape = \"box\"\nsize = [100.0, 0.01]\nmass = 1000.0\n";
   EXPECT_TRUE(errorsOf(scene(plank, "gravity = [0.0, 0.0, 0.0]\n")).empty());

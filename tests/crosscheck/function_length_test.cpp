@@ -22,9 +22,9 @@ namespace fs = std::filesystem;
 constexpr int kMaxFunctionLines = 60;
 
 struct FunctionSpan {
-  std::string name;  // the identifier before the parameter list ("lambda" for one at namespace or class scope)
-  int headLine = 0;  // 1-based line where the function's declaration starts
-  int openLine = 0;  // line of the body's `{`
+  std::string name;   // the identifier before the parameter list ("lambda" for one at namespace or class scope)
+  int headLine = 0;   // 1-based line where the function's declaration starts
+  int openLine = 0;   // line of the body's `{`
   int closeLine = 0;  // line of the body's `}`
   int lines() const { return closeLine - openLine + 1; }
 };
@@ -53,7 +53,7 @@ std::string codeOnly(const std::string& text) {
     for (std::size_t k = from; k < to && k < out.size(); ++k)
       if (out[k] != '\n') out[k] = ' ';
   };
-  bool lineStart = true;        // only whitespace since the last newline
+  bool lineStart = true;                        // only whitespace since the last newline
   std::size_t numberStart = std::string::npos;  // start of the number being read (for 1'000 digit separators)
   for (std::size_t i = 0; i < text.size();) {
     const char c = text[i];
@@ -117,8 +117,9 @@ BraceKind classify(const std::string& head, std::string& name) {
       continue;
     }
     if (!word.empty()) {
-      if (angles == 0 && parens == 0 && (word == "namespace" || word == "class" || word == "struct" ||
-                                         word == "union" || word == "extern") && lastWord != "enum")
+      if (angles == 0 && parens == 0 &&
+          (word == "namespace" || word == "class" || word == "struct" || word == "union" || word == "extern") &&
+          lastWord != "enum")
         container = true;
       if (word == "namespace") isNamespace = true;
       if (word == "enum" && angles == 0 && parens == 0) return BraceKind::Other;
@@ -189,9 +190,9 @@ std::vector<FunctionSpan> functionsIn(const std::string& text) {
   };
   std::vector<Open> stack;  // the braces open at this point
   std::vector<FunctionSpan> found;
-  std::string head;              // code since the last `;`, `{` or `}` at namespace or class scope
-  std::size_t headStart = 0;     // where it starts
-  int depthInFunction = 0;       // braces open inside the current function body
+  std::string head;           // code since the last `;`, `{` or `}` at namespace or class scope
+  std::size_t headStart = 0;  // where it starts
+  int depthInFunction = 0;    // braces open inside the current function body
   auto inFunction = [&] { return !stack.empty() && stack.back().kind == BraceKind::Function; };
   for (std::size_t i = 0; i < code.size(); ++i) {
     const char c = code[i];
@@ -309,7 +310,9 @@ TEST(FunctionLength, NamespacesClassesEnumsAndTablesAreNoFunctions) {
   for (int k = 0; k < 70; ++k) table += "  e" + std::to_string(k) + ",\n";
   table += "};\nstruct S {\n  int x{3};\n  std::vector<int> v = {1, 2};\n";
   for (int k = 0; k < 70; ++k) table += "  int m" + std::to_string(k) + ";\n";
-  table += "  int get() const { return x; }\n};\n}  // namespace\n}  // namespace a\nextern \"C\" {\nint c() { return 0; }\n}\n";
+  table +=
+      "  int get() const { return x; }\n};\n}  // namespace\n}  // namespace a\nextern \"C\" {\nint c() { return 0; "
+      "}\n}\n";
   const std::vector<FunctionSpan> f = functionsIn(table);
   ASSERT_EQ(f.size(), 2u);  // the table's lambdas are part of the table, not functions of their own
   EXPECT_EQ(f[0].name, "get");
@@ -398,8 +401,7 @@ TEST(FunctionLength, EveryFunctionOfTheTreeFitsAScreen) {
   EXPECT_GT(scanned, 500u);  // the scan found the tree's functions
   std::string joined;
   for (const std::string& p : problems) joined += p + "\n";
-  EXPECT_TRUE(problems.empty()) << problems.size() << " functions over " << kMaxFunctionLines << " lines:\n"
-                                << joined;
+  EXPECT_TRUE(problems.empty()) << problems.size() << " functions over " << kMaxFunctionLines << " lines:\n" << joined;
 }
 
 }  // namespace

@@ -29,8 +29,7 @@ void readsOrRefuses(const fs::path& file, Read read) {
   const std::string text = pba::testing::slurp(file);
   try {
     read(text);
-  } catch (const InputError&) {
-  }
+  } catch (const InputError&) {}
 }
 
 TEST(FuzzRegressions, SceneLoaderInputsAreRefusedCleanly) {
@@ -59,7 +58,8 @@ TEST(FuzzRegressions, DeepExpressionsOfAnySizeAreRefused) {
     if (open == "(") expr += std::string(100000, ')');
     const std::string scene = std::string(kTwoSpheres) +
                               "[[checks]]\nmetric = \"final_velocity\"\nbody = \"a\"\nprofiles = [\"core\"]\n"
-                              "expected = \"0\"\ntolerance = \"" + expr + "\"\nwhy = \"w\"\n";
+                              "expected = \"0\"\ntolerance = \"" +
+                              expr + "\"\nwhy = \"w\"\n";
     try {
       parseSceneText(scene, "deep.toml");
       FAIL() << "accepted an expression of " << expr.size() << " characters";

@@ -48,8 +48,7 @@ std::vector<std::string> includeProblems(const std::string& path, const std::str
     const std::string where = path + ":" + std::to_string(number) + ": #include \"crosscheck/" + header + "\": ";
     if (header.find('/') == std::string::npos || rank(order, used) == order.size())
       problems.push_back(where + "a header of no stage (crosscheck/<stage>/...)");
-    else if (stage.empty())
-      problems.push_back(where + "core/ and adapters/ come before every stage of crosscheck/");
+    else if (stage.empty()) problems.push_back(where + "core/ and adapters/ come before every stage of crosscheck/");
     else if (rank(order, used) > rank(order, stage))
       problems.push_back(where + "stage " + stage + " includes the later stage " + used);
   }
@@ -109,11 +108,13 @@ TEST(Layout, IncludeRuleCatchesWhatItShould) {
   const std::vector<std::string> order = {"scene", "run", "report"};
   const std::string text =
       "#include \"crosscheck/scene/loader.h\"\n#include \"crosscheck/run/runner.h\"\n"
-      "#include <string>\n  #  include \"crosscheck/report/report.h\"  // formatNumber\n#include \"crosscheck/flat.h\"\n";
+      "#include <string>\n  #  include \"crosscheck/report/report.h\"  // formatNumber\n#include "
+      "\"crosscheck/flat.h\"\n";
   const std::vector<std::string> problems = includeProblems("crosscheck/run/runner.cpp", "run", text, order);
   ASSERT_EQ(problems.size(), 2u) << joined(problems);
-  EXPECT_EQ(problems[0], "crosscheck/run/runner.cpp:4: #include \"crosscheck/report/report.h\": stage run includes "
-                         "the later stage report");
+  EXPECT_EQ(problems[0],
+            "crosscheck/run/runner.cpp:4: #include \"crosscheck/report/report.h\": stage run includes "
+            "the later stage report");
   EXPECT_NE(problems[1].find("runner.cpp:5: #include \"crosscheck/flat.h\": a header of no stage"), std::string::npos);
   const std::string earlier = "#include \"crosscheck/scene/loader.h\"\n#include \"crosscheck/report/plots.h\"\n";
   EXPECT_TRUE(includeProblems("crosscheck/report/html.cpp", "report", earlier, order).empty());

@@ -57,12 +57,12 @@ TEST(LoaderForces, SpringsAndAttractionsRoundTrip) {
 
 // Oracle: each problem at its own place: line 22 is `bodies`, 23 `k`, 24 `rest_length`, 25 the unknown key.
 TEST(LoaderForces, SpringMistakesAreReportedAtTheirKey) {
-  EXPECT_EQ(errorsOf(kTwoBodies + "[[springs]]\nbodies = [\"a\", \"ground\"]\nk = 0\nrest_length = -1\nrestlength = 1\n"),
-            (std::vector<std::string>{
-                "t.toml:22:16: springs[0].bodies[1]: not a body ('ground' is a plane, planes[0])",
-                "t.toml:23:5: springs[0].k: must be > 0, found 0",
-                "t.toml:24:15: springs[0].rest_length: must be >= 0, found -1",
-                "t.toml:25:1: springs[0].restlength: unknown key; did you mean 'rest_length'?"}));
+  EXPECT_EQ(
+      errorsOf(kTwoBodies + "[[springs]]\nbodies = [\"a\", \"ground\"]\nk = 0\nrest_length = -1\nrestlength = 1\n"),
+      (std::vector<std::string>{"t.toml:22:16: springs[0].bodies[1]: not a body ('ground' is a plane, planes[0])",
+                                "t.toml:23:5: springs[0].k: must be > 0, found 0",
+                                "t.toml:24:15: springs[0].rest_length: must be >= 0, found -1",
+                                "t.toml:25:1: springs[0].restlength: unknown key; did you mean 'rest_length'?"}));
   EXPECT_EQ(errorsOf(kTwoBodies + "[[springs]]\nbodies = [\"a\"]\nk = 1\nrest_length = 1\n"),
             (std::vector<std::string>{"t.toml:21:1: springs[0].anchor: missing required key: a spring on one body "
                                       "is tied to a fixed point, anchor = [x, y, z]"}));
@@ -95,8 +95,9 @@ TEST(LoaderForces, TwoDimensionalScenesAndBoxesAreRefused) {
   text.replace(text.find("dt = 0.01"), 9, "dimension = 2\ndt = 0.01");
   const std::vector<std::string> e = errorsOf(text);
   ASSERT_EQ(e.size(), 1u);
-  EXPECT_EQ(e[0], "t.toml:23:10: attractions[0].bodies: an attraction (F9) acts in 3D scenes (particles and spheres); "
-                  "this scene has dimension = 2");
+  EXPECT_EQ(e[0],
+            "t.toml:23:10: attractions[0].bodies: an attraction (F9) acts in 3D scenes (particles and spheres); "
+            "this scene has dimension = 2");
 }
 
 }  // namespace

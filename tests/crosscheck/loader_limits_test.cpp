@@ -68,7 +68,8 @@ TEST(LoaderStart, OverlappingBoxesAreFoundByTheSeparatingAxisTest) {
 }
 
 TEST(LoaderStart, AllowInitialOverlapLetsAScenePinTheCorrection) {
-  EXPECT_TRUE(errorsOf(header("allow_initial_overlap = true\n") + sphere("a", 0.0, 5.0) + sphere("b", 0.7, 5.0)).empty());
+  EXPECT_TRUE(
+      errorsOf(header("allow_initial_overlap = true\n") + sphere("a", 0.0, 5.0) + sphere("b", 0.7, 5.0)).empty());
   const auto m = errorsOf(header("allow_initial_overlap = 1\n") + sphere("a", 0.0, 5.0));
   EXPECT_TRUE(hasMessageContaining(m, "t.toml:6:25: allow_initial_overlap: expected true or false, found an integer"))
       << (m.empty() ? "" : m[0]);
@@ -78,9 +79,10 @@ TEST(LoaderStart, AllowInitialOverlapLetsAScenePinTheCorrection) {
 TEST(LoaderLimits, ARunTooLargeToKeepIsRefusedWithWhatItWouldNeed) {
   const auto m = errorsOf(header("", "100000.0") + sphere("a", 0.0, 5.0));  // 1e7 steps
   ASSERT_EQ(m.size(), 1u);
-  EXPECT_EQ(m[0], "t.toml:5:12: duration: a run keeps the state of every body at every step for the checks: 10000001 "
-                  "states x 1 bodies x 64 bytes = 640 MB per profile, more than the limit of 250 MB; use a larger "
-                  "dt, a shorter duration or fewer bodies");
+  EXPECT_EQ(m[0],
+            "t.toml:5:12: duration: a run keeps the state of every body at every step for the checks: 10000001 "
+            "states x 1 bodies x 64 bytes = 640 MB per profile, more than the limit of 250 MB; use a larger "
+            "dt, a shorter duration or fewer bodies");
   EXPECT_TRUE(errorsOf(header("", "10000.0") + sphere("a", 0.0, 5.0)).empty()) << "64 MB is within the limit";
 }
 
@@ -101,8 +103,9 @@ TEST(LoaderLimits, EveryCountHasAStatedLimit) {
   EXPECT_TRUE(hasMessageContaining(errorsOf(withCheck("final_velocity", "passes = [1, 1001]\n")),
                                    "checks[0].passes[1]: too large: must be in [1, 1000], found 1001"));
   EXPECT_TRUE(errorsOf(withCheck("apex_heights", "count = 1000\npasses = [1000]\n")).empty()) << "the limits";
-  std::string outline = "dimension = 2\n[[bodies]]\nname = \"p\"\nshape = \"polygon\"\nmass = 1.0\n"
-                        "position = [0.0, 5.0, 0.0]\nvertices = [";
+  std::string outline =
+      "dimension = 2\n[[bodies]]\nname = \"p\"\nshape = \"polygon\"\nmass = 1.0\n"
+      "position = [0.0, 5.0, 0.0]\nvertices = [";
   for (int k = 0; k < 257; ++k) {
     const double a = 2 * M_PI * k / 257;
     outline += (k ? ", [" : "[") + std::to_string(std::cos(a)) + ", " + std::to_string(std::sin(a)) + "]";
@@ -188,22 +191,22 @@ TEST(LoaderChecks, QuantitiesAreTheMetricsItems) {
                                    "does not measure 'omega' on 'a' (a sphere or particle)"));
   EXPECT_TRUE(hasMessageContaining(errorsOf(withCheck("final_velocity", "quantities = [\"vx\", \"vx\"]\n")),
                                    "checks[0].quantities[1]: 'vx' is given twice"));
-  EXPECT_TRUE(hasMessageContaining(errorsOf(withCheck("apex_heights", "quantities = [\"apex_0\"]\n")),
-                                   "it measures apex_<n>"));
+  EXPECT_TRUE(
+      hasMessageContaining(errorsOf(withCheck("apex_heights", "quantities = [\"apex_0\"]\n")), "it measures apex_<n>"));
   for (const std::string ok : {"quantities = [\"apex_1\", \"apex_12\"]\n"})
     EXPECT_TRUE(errorsOf(withCheck("apex_heights", ok)).empty()) << ok;
   const std::string sweep = "expected = 1\ndts = [0.01, 0.005]\n";
   EXPECT_TRUE(errorsOf(withCheck("error_sign", sweep + "quantities = [\"sign_dt_0.005\"]\n")).empty());
-  EXPECT_TRUE(hasMessageContaining(
-      errorsOf(withCheck("error_sign", sweep + "quantities = [\"sign_dt_0.002\"]\n")),
-      "does not measure 'sign_dt_0.002'"));
+  EXPECT_TRUE(hasMessageContaining(errorsOf(withCheck("error_sign", sweep + "quantities = [\"sign_dt_0.002\"]\n")),
+                                   "does not measure 'sign_dt_0.002'"));
 }
 
 class TempDir : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("pba_limits_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                                        "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ =
+        fs::temp_directory_path() / ("pba_limits_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+                                     "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -225,8 +228,9 @@ TEST_F(LoaderFiles, AHugeFileIsRefusedBeforeItIsRead) {
   const fs::path p = dir_ / "huge.toml";
   { std::ofstream(p) << header(); }
   fs::resize_file(p, (16u << 20) + 1);  // sparse: no 16 MiB written
-  EXPECT_EQ(loadError(p.string()), p.string() + ":1:1: (file): cannot read: the file is 16777217 bytes; scene files are "
-                                                "limited to 16 MiB (16777216 bytes), nothing was parsed");
+  EXPECT_EQ(loadError(p.string()), p.string() +
+                                       ":1:1: (file): cannot read: the file is 16777217 bytes; scene files are "
+                                       "limited to 16 MiB (16777216 bytes), nothing was parsed");
 }
 
 TEST_F(LoaderFiles, ATrajectoryLargerThanTheSceneAllowsIsRefused) {
@@ -238,8 +242,9 @@ TEST_F(LoaderFiles, ATrajectoryLargerThanTheSceneAllowsIsRefused) {
     readTrajectoryCsv(p.string(), scene, "mine");
     FAIL() << "read a trajectory too large for its scene";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.messages().front(), p.string() + ":1:1: (file): is 55809 bytes, more than a trajectory of 't' can be (101 "
-                                                 "steps x 1 bodies x 512 bytes a row = 55808 bytes); nothing was read");
+    EXPECT_EQ(e.messages().front(), p.string() +
+                                        ":1:1: (file): is 55809 bytes, more than a trajectory of 't' can be (101 "
+                                        "steps x 1 bodies x 512 bytes a row = 55808 bytes); nothing was read");
   }
 }
 

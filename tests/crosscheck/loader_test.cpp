@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The scene loader: every key read back, every problem reported with file:line:col and its key (docs/bad-inputs.md).
-#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/scene/loader.h"
+#include "crosscheck/profiles/profile_registry.h"
 
 #include <gtest/gtest.h>
 
@@ -295,12 +295,11 @@ std::string staticSceneWith(const std::string& from, const std::string& to) {
 TEST(Loader, DegenerateTriangleIsRejected) {
   const std::vector<std::string> e = errorsOf(staticSceneWith("[0.0, 0.0, -1.5]", "[5.0, 0.0, 0.0]"));
   ASSERT_EQ(e.size(), 1u) << joined(e);
-  EXPECT_EQ(e[0].rfind("t.toml:25:12: triangles[0].vertices: degenerate triangle: area 0 m² is below 1e-12 m²", 0),
-            0u)
+  EXPECT_EQ(e[0].rfind("t.toml:25:12: triangles[0].vertices: degenerate triangle: area 0 m² is below 1e-12 m²", 0), 0u)
       << e[0];
   EXPECT_NE(e[0].find("the free side is the one (b − a) × (c − a) points to"), std::string::npos) << e[0];
-  const std::vector<std::string> tiny = errorsOf(staticSceneWith(
-      "[[0.0, 0.0, 0.0], [2.0, 0.0, 0.0], [0.0, 0.0, -1.5]]", "[[0, 0, 0], [1e-6, 0, 0], [0, 0, 1e-6]]"));
+  const std::vector<std::string> tiny = errorsOf(staticSceneWith("[[0.0, 0.0, 0.0], [2.0, 0.0, 0.0], [0.0, 0.0, -1.5]]",
+                                                                 "[[0, 0, 0], [1e-6, 0, 0], [0, 0, 1e-6]]"));
   ASSERT_EQ(tiny.size(), 1u) << joined(tiny);
   EXPECT_NE(tiny[0].find("area 5e-13 m²"), std::string::npos) << tiny[0];
 }
@@ -335,7 +334,8 @@ TEST(Loader, MaterialPairOfTwoStaticObjectsIsRejected) {
                                       "('ground' is a plane, 'rock' a static sphere)"}));
 }
 
-// Oracle: the brief: integrator and formula variant come from the profile (the profile registry: crosscheck/profiles/profile_registry.cpp).
+// Oracle: the brief: integrator and formula variant come from the profile (the profile registry:
+// crosscheck/profiles/profile_registry.cpp).
 TEST(Loader, IntegratorInCoreTableNamesTheProfiles) {
   const std::vector<std::string> e =
       errorsOf(staticSceneWith("collision_passes = 4", "integrator = \"symplectic\"\nformulas = \"printed\""));
@@ -580,8 +580,8 @@ TEST(Loader, NonFiniteNumbersAndZeroNormalAreRejected) {
 TEST(Loader, SweepAndOffsetKeysFollowTheMetric) {
   const std::vector<std::string> e = errorsOf(sceneWithCheck(
       "profiles = [\"core\"]\nreference = \"analytic\"\ntolerance = 0.01\noffset = 0.5\ndts = [0.01, 0.005]\n"));
-  EXPECT_TRUE(
-      hasMessage(e, "t.toml:23:10: checks[0].offset: only allowed with metrics 'trajectory' and 'angle', not 'apex_heights'"))
+  EXPECT_TRUE(hasMessage(
+      e, "t.toml:23:10: checks[0].offset: only allowed with metrics 'trajectory' and 'angle', not 'apex_heights'"))
       << joined(e);
   EXPECT_TRUE(hasMessageContaining(e, "t.toml:24:7: checks[0].dts: only allowed with metrics")) << joined(e);
   std::string sweep = sceneWithCheck(
@@ -668,7 +668,6 @@ TEST(Loader, EverySuiteSceneLoads) {
   }
 }
 #endif
-
 
 namespace {
 const std::string kRigidScene = R"(name = "rigid"
@@ -771,12 +770,13 @@ TEST(Loader, RigidBodyMistakesAreReportedAtTheirKey) {
                          "t.toml:13:8: bodies[0].size: both sides must be > 0, found [2, 0]"));
   EXPECT_TRUE(hasMessageContaining(errorsOf(rigidWith("size = [2.0, 0.5]", "size = [2.0, 0.5]\nradius = 1.0")),
                                    "bodies[0].radius: is for spheres; a box is given by its size"));
-  EXPECT_TRUE(hasMessageContaining(errorsOf(rigidWith("vertices = [[0.0, 0.0], [0.0, 3.0], [3.0, 0.0]]",
-                                                      "vertices = [[0.0, 0.0], [2.0, 0.0], [1.0, 0.2], [2.0, 2.0], [0.0, 2.0]]")),
-                                   "bodies[1].vertices: must outline a convex polygon"));
-  EXPECT_TRUE(hasMessageContaining(errorsOf(rigidWith("vertices = [[0.0, 0.0], [0.0, 3.0], [3.0, 0.0]]",
-                                                      "vertices = [[0.0, 0.0], [1.0, 0.0]]")),
-                                   "bodies[1].vertices: expected at least 3 points, found 2"));
+  EXPECT_TRUE(hasMessageContaining(
+      errorsOf(rigidWith("vertices = [[0.0, 0.0], [0.0, 3.0], [3.0, 0.0]]",
+                         "vertices = [[0.0, 0.0], [2.0, 0.0], [1.0, 0.2], [2.0, 2.0], [0.0, 2.0]]")),
+      "bodies[1].vertices: must outline a convex polygon"));
+  EXPECT_TRUE(hasMessageContaining(
+      errorsOf(rigidWith("vertices = [[0.0, 0.0], [0.0, 3.0], [3.0, 0.0]]", "vertices = [[0.0, 0.0], [1.0, 0.0]]")),
+      "bodies[1].vertices: expected at least 3 points, found 2"));
   EXPECT_TRUE(hasMessageContaining(errorsOf(rigidWith("frame = \"body\"", "frame = \"bodies\"")),
                                    "point_forces[0].frame: unknown frame 'bodies'"));
   const std::string sphere = rigidWith("shape = \"box\"\nsize = [2.0, 0.5]", "shape = \"sphere\"\nradius = 0.5");

@@ -88,10 +88,10 @@ TEST(MetricRegistry, EachMeasureFunctionGivesTheLabelsAndQuantitiesOfItsEntry) {
 
 // Oracle: each verdict's text is what the reports have always written, and reads back to the verdict.
 TEST(Verdict, TextIsTheReportsAndRoundTrips) {
-  const std::vector<std::pair<Verdict, std::string>> all = {
-      {Verdict::Pass, "pass"},         {Verdict::Info, "info"},         {Verdict::NotApplicable, "n/a"},
-      {Verdict::Fail, "fail"},         {Verdict::Diverged, "diverged"}, {Verdict::Error, "error"},
-      {Verdict::NotBuilt, "not built"}, {Verdict::Ran, "ran"}};
+  const std::vector<std::pair<Verdict, std::string>> all = {{Verdict::Pass, "pass"},          {Verdict::Info, "info"},
+                                                            {Verdict::NotApplicable, "n/a"},  {Verdict::Fail, "fail"},
+                                                            {Verdict::Diverged, "diverged"},  {Verdict::Error, "error"},
+                                                            {Verdict::NotBuilt, "not built"}, {Verdict::Ran, "ran"}};
   for (const auto& [v, text] : all) {
     EXPECT_EQ(verdictText(v), text);
     EXPECT_EQ(verdictFromText(text), v) << text;

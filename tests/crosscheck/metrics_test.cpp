@@ -42,8 +42,8 @@ HeightFrame ground() { return HeightFrame{}; }  // point 0, up +y, radius 0
 // Oracle: the apex of a parabola u²/(2g) is recovered exactly by the three-point refinement (quadratic data).
 TEST(Metrics, ApexOfSampledParabolaIsExact) {
   const double u = 7.0, dt = 0.001;
-  const Trajectory tr = synthetic(dt, 4000, [&](double t) { return bounceY(t + 0.0003, u); },
-                                  [&](double t) { return bounceV(t + 0.0003, u); });
+  const Trajectory tr = synthetic(
+      dt, 4000, [&](double t) { return bounceY(t + 0.0003, u); }, [&](double t) { return bounceV(t + 0.0003, u); });
   const std::vector<Item> apexes = apexHeights(tr, ground(), 0);
   ASSERT_GE(apexes.size(), 2u);
   EXPECT_NEAR(apexes[0].value, u * u / (2.0 * kG), 1e-9);  // 1e-9 m: rounding of the fit
@@ -54,7 +54,8 @@ TEST(Metrics, ApexOfSampledParabolaIsExact) {
 // Oracle: impacts of the synthetic bounce come every 2u/g, found on the first sample after the reversal.
 TEST(Metrics, ImpactTimesOnTheGrid) {
   const double u = 4.905, dt = 0.001;  // period 1.0 s
-  const Trajectory tr = synthetic(dt, 3500, [&](double t) { return bounceY(t, u); }, [&](double t) { return bounceV(t, u); });
+  const Trajectory tr = synthetic(
+      dt, 3500, [&](double t) { return bounceY(t, u); }, [&](double t) { return bounceV(t, u); });
   const std::vector<Item> impacts = impactTimes(tr, ground(), 0);
   ASSERT_EQ(impacts.size(), 3u);
   for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(impacts[k].value, static_cast<double>(k + 1), dt + 1e-12);
@@ -63,18 +64,21 @@ TEST(Metrics, ImpactTimesOnTheGrid) {
 
 // Oracle: a body that stops moving at t = 2 s rests at 2 s; a body that never slows has no rest time (NaN).
 TEST(Metrics, TimeToRestAndNeverResting) {
-  const Trajectory stops = synthetic(0.01, 400, [](double t) { return t < 2.0 ? 2.0 - t : 0.0; },
-                                     [](double t) { return t < 2.0 ? -1.0 : 0.0; });
+  const Trajectory stops = synthetic(
+      0.01, 400, [](double t) { return t < 2.0 ? 2.0 - t : 0.0; }, [](double t) { return t < 2.0 ? -1.0 : 0.0; });
   EXPECT_NEAR(timeToRest(stops, 0, 1e-3)[0].value, 2.0, 0.01 + 1e-12);
-  const Trajectory moving = synthetic(0.01, 100, [](double t) { return t; }, [](double) { return 1.0; });
+  const Trajectory moving = synthetic(
+      0.01, 100, [](double t) { return t; }, [](double) { return 1.0; });
   EXPECT_TRUE(std::isnan(timeToRest(moving, 0, 1e-3)[0].value));
   EXPECT_DOUBLE_EQ(restHeight(stops, ground(), 0)[0].value, 0.0);
 }
 
 // Oracle: deviation of y + c from y is c everywhere; removing an offset of c leaves 0.
 TEST(Metrics, TrajectoryDeviationAndOffset) {
-  const Trajectory a = synthetic(0.01, 100, [](double t) { return t * t; }, [](double t) { return 2 * t; });
-  const Trajectory b = synthetic(0.01, 100, [](double t) { return t * t - 0.25; }, [](double t) { return 2 * t; });
+  const Trajectory a = synthetic(
+      0.01, 100, [](double t) { return t * t; }, [](double t) { return 2 * t; });
+  const Trajectory b = synthetic(
+      0.01, 100, [](double t) { return t * t - 0.25; }, [](double t) { return 2 * t; });
   const std::vector<Item> d = trajectoryDeviation(a, b, 0, Vec3(0, -1, 0), {});
   EXPECT_NEAR(d[0].value, 0.25, 1e-12);
   EXPECT_NEAR(d[1].value, 0.25, 1e-12);
@@ -88,7 +92,8 @@ TEST(Metrics, EnergyDriftZeroOnExactMotion) {
   Body b;
   b.mass = 2.0;
   s.bodies = {b};
-  const Trajectory tr = synthetic(0.01, 100, [](double t) { return 3 * t - 0.5 * kG * t * t; }, [](double t) { return 3 - kG * t; });
+  const Trajectory tr = synthetic(
+      0.01, 100, [](double t) { return 3 * t - 0.5 * kG * t * t; }, [](double t) { return 3 - kG * t; });
   EXPECT_NEAR(energyDrift(tr, s, 0)[0].value, 0.0, 1e-12);
   Trajectory jumped = tr;
   jumped.states.back().position.y() += 1.0;

@@ -2,8 +2,8 @@
 // `crosscheck run -j N`: a worker's message (CBOR) is bit-exact and holds sampled states, not every one; the report
 // and stdout do not depend on N, an engine crash costs its profile's rows (exit 3), progress is one line per case,
 // and neither Ctrl-C, SIGTERM, SIGHUP nor kill -9 leaves a worker behind.
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -117,7 +117,8 @@ std::vector<std::string> lines(const std::string& s) {
 
 // A scene whose only check fails (F4 is not exact): failures on stdout for the order test.
 void writeFailingScene(const fs::path& p, const std::string& name, double duration) {
-  std::ofstream(p) << "name = \"" << name << "\"\ntitle = \"t\"\nnote = \"n\"\ndt = 0.001\nduration = " << duration << "\n"
+  std::ofstream(p) << "name = \"" << name << "\"\ntitle = \"t\"\nnote = \"n\"\ndt = 0.001\nduration = " << duration
+                   << "\n"
                    << "[[bodies]]\nname = \"b\"\nshape = \"particle\"\nmass = 1.0\nposition = [0, 10, 0]\n"
                    << "[[checks]]\nmetric = \"trajectory\"\nbody = \"b\"\nprofiles = [\"core\", \"core-symplectic\"]\n"
                    << "reference = \"analytic\"\ntolerance = \"1e-6\"\nwhy = \"must fail\"\n";
@@ -186,8 +187,8 @@ TEST(Codec, TruncatedOrBadBytesThrow) {
   refused([](nlohmann::json& j) { j["rows"] = "rows"; });
   refused([](nlohmann::json& j) { j["rows"][0]["measured"] = "1.0"; });
   refused([](nlohmann::json& j) { j["runs"][0]["status"] = 9; });
-  refused([](nlohmann::json& j) { j["runs"][0]["csv"]["states"].erase(0); });             // 7 doubles short
-  refused([](nlohmann::json& j) { j["runs"][0]["bodyCount"] = 2; });                      // the scene has 1
+  refused([](nlohmann::json& j) { j["runs"][0]["csv"]["states"].erase(0); });  // 7 doubles short
+  refused([](nlohmann::json& j) { j["runs"][0]["bodyCount"] = 2; });           // the scene has 1
   refused([](nlohmann::json& j) { j["runs"][0]["replay"]["every"] = 0; });
   // An array that says it holds 2^60 elements: refused at the end of the bytes, without a huge allocation.
   EXPECT_THROW(decodeResult(std::string("\x9b\x10\0\0\0\0\0\0\0\x01", 10), files[0]), std::runtime_error);
@@ -244,7 +245,8 @@ TEST(Parallel, ReportAndStdoutDoNotDependOnJobs) {
   const fs::path d = freshDir("parallel_same");
   writeFailingScene(d / "wrong_slow.toml", "wrong_slow", 60.0);
   writeFailingScene(d / "wrong_fast.toml", "wrong_fast", 0.1);
-  const std::string scenes = "wrong_slow.toml wrong_fast.toml free_fall head_on box_drop_flat spring_oscillator torque bounce_e08";
+  const std::string scenes =
+      "wrong_slow.toml wrong_fast.toml free_fall head_on box_drop_flat spring_oscillator torque bounce_e08";
   const Result one = run(d, "run " + scenes + " --out r1 -j 1");
   const Result two = run(d, "run " + scenes + " --out r2 -j 2");
   const Result in = run(d, "run " + scenes + " --out r0 --in-process");
@@ -446,7 +448,8 @@ void expectStoppedBy(int signal, const std::string& name) {
   const auto start = std::chrono::steady_clock::now();
   int status = 0;
   pid_t done = 0;
-  while ((done = ::waitpid(pid, &status, WNOHANG)) == 0 && std::chrono::steady_clock::now() - start < std::chrono::seconds(10))
+  while ((done = ::waitpid(pid, &status, WNOHANG)) == 0 &&
+         std::chrono::steady_clock::now() - start < std::chrono::seconds(10))
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   if (done == 0) {
     ::kill(-pid, SIGKILL);
@@ -456,8 +459,10 @@ void expectStoppedBy(int signal, const std::string& name) {
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(3)) << name << " must wake the parent";
   ASSERT_TRUE(WIFEXITED(status)) << name << ": " << status;
   EXPECT_EQ(WEXITSTATUS(status), 2) << slurp(d / "out.txt") << slurp(d / "err.txt");
-  EXPECT_NE(slurp(d / "out.txt").find("crosscheck: interrupted; the previous report in " + (d / "D").string() +
-                                      " was left as it was"), std::string::npos) << slurp(d / "out.txt");
+  EXPECT_NE(slurp(d / "out.txt")
+                .find("crosscheck: interrupted; the previous report in " + (d / "D").string() + " was left as it was"),
+            std::string::npos)
+      << slurp(d / "out.txt");
   errno = 0;
   EXPECT_EQ(::kill(-pid, 0), -1) << "a process of the run is still there";
   EXPECT_EQ(errno, ESRCH);

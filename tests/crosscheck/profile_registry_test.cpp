@@ -91,8 +91,9 @@ TEST(ProfileRegistry, NamesAreLiteralsOfTheRegistryOnly) {
 // Oracle: by hand, on made-up source: a literal in code is found at its line; comments, longer strings and char
 // literals are not.
 TEST(ProfileRegistry, TheLiteralScanFindsCodeNotComments) {
-  const std::vector<Literal> l = stringLiterals("// \"core\"\nauto a = \"core\"; /* \"ode\"\n */ char q = '\"';\n"
-                                                "f(\"core-symplectic with\", \"a\\\"b\");\n");
+  const std::vector<Literal> l = stringLiterals(
+      "// \"core\"\nauto a = \"core\"; /* \"ode\"\n */ char q = '\"';\n"
+      "f(\"core-symplectic with\", \"a\\\"b\");\n");
   ASSERT_EQ(l.size(), 3u);
   EXPECT_EQ(l[0].line, 2);
   EXPECT_EQ(l[0].text, "core");
@@ -104,9 +105,9 @@ TEST(ProfileRegistry, TheLiteralScanFindsCodeNotComments) {
 // Oracle: the report's columns before this registry (crosscheck/scene/names.cpp's list): their order sets every
 // report's columns and plot styles, so it must not change.
 TEST(ProfileRegistry, ReportColumnsInTheirOrder) {
-  const std::vector<std::string> columns = {"analytic", "core",         "core-symplectic", "core-printed",
-                                            "bullet",   "bullet-defaults", "ode",         "ode-defaults",
-                                            "box2d",    "box2d-defaults", "core-midpoint", "core-rk4"};
+  const std::vector<std::string> columns = {
+      "analytic", "core",         "core-symplectic", "core-printed",   "bullet",        "bullet-defaults",
+      "ode",      "ode-defaults", "box2d",           "box2d-defaults", "core-midpoint", "core-rk4"};
   EXPECT_EQ(profileNames(), columns);
   for (const std::string& p : columns)
     EXPECT_EQ(profileInfo(p).informational(), p.find("-defaults") != std::string::npos) << p;

@@ -34,12 +34,9 @@ std::map<std::string, std::string> snapshot(const fs::path& folder) {
   std::map<std::string, std::string> s;
   for (auto it = fs::recursive_directory_iterator(folder); it != fs::recursive_directory_iterator(); ++it) {
     const std::string rel = it->path().lexically_relative(folder).string();
-    if (it->is_symlink())
-      s[rel] = "-> " + fs::read_symlink(it->path()).string();
-    else if (it->is_directory())
-      s[rel + "/"] = "";
-    else
-      s[rel] = slurp(it->path());
+    if (it->is_symlink()) s[rel] = "-> " + fs::read_symlink(it->path()).string();
+    else if (it->is_directory()) s[rel + "/"] = "";
+    else s[rel] = slurp(it->path());
   }
   return s;
 }

@@ -51,8 +51,8 @@ const std::string kGood =
 TEST(TrajectoryCsv, ReadsNamesIndicesAndDerivesVelocities) {
   const Trajectory tr = parseTrajectoryCsv(kGood, "m.csv", twoBodies(), "core");
   ASSERT_EQ(tr.sampleCount(), 3u);
-  EXPECT_EQ(tr.at(2, 1).position, Vec3(1, 1, 0));  // body given by its index
-  EXPECT_EQ(tr.at(0, 1).velocity, Vec3(1, 0, 0));  // the scene's initial velocity
+  EXPECT_EQ(tr.at(2, 1).position, Vec3(1, 1, 0));   // body given by its index
+  EXPECT_EQ(tr.at(0, 1).velocity, Vec3(1, 0, 0));   // the scene's initial velocity
   EXPECT_EQ(tr.at(1, 0).velocity, Vec3(0, -2, 0));  // (x_1 - x_0) / dt
   EXPECT_EQ(tr.at(2, 0).velocity, Vec3(0, -4, 0));
 }
@@ -70,7 +70,8 @@ TEST(TrajectoryCsv, EveryBadLineIsReportedWhereItIs) {
   EXPECT_TRUE(has(errorsOf("t,body,x,yy\n"), "m.csv:1:10: (header): unknown column 'yy' (did you mean 'y'?)"));
   std::string comma = kGood;
   comma.replace(comma.find("0.5,a,0,-1"), 10, "0,5,a,0,-1");
-  EXPECT_TRUE(has(errorsOf(comma), "m.csv:4:1: (row): expected 4 fields (as in the header), found 5; a decimal comma?"));
+  EXPECT_TRUE(
+      has(errorsOf(comma), "m.csv:4:1: (row): expected 4 fields (as in the header), found 5; a decimal comma?"));
   std::string word = kGood;
   word.replace(word.find("0.5,b,0.5,1"), 11, "0.5,b,abc,1");
   EXPECT_TRUE(has(errorsOf(word), "m.csv:5:7: x: expected a finite number, found 'abc'"));
@@ -80,7 +81,8 @@ TEST(TrajectoryCsv, EveryBadLineIsReportedWhereItIs) {
   std::string unsorted = "t,body,x,y\n0,a,0,0\n0.5,a,0,0\n0,b,0,1\n";
   EXPECT_TRUE(has(errorsOf(unsorted), "m.csv:4:1: t: times must not decrease"));
   // Found by fuzzing (tests/fuzz/regressions/trajectory_csv/negative_time): a negative time made a wrapped index.
-  EXPECT_TRUE(has(errorsOf("t,body,x,y\n-.5,a,0,0\n"), "m.csv:2:1: t: t = -.5 is before the start of the scene, t = 0"));
+  EXPECT_TRUE(
+      has(errorsOf("t,body,x,y\n-.5,a,0,0\n"), "m.csv:2:1: t: t = -.5 is before the start of the scene, t = 0"));
   std::string offGrid = kGood;
   offGrid.replace(offGrid.find("0.5,a"), 5, "0.4,a");
   EXPECT_TRUE(has(errorsOf(offGrid), "m.csv:4:1: t: t = 0.4 is not a whole number of the scene's time steps"));
@@ -101,7 +103,8 @@ using pba::testing::shell;
 Result verify(const fs::path& dir, const std::string& bug) {
   const std::string solver = std::string("'") + PBA_BOUNCE_SOLVER_EXE + "'" + (bug.empty() ? "" : " --bug " + bug);
   EXPECT_EQ(std::system(("cd '" + dir.string() + "' && " + solver + " > mine.csv").c_str()), 0);
-  return shell(dir, std::string("'") + PBA_CROSSCHECK_EXE + "' --scenes '" PBA_SCENES_DIR "' verify --scene bounce_e08 --trajectory mine.csv");
+  return shell(dir, std::string("'") + PBA_CROSSCHECK_EXE +
+                        "' --scenes '" PBA_SCENES_DIR "' verify --scene bounce_e08 --trajectory mine.csv");
 }
 
 TEST(Verify, TheCorrectExampleSolverPasses) {
@@ -128,12 +131,14 @@ TEST(Verify, TheMissingCorrectionBugIsCaughtAndNamed) {
 TEST(Verify, AMalformedTrajectoryIsBadInput) {
   const fs::path d = freshDir("verify_bad");
   std::ofstream(d / "mine.csv") << "t,body,x,y\n0,ball,0,10.5\n0.001,ball,0,10,49\n";
-  const Result r = shell(d, std::string("'") + PBA_CROSSCHECK_EXE + "' --scenes '" PBA_SCENES_DIR
-                         "' verify --scene bounce_e08 --trajectory mine.csv");
+  const Result r = shell(d, std::string("'") + PBA_CROSSCHECK_EXE +
+                                "' --scenes '" PBA_SCENES_DIR "' verify --scene bounce_e08 --trajectory mine.csv");
   EXPECT_EQ(r.code, 4) << r.out << r.err;
-  EXPECT_NE(r.err.find("mine.csv:3:1: (row): expected 4 fields (as in the header), found 5"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("mine.csv:3:1: (row): expected 4 fields (as in the header), found 5"), std::string::npos)
+      << r.err;
   EXPECT_EQ(r.out.find("check"), std::string::npos) << r.out;  // nothing graded
-  const Result wrong = shell(d, std::string("'") + PBA_CROSSCHECK_EXE + "' verify --scene bounce_e08 --trajectory mine.csv --as bullet");
+  const Result wrong =
+      shell(d, std::string("'") + PBA_CROSSCHECK_EXE + "' verify --scene bounce_e08 --trajectory mine.csv --as bullet");
   EXPECT_EQ(wrong.code, 4) << wrong.out << wrong.err;
 }
 

@@ -97,7 +97,8 @@ void readAs(const std::string& text, const Scene& scene) {
     const Trajectory tr = parseTrajectoryCsv(text, "fuzz.csv", scene, "core");
     // A trajectory that was read covers every step of every body: check the shape and touch the last state.
     const std::size_t samples = static_cast<std::size_t>(scene.stepCount) + 1;
-    if (tr.bodyCount != scene.bodies.size() || tr.sampleCount() != samples || tr.states.size() != samples * tr.bodyCount)
+    if (tr.bodyCount != scene.bodies.size() || tr.sampleCount() != samples ||
+        tr.states.size() != samples * tr.bodyCount)
       fail("a trajectory read has the wrong shape", std::to_string(tr.states.size()) + " states");
     volatile double sink = tr.at(samples - 1, tr.bodyCount - 1).position.x() + tr.at(0, 0).velocity.y() + tr.time(1);
     (void)sink;

@@ -23,8 +23,8 @@ int main(int argc, char** argv) {
     // F10: the ball's bottom is behind the ground plane y = 0 at t + dt.
     const double s = y - r;
     if (s < 0.0) {
-      if (v < 0.0) v = -e * v;                                           // F11: v_N reversed, scaled by e
-      if (std::strcmp(bug, "no-correction") != 0) y -= (1.0 + e) * s;   // F12: x += (1 + e)(H - x)
+      if (v < 0.0) v = -e * v;                                         // F11: v_N reversed, scaled by e
+      if (std::strcmp(bug, "no-correction") != 0) y -= (1.0 + e) * s;  // F12: x += (1 + e)(H - x)
     }
   }
   return 0;
