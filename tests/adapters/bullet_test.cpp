@@ -140,5 +140,48 @@ TEST(BulletEngine, SettingsRecordThePlanarChoices) {
     EXPECT_NE(defaults.find(fact), std::string::npos) << fact;
 }
 
+/// m/s: Bullet's default restitutionVelocityThreshold: an approach slower than this gets no restitution.
+constexpr double kRestitutionThreshold = 0.2;
+/// m: the sphere-plane contact breaking threshold for r = 0.5: gContactBreakingThreshold 0.02 times the sphere's
+/// angular motion disc, the half diagonal of its AABB, sqrt(3) r (measured 17.3 mm with a probe of Bullet).
+constexpr double kBreakingThreshold = 0.02 * 1.7320508075688772 * 0.5;
+
+// Oracle: Bullet's speculative contact (btSequentialImpulseConstraintSolver::setupContactConstraint, gap > 0):
+// the target normal velocity is ε |v| − gap/dt, with ε |v| from the velocity before this step's gravity and 0 below
+// 0.2 m/s. Every step of bounce_e05/e08/e10 in bullet-defaults follows it to round-off, and the ball never
+// penetrates. A contact is processed from a gap of up to kBreakingThreshold; the impulse first acts when the gap
+// is under (1 + ε)|v| dt, i.e. above ε |v| dt when the contact already existed a step before (|v| < 9.6 m/s at
+// ε 0.8, dt 1 ms), so that step leaves an approach of gap/dt − ε |v|: the second impact (about 6 m/s) never
+// rebounds, its speed decays under 0.2 m/s in a few steps and the ball lands at rest (docs/findings.md).
+TEST(BulletEngine, DefaultsSpeculativeContactAbsorbsTheSecondImpact) {
+  const double dt = 1e-3;
+  for (double e : {0.5, 0.8, 1.0}) {
+    Scene s = dropScene(e, dt);
+    s.stepCount = 10000;
+    auto engine = makeBulletEngine(EngineProfile::Defaults, "bullet-defaults");
+    engine->load(s);
+    int rebounds = 0, absorbed = 0;
+    pba::BodyState before = engine->state()[0];
+    for (int n = 0; n < s.stepCount; ++n) {
+      engine->step();
+      const pba::BodyState after = engine->state()[0];
+      const double gap = before.position.y() - 0.5, speed = -before.velocity.y();
+      ASSERT_GE(after.position.y() - 0.5, -1e-12) << "e " << e << " step " << n;
+      if (after.velocity.y() > before.velocity.y() - kG * dt + 1e-9) {  // the contact acted in this step
+        const double restitution = speed >= kRestitutionThreshold ? e * speed : 0.0;
+        ASSERT_NEAR(after.velocity.y(), restitution - gap / dt, 1e-9) << "e " << e << " step " << n;
+        if (after.velocity.y() > 0.0 && before.velocity.y() < 0.0) ++rebounds;
+        if (speed > 1.0 && after.velocity.y() < 0.0) ++absorbed;
+        EXPECT_TRUE(after.velocity.y() <= 0.0 || (1.0 + e) * speed * dt > kBreakingThreshold) << "step " << n;
+      }
+      before = after;
+    }
+    EXPECT_EQ(rebounds, 1) << "e " << e;  // the first impact (14 m/s) only
+    EXPECT_GE(absorbed, 1) << "e " << e;  // the second: an approach above 1 m/s slowed, not reversed
+    EXPECT_NEAR(before.position.y(), 0.5, 1e-12) << "e " << e;
+    EXPECT_EQ(before.velocity.y(), 0.0) << "e " << e;
+  }
+}
+
 }  // namespace
 #endif  // PBA_HAVE_BULLET
