@@ -61,7 +61,7 @@ pba_crosscheck_stage(metrics
 # which the oracle and the metrics compute: hence those two stages come first.
 pba_crosscheck_stage(scene
   SOURCES expr.cpp expression_fields.cpp input_file.cpp loader.cpp loader_checks.cpp loader_forces.cpp
-          loader_problems.cpp loader_values.cpp object_names.cpp overlap_and_run_size.cpp quantities.cpp
+          loader_problems.cpp loader_values.cpp object_names.cpp one_sided_triangles.cpp overlap_and_run_size.cpp quantities.cpp
           suite.cpp table_reader.cpp trajectory_csv.cpp
   STAGES_PUBLIC metrics profiles
   STAGES_PRIVATE oracle

@@ -397,6 +397,7 @@ void readScene(const toml::table& root, const std::optional<std::string>& stem, 
   // The scene as a whole, once its objects are read (only when they all read: otherwise the numbers are partial).
   if (!p.empty()) return;
   detail::checkStart(s, at, top.boolean("allow_initial_overlap", false).value_or(false), p);
+  detail::checkTriangleSides(s, at, p);
   detail::checkRunSize(s, out.checks, top.posOfField("duration"), p);
   detail::checkExpressions(s, out.checks, p);
 }

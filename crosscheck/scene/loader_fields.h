@@ -229,6 +229,9 @@ struct StartPositions {
 constexpr double kMaxTrajectoryBytes = 2.5e8;
 /// Bodies that overlap one another, a plane or a static sphere at t = 0 (overlap_and_run_size.cpp), unless allowed.
 void checkStart(const Scene& s, const StartPositions& at, bool allowOverlap, Problems& problems);
+/// Bodies (spheres, particles) that start behind a one-sided triangle within its outline, or whose path under gravity
+/// reaches one from behind or through an edge before any front contact (one_sided_triangles.cpp, docs/scenes.md).
+void checkTriangleSides(const Scene& s, const StartPositions& at, Problems& problems);
 /// Bytes of states all the runs of one scene may keep together: every profile at the limit of one run.
 constexpr double kMaxSceneRunBytes = 12 * kMaxTrajectoryBytes;
 /// Runs too large to keep in memory: the scene's own run (at `durationAt`) or, together, all the runs its checks

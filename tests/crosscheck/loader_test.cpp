@@ -312,6 +312,55 @@ TEST(Loader, TriangleNeedsThreeVerticesOfThreeNumbers) {
             (std::vector<std::string>{"t.toml:25:30: triangles[0].vertices[1]: expected 3 numbers, found 2"}));
 }
 
+// kStaticScene with its ball (r 0.5, line 16) at `position`, and `extra` lines after it (a velocity).
+std::vector<std::string> rampErrors(const std::string& position, const std::string& extra = "") {
+  return errorsOf(staticSceneWith("[0.0, 10.5, 0.0]\n", position + "\n" + extra));
+}
+
+// Oracle: the ramp is the triangle (0,0), (2,0), (0,-1.5) in xz at y = 0, free side +y; core sees it from there
+// only. (0.5, -1, -0.5) is inside its outline 1 m below it, (0.5, 0.3, -0.5) 0.3 m above it with r 0.5 (touching
+// from the front, which core cannot see either); (5, -1, 0) is outside the outline and falls away: it loads.
+TEST(Loader, BodyStartingBehindOrOnAOneSidedTriangleIsRejected) {
+  const std::vector<std::string> behind = rampErrors("[0.5, -1.0, -0.5]");
+  ASSERT_EQ(behind.size(), 1u) << joined(behind);
+  EXPECT_EQ(behind[0].rfind("t.toml:16:12: bodies[0].position: 'ball' starts 1 m behind the one-sided triangle "
+                            "'ramp', within its outline: core and analytic see a triangle only from its free side",
+                            0),
+            0u)
+      << behind[0];
+  const std::vector<std::string> touching = rampErrors("[0.5, 0.3, -0.5]");
+  ASSERT_EQ(touching.size(), 1u) << joined(touching);
+  EXPECT_NE(touching[0].find("'ball' starts overlapping the one-sided triangle 'ramp' (its centre 0.3 m over its "
+                             "plane, radius 0.5 m), within its outline"),
+            std::string::npos)
+      << touching[0];
+  EXPECT_EQ(rampErrors("[5.0, -1.0, 0.0]"), std::vector<std::string>{});
+  EXPECT_EQ(rampErrors("[0.5, 0.5, -0.5]"), std::vector<std::string>{});  // resting on its free side
+}
+
+// Oracle: ballistic heights h(t) = h0 + v t - g t²/2 over the ramp's plane, r = 0.5. From (3, -3, -0.2) at
+// (-5, 10) m/s, h = -0.5 at t = (10 - sqrt(100 - 49.05))/9.81 = 0.2918 s, at x = 1.541 (inside the outline:
+// 1.541/2 + 0.2/1.5 < 1); a ceiling y = -1 (facing down) is met first, at t = 0.163 s, so that scene loads. From
+// (-1, 0, -0.5) at 5 m/s along x the ball enters the outline's prism through the edge x = 0 at t = 0.2 s with its
+// centre 0.196 m below the plane, straddling it.
+TEST(Loader, BodyReachingAOneSidedTriangleFromBehindIsRejected) {
+  const std::vector<std::string> behind = rampErrors("[3.0, -3.0, -0.2]", "velocity = [-5.0, 10.0, 0.0]\n");
+  ASSERT_EQ(behind.size(), 1u) << joined(behind);
+  EXPECT_EQ(behind[0].rfind("t.toml:16:12: bodies[0].position: 'ball' would reach the one-sided triangle 'ramp' "
+                            "from behind at t = 0.291",
+                            0),
+            0u)
+      << behind[0];
+  const std::string ceiling = "\n[[planes]]\nname = \"ceiling\"\npoint = [0, -1, 0]\nnormal = [0, -1, 0]\n";
+  EXPECT_EQ(rampErrors("[3.0, -3.0, -0.2]", "velocity = [-5.0, 10.0, 0.0]\n" + ceiling), std::vector<std::string>{});
+  const std::vector<std::string> edge = rampErrors("[-1.0, 0.0, -0.5]", "velocity = [5.0, 0.0, 0.0]\n");
+  ASSERT_EQ(edge.size(), 1u) << joined(edge);
+  EXPECT_NE(edge[0].find("'ball' would reach the one-sided triangle 'ramp' through an edge, straddling its plane, at "
+                         "t = 0.2 s"),
+            std::string::npos)
+      << edge[0];
+}
+
 // Oracle: all objects share one namespace, so a static sphere may not reuse the plane's name (line 13, col 8);
 // damping acts on a body, and a static sphere is none.
 TEST(Loader, DuplicateNamesAcrossKindsAreRejected) {
