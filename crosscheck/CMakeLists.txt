@@ -69,7 +69,7 @@ pba_crosscheck_stage(scene
 # Engine runs: the runner (one run, the runs a scene's checks need, engines from the profile registry) and the
 # formatting of numbers that messages and the report share.
 pba_crosscheck_stage(run
-  SOURCES number_format.cpp runner.cpp
+  SOURCES number_format.cpp reference_invariants.cpp runner.cpp
   STAGES_PUBLIC profiles scene metrics
   STAGES_PRIVATE oracle
   LIBS_PUBLIC pba_core)

@@ -184,6 +184,13 @@ void judge(Row& row, const CheckSpec& c, bool informational) {
   row.verdict = informational ? Verdict::Info : (pass ? Verdict::Pass : Verdict::Fail);
 }
 
+// A check whose reference could not be measured: n/a when the reference does not apply (or was not built), but an
+// error when the reference run failed, e.g. broke one of its invariants: a judged check never rests on a wrong one.
+Verdict referenceVerdict(const CheckSpec& c, RunCache& runs, bool informational) {
+  if (informational || c.reference.empty()) return Verdict::NotApplicable;
+  return runs.get(c.reference).status == RunStatus::Error ? Verdict::Error : Verdict::NotApplicable;
+}
+
 void addNote(Row& row, const std::string& text) { row.note += (row.note.empty() ? "" : "; ") + text; }
 
 // The expected value and the tolerance of one item. One that cannot be evaluated (a quantity of an item the run did
@@ -233,7 +240,8 @@ std::vector<Row> rowsAt(const SceneFile& file, std::size_t index, RunCache& runs
   const std::vector<Item> meas = select(c, measure(c, runs, profile, body, offset, &note, &failure));
   const std::vector<Item> ref =
       failure.empty() ? select(c, referenceItems(c, runs, body, meas, offset, &failure)) : meas;
-  if (!failure.empty()) return base.verdict = Verdict::NotApplicable, base.note = failure, std::vector<Row>{base};
+  if (!failure.empty())
+    return base.verdict = referenceVerdict(c, runs, informational), base.note = failure, std::vector<Row>{base};
   const std::size_t n = c.count > 0 ? static_cast<std::size_t>(c.count) : ref.size();
   if (n == 0) {  // nothing to compare is a failure of the check, never a silent pass
     base.verdict = informational ? Verdict::Info : Verdict::Fail;

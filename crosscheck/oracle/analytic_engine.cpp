@@ -8,8 +8,11 @@
 
 namespace pba::crosscheck {
 namespace {
-// First time τ > 0 at which s0 + u0 τ + ½ a τ² = 0 with the point arriving (moving toward s < 0); -1 if none.
+// First time τ ≥ 0 at which s0 + u0 τ + ½ a τ² = 0 with the point arriving (moving toward s < 0); -1 if none. A
+// point that starts in contact (s0 ≤ 0, within the loader's overlap allowance) arrives at τ = 0 if it moves into the
+// plane, or if it is at rest there with a pulling it in: that is an impact of speed 0, after which it rests.
 double firstImpact(double s0, double u0, double a) {
+  if (s0 <= 0.0 && (u0 < 0.0 || (u0 == 0.0 && a < 0.0))) return 0.0;
   if (a == 0.0) return u0 < 0.0 ? -s0 / u0 : -1.0;
   const double disc = u0 * u0 - 2.0 * a * s0;
   if (disc < 0.0) return -1.0;
@@ -19,7 +22,7 @@ double firstImpact(double s0, double u0, double a) {
   const double r1 = q / a, r2 = (q != 0.0) ? 2.0 * s0 / q : r1;
   double best = -1.0;
   for (double r : {r1, r2}) {
-    if (r > 0.0 && u0 + a * r < 0.0 && (best < 0.0 || r < best)) best = r;
+    if (r >= 0.0 && u0 + a * r < 0.0 && (best < 0.0 || r < best)) best = r;
   }
   return best;
 }
@@ -30,7 +33,7 @@ BounceSequence BounceSequence::build(double s0, double u0, double a, double e, d
   b.s0 = s0, b.u0 = u0, b.a = a, b.e = e;
   double tau = firstImpact(s0, u0, a);
   if (tau < 0.0 || tau > horizon) return b;
-  double t = tau, uIn = -(u0 + a * tau);  // incoming speed > 0
+  double t = tau, uIn = -(u0 + a * tau);  // incoming speed: > 0, or 0 for a point resting on the plane at t = 0
   const double uStop = 1e-12 * std::max(1.0, uIn);
   while (t <= horizon) {
     b.impactTimes.push_back(t);
@@ -84,7 +87,8 @@ void freeMotion(const Vec3& x0, const Vec3& v0, const Vec3& g, double k, double 
 bool AnalyticEngine::usesEvents(const Scene& scene) {
   int spheres = 0;
   for (const Body& b : scene.bodies) spheres += (b.radius > 0.0);
-  return spheres > 1 || !scene.staticSpheres.empty() || !scene.triangles.empty();
+  // Several planes (a corner) need the events too: the bounce sequence follows one plane.
+  return spheres > 1 || scene.planes.size() > 1 || !scene.staticSpheres.empty() || !scene.triangles.empty();
 }
 
 AnalyticEngine::RigidMode AnalyticEngine::rigidMode(const Scene& scene, std::string* why) {
@@ -186,8 +190,9 @@ std::vector<BodyState> AnalyticEngine::state() const {
 std::string AnalyticEngine::settings() const {
   return "closed forms at t = n dt: F2; linear drag v = v_term + (v0 - v_term) exp(-k t / m); "
          "event-exact bounce on one plane (impact at s = 0, F11 on the exact impact speed, Zeno limit for the rest "
-         "time); with pairs, static spheres or triangles: ballistic flights between exact contact instants, impulses "
-         "along the unit normal at contact (F11, F14), simultaneous contacts resolved one pair at a time; boxes and "
+         "time; at rest on it at t = 0: rests); with pairs, several planes, static spheres or triangles: ballistic "
+         "flights between exact contact instants, impulses along the unit normal at contact (F11, F14), the contacts "
+         "of one instant resolved one after another at that instant, resting contact refused; boxes and "
          "polygons: G by F2, theta = theta0 + omega0 t + alpha t^2 / 2 under a constant couple (F18, F20), a flat "
          "drop as a point, otherwise flights between exact contact instants (bisection to 1e-15 s) with F23 or F27 "
          "(corrected) at the F22/F26 contact point, at most 200 contacts; one body on a spring to an anchor (F8, "

@@ -20,9 +20,11 @@ Vec3 ballistic(const BodyState& s, const Vec3& g, double tau) {
   return s.position + s.velocity * tau + 0.5 * tau * tau * g;
 }
 
-// First τ ≥ 0 with s0 + u τ + ½ a τ² = 0 while moving to s < 0; kNone if none (touching and approaching is 0).
+// First τ ≥ 0 with s0 + u τ + ½ a τ² = 0 while moving to s < 0; kNone if none. A point in contact (s0 ≤ 0: an event
+// just resolved, or the loader's overlap allowance) gives 0 when it moves in, or rests there pulled in (a < 0, u = 0:
+// apply() refuses that); one leaving it (u > 0) comes back at the larger root, which the general case finds.
 double quadraticContact(double s0, double u, double a) {
-  if (s0 <= 0.0) return u < 0.0 ? 0.0 : kNone;
+  if (s0 <= 0.0 && (u < 0.0 || (u == 0.0 && a < 0.0))) return 0.0;
   std::vector<double> roots;
   if (a == 0.0) {
     if (u != 0.0) roots.push_back(-s0 / u);
@@ -109,30 +111,39 @@ double EventSimulation::nextEvent(const Snapshot& s, double horizon, int* kind, 
       if (tau != kNone && projectsInsideTriangle(ballistic(bi, sc.gravity, tau), t.a, t.b, t.c))
         consider(tau, kTriangle, i, k);
     }
-    for (std::size_t k = 0; k < sc.staticSpheres.size(); ++k) {
-      const StaticSphere& ss = sc.staticSpheres[k];
-      auto f = [&](double tau) { return (ballistic(bi, sc.gravity, tau) - ss.center).norm() - ss.radius - r; };
-      const Vec3 d = bi.position - ss.center;
-      if (f(0.0) <= 0.0) {
-        if (d.dot(bi.velocity) < 0.0) consider(0.0, kSphere, i, k);
-        continue;
-      }
-      // Bracket the first sign change on a grid finer than a step, then bisect to rounding.
-      const double h = sc.timeStep / 8.0, end = std::min(horizon, best);
-      for (double t0 = 0.0; t0 < end; t0 += h) {
-        if (f(std::min(t0 + h, end)) > 0.0) continue;
-        double lo = t0, hi = std::min(t0 + h, end);
-        for (int it = 0; it < 200 && hi - lo > 0.0; ++it) {
-          const double mid = 0.5 * (lo + hi);
-          if (mid <= lo || mid >= hi) break;
-          (f(mid) > 0.0 ? lo : hi) = mid;
-        }
-        consider(hi, kSphere, i, k);
-        break;
-      }
-    }
+    for (std::size_t k = 0; k < sc.staticSpheres.size(); ++k)
+      consider(sphereContact(bi, i, k, std::min(horizon, best)), kSphere, i, k);
   }
   return best;
+}
+
+// First contact of body i with static sphere k before `end`: 0 if touching and not leaving; otherwise the first
+// sign change of the gap on a grid finer than a step, after the gap has opened (a body that just bounced starts at a
+// gap of 0 or a rounding below it), bisected to rounding.
+double EventSimulation::sphereContact(const BodyState& bi, std::size_t i, std::size_t k, double end) const {
+  const Scene& sc = scene_;
+  const StaticSphere& ss = sc.staticSpheres[k];
+  const double r = sc.bodies[i].radius;
+  auto f = [&](double tau) { return (ballistic(bi, sc.gravity, tau) - ss.center).norm() - ss.radius - r; };
+  const Vec3 d = bi.position - ss.center;
+  bool open = f(0.0) > 0.0;
+  if (!open && (d.dot(bi.velocity) < 0.0 || (d.dot(bi.velocity) == 0.0 && d.dot(sc.gravity) < 0.0))) return 0.0;
+  const double h = sc.timeStep / 8.0;
+  for (double t0 = 0.0; t0 < end; t0 += h) {
+    const double t1 = std::min(t0 + h, end);
+    if (!open || f(t1) > 0.0) {
+      open = open || f(t1) > 0.0;
+      continue;
+    }
+    double lo = t0, hi = t1;
+    for (int it = 0; it < 200 && hi - lo > 0.0; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      if (mid <= lo || mid >= hi) break;
+      (f(mid) > 0.0 ? lo : hi) = mid;
+    }
+    return hi;
+  }
+  return kNone;
 }
 
 void EventSimulation::apply(Snapshot& s, int kind, std::size_t a, std::size_t b) const {
@@ -156,6 +167,13 @@ void EventSimulation::apply(Snapshot& s, int kind, std::size_t a, std::size_t b)
   const std::string& other = plane ? sc.planes[b].name : (triangle ? sc.triangles[b].name : sc.staticSpheres[b].name);
   const double e = sc.material(sc.bodies[a].name, other).restitution;
   p.velocity -= (1.0 + e) * p.velocity.dot(n) * n;  // F11 at the exact instant
+  // Left on the collider with gravity pressing it on (a start at rest on it, or e = 0): a resting contact, whose
+  // force this oracle does not model; following the flight would sink the body through it, so it refuses.
+  if (p.velocity.dot(n) <= 0.0 && sc.gravity.dot(n) < 0.0)
+    throw std::invalid_argument("body '" + sc.bodies[a].name + "' rests on '" + other +
+                                "' at t = " + std::to_string(s.t) +
+                                " s (no normal speed left after the contact): the event-exact oracle follows flights "
+                                "and impacts, not resting contact");
 }
 
 std::vector<BodyState> EventSimulation::at(double t) const {

@@ -28,6 +28,7 @@ class EventSimulation {
   };
   double nextEvent(const Snapshot& s, double horizon, int* kind, std::size_t* a, std::size_t* b) const;
   void apply(Snapshot& s, int kind, std::size_t a, std::size_t b) const;
+  double sphereContact(const BodyState& bi, std::size_t i, std::size_t k, double end) const;
 
   Scene scene_;
   std::vector<Snapshot> snapshots_;  // the initial state, then one per event, in time order

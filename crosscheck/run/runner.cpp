@@ -12,6 +12,7 @@
 
 #include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/run/number_format.h"
+#include "crosscheck/run/reference_invariants.h"
 
 namespace pba::crosscheck {
 namespace {
@@ -44,6 +45,7 @@ std::string divergence(const Scene& scene, int k, const std::vector<BodyState>& 
     s += ", theta = " + formatNumber(last.angle) + " rad, omega = " + formatNumber(last.angularVelocity) + " rad/s";
   return s;
 }
+
 }  // namespace
 
 // CROSSCHECK_TEST_CRASH (runner.h): a crash of this run, as if inside the engine's step (or of the harness itself,
@@ -96,6 +98,7 @@ Trajectory runProfile(const Scene& scene, const std::string& profile, const std:
     tr.status = RunStatus::Error;
     tr.message = std::string("engine error: ") + e.what();
   }
+  markBrokenReference(scene, tr);
   return tr;
 }
 
@@ -131,6 +134,7 @@ const Trajectory& RunCache::get(const std::string& profile, double dt) {
       tr.message = "a trajectory read from a file has one time step; this check runs the scene at other time steps";
     } else {
       tr.states.resize(std::min(tr.states.size(), (static_cast<std::size_t>(s.stepCount) + 1) * tr.bodyCount));
+      markBrokenReference(s, tr);
     }
     return runs_.emplace(key, std::move(tr)).first->second;
   }
