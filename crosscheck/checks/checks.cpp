@@ -188,7 +188,9 @@ void judge(Row& row, const CheckSpec& c, bool informational) {
 // error when the reference run failed, e.g. broke one of its invariants: a judged check never rests on a wrong one.
 Verdict referenceVerdict(const CheckSpec& c, RunCache& runs, bool informational) {
   if (informational || c.reference.empty()) return Verdict::NotApplicable;
-  return runs.get(c.reference).status == RunStatus::Error ? Verdict::Error : Verdict::NotApplicable;
+  bool failed = runs.get(c.reference).status == RunStatus::Error;
+  for (double dt : c.dts) failed = failed || runs.get(c.reference, dt).status == RunStatus::Error;  // a sweep's runs
+  return failed ? Verdict::Error : Verdict::NotApplicable;
 }
 
 void addNote(Row& row, const std::string& text) { row.note += (row.note.empty() ? "" : "; ") + text; }
