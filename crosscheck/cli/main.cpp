@@ -4,7 +4,7 @@
 // `run` exits with the first that applies: 4 bad input (nothing run or written); 2 interrupted (SIGINT, SIGTERM or
 // SIGHUP; the report is not written); 3 internal error (an engine crashed: the rows of its run are verdict error;
 // or a scene's worker failed otherwise: its rows are check "internal"; the report is written either way; or an
-// exception, and no report); 1 a check failed; 0.
+// exception, and no report); 1 a check failed; 0, or --skip-code's N when no row was judged (every row n/a or info).
 #include <algorithm>
 #include <csignal>
 #include <cstdio>
@@ -38,6 +38,22 @@ int listProfiles() {
   return 0;
 }
 
+// `list --cases`: "<scene> <profile>" for every pair where one of the scene's checks judges the profile (lists it
+// in `profiles`, not only in `info`), in suite and report order: tests/suite_tests.cmake makes a ctest case of each,
+// so no case exists that could only report Passed without judging anything.
+int listCases(const std::string& scenesDir) {
+  const std::vector<SceneFile> files = loadSuite({}, scenesDir);
+  for (const SceneFile& f : files) {
+    for (const std::string& p : profileNames()) {
+      const bool judged = std::any_of(f.checks.begin(), f.checks.end(), [&](const CheckSpec& c) {
+        return std::find(c.profiles.begin(), c.profiles.end(), p) != c.profiles.end();
+      });
+      if (judged) std::cout << f.scene.name << " " << p << "\n";
+    }
+  }
+  return 0;
+}
+
 int listCommand(const std::string& scenesDir) {
   const std::vector<SceneFile> files = loadSuite({}, scenesDir);  // every problem of every file before any output
   std::cout << "scenes (" << scenesDir << "):\n";
@@ -67,7 +83,7 @@ void printFailures(const SceneResult& r) {
 }
 
 int runCommand(const std::vector<std::string>& targets, const std::vector<std::string>& engines, const std::string& out,
-               const std::string& scenesDir, RunOptions opt) {
+               const std::string& scenesDir, RunOptions opt, int skipCode) {
   checkOutputFolder(out);
   for (const std::string& e : engines) {
     const auto& names = profileNames();
@@ -94,7 +110,9 @@ int runCommand(const std::vector<std::string>& targets, const std::vector<std::s
               << " worker failed; the rows it cost are verdict error, with the reason\n";
   }
   std::cout << "crosscheck: " << t.passed << " passed, " << t.failed << " failed, " << t.skipped << " skipped\n";
-  return outcome.internalErrors ? 3 : t.failed ? 1 : 0;
+  if (outcome.internalErrors) return 3;
+  if (t.failed) return 1;
+  return t.passed == 0 ? skipCode : 0;  // nothing judged: every row n/a or info (skipCode is 0 unless --skip-code)
 }
 
 /// The arguments of `run`: the scenes, the profiles, the report folder and how the cases run.
@@ -102,7 +120,21 @@ struct RunArgs {
   std::vector<std::string> targets, engines;
   std::string out = "reports";
   RunOptions options;
+  int skipCode = 0;  ///< the exit code of a run that judged no row (--skip-code; 0 by default)
 };
+
+/// --skip-code's value: outside crosscheck's own codes 0 to 4 and below the shell's 126 to 255.
+CLI::Validator skipCodeValidator() {
+  return CLI::Validator(
+      [](std::string& v) {
+        const std::string allowed =
+            "must be a number from 5 to 125 (0 to 4 are crosscheck's own exit codes, 126 and "
+            "up the shell's), found ";
+        const bool digits = !v.empty() && v.size() <= 3 && v.find_first_not_of("0123456789") == std::string::npos;
+        return digits && std::stoi(v) >= 5 && std::stoi(v) <= 125 ? std::string() : allowed + v;
+      },
+      "5 to 125");
+}
 
 CLI::App* addRunCommand(CLI::App& app, RunArgs& a) {
   CLI::App* run = app.add_subcommand("run", "run scenes (all by default) and write the report");
@@ -122,6 +154,9 @@ CLI::App* addRunCommand(CLI::App& app, RunArgs& a) {
       ->capture_default_str();
   run->add_flag("--in-process", a.options.inProcess,
                 "run the cases in this process, one after the other (for gdb; no crash isolation)");
+  run->add_option("--skip-code", a.skipCode,
+                  "exit with this code instead of 0 when no row was judged (every row n/a or info; for ctest)")
+      ->check(skipCodeValidator());
   return run;
 }
 
@@ -168,8 +203,11 @@ int main(int argc, char** argv) {
   std::string scenesDir = PBA_SCENES_DIR;
   app.add_option("--scenes", scenesDir, "folder of the suite's scene files")->capture_default_str();
   CLI::App* list = app.add_subcommand("list", "scenes and engine profiles");
-  bool profilesOnly = false;
-  list->add_flag("--profiles", profilesOnly, "only the report's profile names, one a line (built or not)");
+  bool profilesOnly = false, casesOnly = false;
+  CLI::Option* profilesFlag =
+      list->add_flag("--profiles", profilesOnly, "only the report's profile names, one a line (built or not)");
+  list->add_flag("--cases", casesOnly, "only the judged scene x profile pairs, \"<scene> <profile>\" a line")
+      ->excludes(profilesFlag);
   RunArgs runArgs;
   addRunCommand(app, runArgs);
   BenchOptions benchOptions;
@@ -186,13 +224,13 @@ int main(int argc, char** argv) {
   for (int sig : kStopSignals) std::signal(sig, onStopSignal);
   std::signal(SIGXFSZ, SIG_IGN);  // a file size limit (ulimit -f) is then EFBIG from write(), reported, not a kill
   try {
-    if (*list) return profilesOnly ? listProfiles() : listCommand(scenesDir);
+    if (*list) return profilesOnly ? listProfiles() : casesOnly ? listCases(scenesDir) : listCommand(scenesDir);
     if (*bench) return runBench(benchOptions);
     if (*verify) {
       verifyOptions.scenesDir = scenesDir;
       return runVerify(verifyOptions, std::cout);
     }
-    return runCommand(runArgs.targets, runArgs.engines, runArgs.out, scenesDir, runArgs.options);
+    return runCommand(runArgs.targets, runArgs.engines, runArgs.out, scenesDir, runArgs.options, runArgs.skipCode);
   } catch (const InputError& e) {
     for (const std::string& m : e.messages()) std::cerr << m << "\n";
     std::cerr << "crosscheck: bad input, nothing was run or written\n";
