@@ -36,19 +36,15 @@ get_property(PBA_STAGE_LIST GLOBAL PROPERTY PBA_CROSSCHECK_STAGES)
 string(REPLACE ";" "," PBA_STAGE_LIST "${PBA_STAGE_LIST}")
 set_property(SOURCE crosscheck/layout_test.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              PBA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PBA_CROSSCHECK_STAGES="${PBA_STAGE_LIST}")
+# SuiteCases.*: asks ctest (-N) which suite cases this folder registers.
+set_property(SOURCE crosscheck/suite_cases_test.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             PBA_CTEST_EXE="${CMAKE_CTEST_COMMAND}" PBA_TESTS_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 gtest_discover_tests(crosscheck_tests DISCOVERY_TIMEOUT 60)
 
-# The suite: every scene x profile is a ctest case suite.<scene>.<profile> (label `suite`), added when ctest reads the
-# tests (tests/suite_tests.cmake asks `crosscheck list --profiles` for the profiles: no list of them here).
-file(GLOB PBA_SCENE_FILES CONFIGURE_DEPENDS ${PBA_SCENES_DIR}/*.toml)
-set(PBA_SUITE_SCENES "")
-foreach(scene_file ${PBA_SCENE_FILES})
-  get_filename_component(scene ${scene_file} NAME_WE)
-  list(APPEND PBA_SUITE_SCENES ${scene})
-endforeach()
+# The suite: every scene x profile that a check judges is a ctest case suite.<scene>.<profile> (label `suite`), added
+# when ctest reads the tests (tests/suite_tests.cmake asks `crosscheck list --cases` for the pairs: no list here).
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/suite_tests_include.cmake CONTENT
 "set(PBA_CROSSCHECK \"$<TARGET_FILE:crosscheck>\")
-set(PBA_SUITE_SCENES \"${PBA_SUITE_SCENES}\")
 set(PBA_SUITE_OUT \"${CMAKE_CURRENT_BINARY_DIR}/suite\")
 include(\"${CMAKE_CURRENT_SOURCE_DIR}/suite_tests.cmake\")
 ")
