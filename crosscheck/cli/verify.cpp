@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "crosscheck/checks/checks.h"
+#include "crosscheck/cli/verify_checks.h"
 #include "crosscheck/metrics/metric_registry.h"
 #include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/run/number_format.h"
@@ -40,7 +41,7 @@ std::string verifyChoices() {
 }
 
 // What a failed check of this metric usually means when no model explains the trajectory better.
-std::string metricHint(const std::string& metric) {
+std::string metricHint(const std::string& metric, const std::string& compare) {
   const MetricDef* m = findMetric(metric);
   const MetricHint hint = m ? m->hint : MetricHint::None;
   if (hint == MetricHint::Bounce)
@@ -54,7 +55,7 @@ std::string metricHint(const std::string& metric) {
            "the time step";
   if (hint == MetricHint::PairImpulse)
     return "look at the pair impulse (F14, F27): equal and opposite, along the unit normal, only while approaching";
-  return "compare your trajectory with reports/trajectories/<scene>/" + coreProfileName({}) + ".csv step by step";
+  return compare;
 }
 
 std::string formatDistance(double d) {
@@ -141,11 +142,32 @@ bool printCheck(std::ostream& out, std::size_t i, const CheckSpec& c, bool shows
 
 /// The hint for a failed check: the nearest model, when it explains the run better than the scheme the check
 /// expects; else what the check's metric usually means.
-void printHint(std::ostream& out, const NearestModel& n, const CheckSpec& c, const std::string& as) {
+void printHint(std::ostream& out, const NearestModel& n, const CheckSpec& c, const std::string& as,
+               const std::string& compare) {
   if (n.engine != as && n.distance < 0.5 * n.asDistance)
     out << "  hint: " << n.cause << " (your run is " << formatDistance(n.distance) << " m RMS from " << n.engine << ", "
         << formatDistance(n.asDistance) << " m from " << as << ")\n";
-  else out << "  hint: " << metricHint(c.metric) << "\n";
+  else out << "  hint: " << metricHint(c.metric, compare) << "\n";
+}
+}  // namespace
+
+namespace {
+// Every check of `file` that judges or shows `as`, with its rows (none, and the reason, for one that judges `as` but
+// cannot grade a file).
+std::vector<GradedCheck> gradeChecks(const SceneFile& file, RunCache& runs, const std::string& as) {
+  std::vector<GradedCheck> graded;
+  for (std::size_t i = 0; i < file.checks.size(); ++i) {
+    const CheckSpec& c = file.checks[i];
+    GradedCheck g{i,
+                  std::find(c.profiles.begin(), c.profiles.end(), as) != c.profiles.end(),
+                  std::find(c.info.begin(), c.info.end(), as) != c.info.end(),
+                  whyAFileCannotBeGraded(c),
+                  {}};
+    if (!g.judges && !g.shows) continue;
+    if (g.cannot.empty()) g.rows = evaluateCheck(file, i, runs, {as});
+    graded.push_back(std::move(g));
+  }
+  return graded;
 }
 }  // namespace
 
@@ -156,33 +178,43 @@ int runVerify(const VerifyOptions& o, std::ostream& out) {
   const std::vector<SceneFile> files = loadSuite({o.scene}, o.scenesDir);
   const SceneFile& file = files.front();
   const Scene& scene = file.scene;
-  const Trajectory mine = readTrajectoryCsv(o.trajectory, scene, o.as);
+  requireACheckFor(file, o.as, o.scenesDir);
+  std::vector<ShortColumn> shortColumns;
+  Trajectory mine = readTrajectoryCsv(o.trajectory, scene, o.as, &shortColumns);
+  stopAtDivergence(scene, mine);  // the divergence rule of an engine's run
 
   RunCache runs(scene);
   runs.inject(o.as, mine);
+  const std::vector<GradedCheck> graded = gradeChecks(file, runs, o.as);
+  requireDigitsFor(o.trajectory, shortColumns, graded, file);
   out << "verify: " << o.trajectory << " as '" << o.as << "' on scene " << scene.name << " (" << scene.title
       << "), dt = " << formatNumber(scene.timeStep) << " s, " << scene.stepCount << " steps\n";
+  printShortColumns(out, o.trajectory, shortColumns);
   // The nearest model of the whole run: the hint for the failures of checks on trajectories.
   const NearestModel nearest = nearestModel(scene, mine, o.as);
+  const std::string compare = compareStepByStep(o, scene.name);
 
   int judged = 0, failed = 0, skipped = 0;
-  const std::vector<std::string> selected = {o.as};
-  for (std::size_t i = 0; i < file.checks.size(); ++i) {
-    const CheckSpec& c = file.checks[i];
-    const bool judges = std::find(c.profiles.begin(), c.profiles.end(), o.as) != c.profiles.end();
-    const bool shows = std::find(c.info.begin(), c.info.end(), o.as) != c.info.end();
-    if (!judges && !shows) continue;
-    const bool checkFailed = printCheck(out, i, c, shows, evaluateCheck(file, i, runs, selected), skipped);
-    if (!judges) continue;
+  for (const GradedCheck& g : graded) {
+    const CheckSpec& c = file.checks[g.index];
+    if (!g.cannot.empty()) {
+      out << "\ncheck " << g.index + 1 << ": " << c.metric << (c.body.empty() ? "" : " of " + c.body)
+          << ", not graded from a file\n  n/a  " << g.cannot << "\n";
+      ++skipped;
+      continue;
+    }
+    const bool checkFailed = printCheck(out, g.index, c, g.shows, g.rows, skipped);
+    if (!g.judges) continue;
     ++judged;
     if (!checkFailed) continue;
     ++failed;
-    printHint(out, nearest, c, o.as);
+    printHint(out, nearest, c, o.as, compare);
   }
-  out << "\nnearest models (RMS distance of positions over the run):";
-  for (const auto& [engine, d] : nearest.distances) out << " " << engine << " " << formatDistance(d) << " m;";
-  out << "\nverify: " << judged - failed << " passed, " << failed << " failed, " << skipped << " n/a\n";
-  return failed ? 1 : 0;
+  printNearestModels(out, scene, mine, nearest.distances);
+  const bool otherScheme = printScheme(out, scene, mine, o.as, shortColumns, nearest.distances);
+  out << "verify: " << judged - failed << " passed, " << failed << " failed, " << skipped << " n/a"
+      << (otherScheme ? ", not the claimed scheme" : "") << "\n";
+  return failed || otherScheme ? 1 : 0;
 }
 
 }  // namespace pba::crosscheck

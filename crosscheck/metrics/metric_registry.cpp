@@ -105,6 +105,7 @@ struct Entry : MetricDef {
     return runs = MetricRuns::DtSweep, minDts = fewest, sweepAlongGravity = alongG, *this;
   }
   Entry ofDivergence() { return judgesDivergence = true, *this; }
+  Entry steppingTheEngine() { return stepsTheEngine = true, *this; }
   Entry drawnAsApexes() { return apexPanel = true, *this; }
   Entry hinting(MetricHint h) { return hint = h, *this; }
 };
@@ -135,7 +136,7 @@ const std::vector<MetricDef>& metricRegistry() {
       Entry("displacement", kBody, {"dx", "dy", "dz"}, {"t"}, moved).rigid({"d_angle"}),
       Entry("period", kBody, {"period"}, {"t", "k"}, periodOf),
       Entry("amplitude_growth", kBody, {"growth_per_step"}, {"t", "k"}, growth),
-      Entry("stability_limit", kBody, {"dt_max"}, {"t", "omega"}, stability),
+      Entry("stability_limit", kBody, {"dt_max"}, {"t", "omega"}, stability).steppingTheEngine(),
       Entry("divergence_step", kBody, {"step"}, {}, divergence).ofDivergence(),
       Entry("total_momentum_change", kScene, {"momentum_change"}, {"t"}, momentum).hinting(H::PairImpulse),
       Entry("total_energy_change", kScene, {"relative_energy_change"}, {"t"}, sceneEnergy).hinting(H::PairImpulse),

@@ -56,6 +56,8 @@ struct MetricDef {
   bool sweepAlongGravity = false;  ///< DtSweep: the error is taken along g, so the scene needs gravity
   std::string offsetUnit;          ///< Deviation: the unit of the check's `offset`, as the report words it
   bool judgesDivergence = false;   ///< a run that diverged is what it measures, not the end of the check
+  bool stepsTheEngine = false;     ///< it takes single steps of the profile's engine (MeasureInput::step), which a
+                                   ///< trajectory read from a file cannot give (verify does not grade it)
   bool apexPanel = false;          ///< its items are apexes: the report's apex panel draws its first check
   MetricHint hint = MetricHint::None;
 };

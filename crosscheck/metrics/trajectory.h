@@ -1,12 +1,25 @@
 // SPDX-License-Identifier: MIT
 // A run of one profile on one scene: every step's state, or why it stopped.
 #pragma once
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "core/api/engine.h"
 
 namespace pba::crosscheck {
+
+/// m, m/s, rad/s: a state with a coordinate of x or v (or omega) beyond this has exploded (diverged).
+constexpr double kExplosionBound = 1e12;
+
+/// The divergence rule of every run, an engine's or one read from a file: a state is diverged when a coordinate of x
+/// or v, the angle or omega is not finite, or one of x, v, omega is beyond kExplosionBound.
+inline bool isDivergedState(const BodyState& s) {
+  const bool finite =
+      s.position.allFinite() && s.velocity.allFinite() && std::isfinite(s.angle) && std::isfinite(s.angularVelocity);
+  return !finite || s.position.lpNorm<Eigen::Infinity>() > kExplosionBound ||
+         s.velocity.lpNorm<Eigen::Infinity>() > kExplosionBound || std::fabs(s.angularVelocity) > kExplosionBound;
+}
 
 /// Outcome of running a profile.
 enum class RunStatus { Ok, NotApplicable, NotBuilt, Diverged, Error };

@@ -19,12 +19,6 @@ namespace {
 bool finite(const BodyState& s) {
   return s.position.allFinite() && s.velocity.allFinite() && std::isfinite(s.angle) && std::isfinite(s.angularVelocity);
 }
-// A state past these bounds has exploded: no scene of the course goes that far (1e12 m is 7 astronomical units),
-// and an engine fed such numbers may overflow its broad phase or assert before it ever reaches a non-finite value.
-bool bounded(const BodyState& s) {
-  return s.position.lpNorm<Eigen::Infinity>() <= kExplosionBound &&
-         s.velocity.lpNorm<Eigen::Infinity>() <= kExplosionBound && std::fabs(s.angularVelocity) <= kExplosionBound;
-}
 
 std::string vec(const Vec3& v) {
   return "(" + formatNumber(v.x()) + ", " + formatNumber(v.y()) + ", " + formatNumber(v.z()) + ")";
@@ -33,7 +27,7 @@ std::string vec(const Vec3& v) {
 // "diverged at step k (t = …): body 'b' became non-finite; its last finite state (step k - 1): x = …, v = …".
 std::string divergence(const Scene& scene, int k, const std::vector<BodyState>& now, const Trajectory& tr) {
   std::size_t b = 0;
-  while (b + 1 < now.size() && finite(now[b]) && bounded(now[b])) ++b;
+  while (b + 1 < now.size() && !isDivergedState(now[b])) ++b;
   std::string s = "diverged at step " + std::to_string(k) + " (t = " + formatNumber(k * scene.timeStep) +
                   " s): body '" + scene.bodies[b].name + "' " +
                   (finite(now[b]) ? "left the bounds (a coordinate of x or v beyond 1e12)" : "became non-finite");
@@ -87,7 +81,9 @@ Trajectory runProfile(const Scene& scene, const std::string& profile, const std:
       if (k > 0) engine->step();
       if (k == 1) testCrashHook(scene, profile);
       const std::vector<BodyState> s = engine->state();
-      if (!std::all_of(s.begin(), s.end(), [](const BodyState& b) { return finite(b) && bounded(b); })) {
+      // A state past kExplosionBound has exploded: no scene of the course goes that far (1e12 m is 7 astronomical
+      // units), and an engine fed such numbers may overflow its broad phase or assert before it reaches a non-finite.
+      if (std::any_of(s.begin(), s.end(), isDivergedState)) {
         tr.status = RunStatus::Diverged;  // the states kept are steps 0 .. k-1: sampleCount() is k
         tr.message = divergence(scene, k, s, tr);
         return tr;
@@ -102,6 +98,19 @@ Trajectory runProfile(const Scene& scene, const std::string& profile, const std:
   return tr;
 }
 
+void stopAtDivergence(const Scene& scene, Trajectory& tr) {
+  if (!tr.ok()) return;
+  for (std::size_t k = 0; k < tr.sampleCount(); ++k) {
+    const auto first = tr.states.begin() + static_cast<std::ptrdiff_t>(k * tr.bodyCount);
+    const std::vector<BodyState> now(first, first + static_cast<std::ptrdiff_t>(tr.bodyCount));
+    if (std::none_of(now.begin(), now.end(), isDivergedState)) continue;
+    tr.states.erase(first, tr.states.end());  // the states kept are samples 0 .. k-1, as an engine's run
+    tr.status = RunStatus::Diverged;
+    tr.message = divergence(scene, static_cast<int>(k), now, tr);
+    return;
+  }
+}
+
 const Trajectory& RunCache::get(const std::string& profile) { return get(profile, scene_.timeStep); }
 
 Scene RunCache::windowed(double dt) const {
@@ -114,6 +123,7 @@ Scene RunCache::windowed(double dt) const {
 }
 
 void RunCache::inject(const std::string& profile, Trajectory tr) {
+  stopAtDivergence(scene_, tr);  // judged by the rule of an engine's run
   injected_[profile] = std::move(tr);
   for (auto it = runs_.begin(); it != runs_.end();)
     it = std::get<0>(it->first) == profile ? runs_.erase(it) : std::next(it);
@@ -134,6 +144,9 @@ const Trajectory& RunCache::get(const std::string& profile, double dt) {
       tr.message = "a trajectory read from a file has one time step; this check runs the scene at other time steps";
     } else {
       tr.states.resize(std::min(tr.states.size(), (static_cast<std::size_t>(s.stepCount) + 1) * tr.bodyCount));
+      // A run that diverged after the window's end is, in the window, a run that did not (as an engine's would be).
+      if (tr.status == RunStatus::Diverged && static_cast<std::size_t>(s.stepCount) < injected->second.sampleCount())
+        tr.status = RunStatus::Ok, tr.message.clear();
       markBrokenReference(s, tr);
     }
     return runs_.emplace(key, std::move(tr)).first->second;

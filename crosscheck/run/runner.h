@@ -13,9 +13,6 @@
 
 namespace pba::crosscheck {
 
-/// m, m/s, rad/s: a state with a coordinate of x or v (or omega) beyond this has exploded (diverged).
-constexpr double kExplosionBound = 1e12;
-
 /// One engine run of a scene, as RunCache tells them apart: the profile, the time step, core's collision passes
 /// (0: the scene's own) and the number of steps.
 struct RunKey {
@@ -48,6 +45,10 @@ struct RunWatch {
 /// `<scene>:harness:abort` (or segv) runScene() crashes after the scene's runs, outside any engine run.
 /// `stepping`, if given, is called before each step k (0: loading and the initial state).
 Trajectory runProfile(const Scene& scene, const std::string& profile, const std::function<void(int)>& stepping = {});
+/// The same rule for a run that did not come from an engine (a trajectory read from a file): at the first sample where
+/// a body's state is diverged (isDivergedState), the run becomes Diverged there, with runProfile()'s message and the
+/// states before it. A run that is not Ok, or has no such sample, is left as it is.
+void stopAtDivergence(const Scene& scene, Trajectory& tr);
 /// The test hook of CROSSCHECK_TEST_CRASH: crashes here when it names this scene and `profile` ("harness": the
 /// scene's harness, outside any engine run; runScene() calls it after the runs).
 void testCrashHook(const Scene& scene, const std::string& profile);
@@ -66,7 +67,8 @@ class RunCache {
   /// The scene as later get() calls run it at `dt` (duration cut to the window).
   Scene windowed(double dt) const;
   /// Uses `tr` (a whole run at the scene's dt, e.g. read from a file) as the run of `profile`: get() returns it,
-  /// cut to the window; at another dt it is "n/a" (a file has one time step).
+  /// cut to the window; at another dt it is "n/a" (a file has one time step). It is judged by the divergence rule of
+  /// an engine's run (stopAtDivergence).
   void inject(const std::string& profile, Trajectory tr);
 
  private:

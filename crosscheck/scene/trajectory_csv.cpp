@@ -3,8 +3,10 @@
 #include "crosscheck/scene/trajectory_csv.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <optional>
@@ -63,11 +65,12 @@ class Problems {
   std::size_t count_ = 0;
 };
 
-std::optional<double> number(const Field& f) {
+// A number; `nonFinite` allows nan and inf (a state that diverged, as a solver prints it: nan, -nan, inf, -inf).
+std::optional<double> number(const Field& f, bool nonFinite = false) {
   double v = 0.0;
   const char* end = f.text.data() + f.text.size();
   const auto [ptr, ec] = std::from_chars(f.text.data(), end, v);
-  if (ec != std::errc() || ptr != end || !std::isfinite(v)) return std::nullopt;
+  if (ec != std::errc() || ptr != end || (!nonFinite && !std::isfinite(v))) return std::nullopt;
   return v;
 }
 
@@ -91,6 +94,59 @@ std::string closest(const std::string& name) {
   }
   return best;
 }
+
+/// The columns of a body's state (nan and inf allowed: a run that diverged), in which the digits are surveyed.
+const char* const kStateColumns[] = {"x", "y", "z", "vx", "vy", "vz", "angle", "omega"};
+/// Distinct values that are not exact decimals a column needs before its digits are taken as its format's. A value
+/// written in full (17 digits, or the shortest text that reads back) has 15 or fewer at most about half the time
+/// (measured: 9 % of random doubles, 17 % of an Euler fall, 50 % of a parabola sampled at t = k dt), so 30 of them
+/// all at 15 or fewer (a chance below 1e-9) come from a column written with fewer digits.
+constexpr std::size_t kDigitsEvidence = 30;
+/// Fewer significant digits than this can round a value (17 always read back the double that was written).
+constexpr int kFullDigits = 16;
+
+/// The significant digits of a number's text (from its first non-zero digit to its last digit, trailing zeros
+/// included) and whether that decimal is the double exactly (0.25 is; 0.1 is not): an exact value shows no rounding.
+std::pair<int, bool> digitsOf(const std::string& text, double v) {
+  std::string digits;
+  for (char c : text.substr(0, text.find_first_of("eE")))
+    if (std::isdigit(static_cast<unsigned char>(c)) && !(digits.empty() && c == '0')) digits += c;
+  char expansion[64];  // glibc prints the exact decimal expansion: 41 significant digits
+  std::snprintf(expansion, sizeof expansion, "%.40e", std::fabs(v));
+  std::string exact;
+  for (const char* p = expansion; *p && *p != 'e'; ++p)
+    if (std::isdigit(static_cast<unsigned char>(*p))) exact += *p;
+  const bool isExact = digits.size() <= exact.size() && exact.compare(0, digits.size(), digits) == 0 &&
+                       exact.find_first_not_of('0', digits.size()) == std::string::npos;
+  return {static_cast<int>(digits.size()), isExact};
+}
+
+/// The survey of a column's digits (TrajectoryDigits): the most significant digits of a value, its largest value and
+/// where, its distinct inexact values (up to kDigitsEvidence).
+struct ColumnDigits {
+  int digits = 0;
+  double largest = 0.0;
+  int line = 0, column = 0;
+  std::string text;
+  std::vector<double> inexact;
+
+  void add(const Field& f, int lineNo) {
+    const std::optional<double> v = number(f);
+    if (!v || *v == 0.0) return;
+    const auto [n, exact] = digitsOf(f.text, *v);
+    digits = std::max(digits, n);
+    if (std::fabs(*v) > largest) largest = std::fabs(*v), line = lineNo, column = f.column, text = f.text;
+    if (!exact && inexact.size() < kDigitsEvidence && std::find(inexact.begin(), inexact.end(), *v) == inexact.end())
+      inexact.push_back(*v);
+  }
+  /// The column as a short one, if its values show that it was written with fewer than kFullDigits digits.
+  std::optional<ShortColumn> shortColumn(const std::string& name) const {
+    if (digits >= kFullDigits || inexact.size() < kDigitsEvidence) return std::nullopt;
+    // Half a unit of the last digit written, at the column's largest value: the most a value was moved.
+    const double rounding = 0.5 * std::pow(10.0, std::floor(std::log10(largest)) - digits + 1);
+    return ShortColumn{name, digits, rounding, line, column, text};
+  }
+};
 
 /// The next line of `in` that holds data (not blank, not a `#` comment), without a trailing '\r'; counts lines.
 bool nextDataLine(std::istream& in, std::string& line, int& lineNo) {
@@ -128,6 +184,17 @@ class TrajectoryReader {
     if (!problems_.empty()) problems_.raise();
     fillMissingVelocities();
     return std::move(states_);
+  }
+
+  /// The columns written with too few digits (ShortColumn), in the order of kStateColumns.
+  std::vector<ShortColumn> shortColumns() const {
+    std::vector<ShortColumn> out;
+    for (const char* name : kStateColumns) {
+      const auto it = digits_.find(name);
+      if (it == digits_.end()) continue;
+      if (const std::optional<ShortColumn> c = it->second.shortColumn(name)) out.push_back(*c);
+    }
+    return out;
   }
 
  private:
@@ -179,6 +246,8 @@ class TrajectoryReader {
     if (!t || body == bodies_) return;
     const std::optional<std::size_t> step = stepOf(*t, f[at_["t"]]);
     if (!step) return;
+    for (const char* name : kStateColumns)
+      if (at_.count(name)) digits_[name].add(f[at_[name]], lineNo_);
     const std::size_t idx = *step * bodies_ + body;
     if (seen_[idx]) {
       problems_.add(lineNo_, f[at_["t"]].column, "t",
@@ -192,6 +261,7 @@ class TrajectoryReader {
     hasVelocity_[idx] = vx.has_value() && vy.has_value();
     s.angle = angle.value_or(0.0);
     s.angularVelocity = omega.value_or(0.0);
+    if (isDivergedState(s)) firstDiverged_ = std::min(firstDiverged_, *step);
   }
 
   /// The number in column `name` of the row `f`; nullopt when the file has no such column or (a problem) the field
@@ -200,11 +270,13 @@ class TrajectoryReader {
     const auto it = at_.find(name);
     if (it == at_.end()) return std::nullopt;
     const Field& field = f[it->second];
-    const std::optional<double> v = number(field);
+    const bool state = std::string_view(name) != "t";  // a state may be nan or inf: the run diverged there
+    const std::optional<double> v = number(field, state);
     if (!v) {
       const bool comma = field.text.find(',') != std::string::npos || field.text.find(';') != std::string::npos;
       problems_.add(lineNo_, field.column, name,
-                    "expected a finite number, found '" + field.text + "'" + (comma ? " (numbers use a point)" : ""));
+                    std::string(state ? "expected a number" : "expected a finite number") + ", found '" + field.text +
+                        "'" + (comma ? " (numbers use a point)" : ""));
     }
     return v;
   }
@@ -263,9 +335,10 @@ class TrajectoryReader {
     return static_cast<std::size_t>(k);
   }
 
-  /// Every body at every step (the first gap only, and only in a file without other problems).
+  /// Every body at every step up to the first that diverged, where a solver may stop writing (the first gap only, and
+  /// only in a file without other problems).
   void checkEveryStepCovered() {
-    for (std::size_t k = 0; k < samples_ && problems_.empty(); ++k)
+    for (std::size_t k = 0; k < std::min(samples_, firstDiverged_) && problems_.empty(); ++k)
       for (std::size_t b = 0; b < bodies_; ++b)
         if (!seen_[k * bodies_ + b]) {
           char when[64];
@@ -273,7 +346,8 @@ class TrajectoryReader {
           problems_.add(lineNo_, 1, "(file)",
                         "no row for body '" + scene_.bodies[b].name + "' at t = " + when + " s (step " +
                             std::to_string(k) + " of " + std::to_string(samples_ - 1) +
-                            "): the trajectory must cover every step of the scene");
+                            "): the trajectory must cover every step of the scene (or end after a step where it "
+                            "diverged: a value that is nan, inf or beyond 1e12)");
           break;
         }
   }
@@ -300,6 +374,9 @@ class TrajectoryReader {
   std::vector<BodyState> states_;          // at step k, body b: [k * bodies_ + b]
   std::vector<bool> seen_;
   std::vector<bool> hasVelocity_;
+  std::map<std::string, ColumnDigits> digits_;  // the survey of each state column's digits
+  std::size_t firstDiverged_ =
+      SIZE_MAX;          // the first step with a diverged row (isDivergedState): the file may end there
   double lastT_ = -1.0;  // the previous row's time, its line and its text (times must not decrease)
   int lastTLine_ = 0;
   std::string lastTText_;
@@ -307,17 +384,20 @@ class TrajectoryReader {
 }  // namespace
 
 Trajectory parseTrajectoryCsv(const std::string& text, const std::string& path, const Scene& scene,
-                              const std::string& profile) {
+                              const std::string& profile, std::vector<ShortColumn>* shortColumns) {
   Trajectory tr;
   tr.profile = profile;
   tr.dt = scene.timeStep;
   tr.bodyCount = scene.bodies.size();
-  tr.states = TrajectoryReader(path, scene).read(text);
+  TrajectoryReader reader(path, scene);
+  tr.states = reader.read(text);
   tr.settings = "read from " + path;
+  if (shortColumns) *shortColumns = reader.shortColumns();
   return tr;
 }
 
-Trajectory readTrajectoryCsv(const std::string& path, const Scene& scene, const std::string& profile) {
+Trajectory readTrajectoryCsv(const std::string& path, const Scene& scene, const std::string& profile,
+                             std::vector<ShortColumn>* shortColumns) {
   // At most one row per body and step, each under 512 bytes (eleven numbers of 17 digits and their commas take
   // about 230): a larger file cannot be a trajectory of this scene, and is refused before it is read.
   const double rows = (static_cast<double>(scene.stepCount) + 1.0) * static_cast<double>(scene.bodies.size());
@@ -336,7 +416,7 @@ Trajectory readTrajectoryCsv(const std::string& path, const Scene& scene, const 
   const std::string& s = f.text;
   if (s.find('\0') != std::string::npos)
     throw InputError({path + ":1:1: (file): not a text file (it contains NUL bytes)"});
-  return parseTrajectoryCsv(s, path, scene, profile);
+  return parseTrajectoryCsv(s, path, scene, profile, shortColumns);
 }
 
 }  // namespace pba::crosscheck

@@ -75,9 +75,13 @@ TEST(TrajectoryCsv, EveryBadLineIsReportedWhereItIs) {
   std::string word = kGood;
   word.replace(word.find("0.5,b,0.5,1"), 11, "0.5,b,abc,1");
   EXPECT_TRUE(has(errorsOf(word), "m.csv:5:7: x: expected a finite number, found 'abc'"));
+  // A state may be nan or inf (a run that diverged: runner.h's stopAtDivergence judges it), a time may not.
   std::string nan = kGood;
   nan.replace(nan.find("0.5,b,0.5,1"), 11, "0.5,b,nan,1");
-  EXPECT_TRUE(has(errorsOf(nan), "m.csv:5:7: x: expected a finite number, found 'nan'"));
+  EXPECT_TRUE(errorsOf(nan).empty());
+  std::string infTime = kGood;
+  infTime.replace(infTime.find("0.5,b,0.5,1"), 11, "inf,b,0.5,1");
+  EXPECT_TRUE(has(errorsOf(infTime), "m.csv:5:1: t: expected a finite number, found 'inf'"));
   std::string unsorted = "t,body,x,y\n0,a,0,0\n0.5,a,0,0\n0,b,0,1\n";
   EXPECT_TRUE(has(errorsOf(unsorted), "m.csv:4:1: t: times must not decrease"));
   // Found by fuzzing (tests/fuzz/regressions/trajectory_csv/negative_time): a negative time made a wrapped index.
@@ -91,6 +95,9 @@ TEST(TrajectoryCsv, EveryBadLineIsReportedWhereItIs) {
   EXPECT_TRUE(has(errorsOf(who), "m.csv:5:5: body: unknown body 'c'; the scene's bodies are a, b"));
   std::string shortRun = "t,body,x,y\n0,a,0,0\n0,b,0,1\n";
   EXPECT_TRUE(has(errorsOf(shortRun), "no row for body 'a' at t = 0.5 s (step 1 of 2)"));
+  // ...unless the run diverged: the file may end after the step where a value is nan, inf or beyond 1e12.
+  EXPECT_TRUE(errorsOf("t,body,x,y\n0,a,0,0\n0,b,0,1\n0.5,a,0,2e12\n").empty());
+  EXPECT_TRUE(has(errorsOf("t,body,x,y\n0,a,0,0\n0,b,0,1\n0.5,a,0,1e12\n"), "no row for body 'b' at t = 0.5 s"));
   std::string twice = kGood + "1.0,a,0,-3\n";
   EXPECT_TRUE(has(errorsOf(twice), "m.csv:8:1: t: body 'a' has a second row at t = 1.0"));
 }
