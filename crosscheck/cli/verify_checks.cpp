@@ -108,7 +108,8 @@ void requireDigitsFor(const std::string& csv, const std::vector<ShortColumn>& sh
                          ": written with " + std::to_string(c->digits) + " significant digits (" + c->text +
                          "): rounding moves a value by up to " + g3(c->rounding) + " " + unitOf(c->column) +
                          ", at least the tolerance " + formatNumber(r.tolerance) + " " + r.unit + " of check " +
-                         std::to_string(g.index + 1) + " (" + file.checks[g.index].metric + ", " + r.quantity +
+                         std::to_string(g.index + 1) + " (" + file.checks[g.index].metric +
+                         (r.quantity == file.checks[g.index].metric ? "" : ", " + r.quantity) +
                          "), which these digits cannot decide; write every value with 17 significant digits "
                          "(printf %.17g, std::setprecision(17), Python repr)");
       break;  // one problem a check
@@ -169,9 +170,8 @@ bool printScheme(std::ostream& out, const Scene& scene, const Trajectory& mine, 
   out << ", and a run within half that (" << g3(half) << " m) of one is not the other: ";
   if (toAs < half) return out << "it is " << as << "\n", false;
   // The other scheme, unless a hint model (the claimed scheme with a mistake) is nearer still: then it is that one.
-  const bool nearestIsOther = std::none_of(modelDistances.begin(), modelDistances.end(), [&](const auto& m) {
-    return m.first != other && m.second < toOther;
-  });
+  const bool nearestIsOther = std::none_of(modelDistances.begin(), modelDistances.end(),
+                                           [&](const auto& m) { return m.first != other && m.second < toOther; });
   if (toOther < half && nearestIsOther)
     return out << "FAIL: it is " << other << ", not " << as << " (or grade it with --as " << other << ")\n", true;
   return out << "it is neither (not judged: the checks judge it" << (toOther < half ? "; a hint model is nearer" : "")

@@ -93,7 +93,8 @@ TEST(VerifyHints, NoPlaceholderInAHint) {
   rewrite(d / "low.csv", solverRows(d, ""), "%.17g", [](double y, int k) { return k == 0 ? y : y - 0.01; });
   const Result r = verifyCsv(d, "bounce_e08", "low.csv");
   EXPECT_EQ(r.code, 1) << r.out << r.err;
-  EXPECT_EQ(r.out.find('<'), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("<scene>"), std::string::npos) << r.out;
+  EXPECT_EQ(lineWith(r.out, "  hint: compare").find('<'), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("hint: compare your trajectory with core's step by step: `crosscheck run bounce_e08 --engine "
                        "core --out verify-core` writes it to verify-core/trajectories/bounce_e08/core.csv"),
             std::string::npos)
@@ -125,12 +126,13 @@ TEST(VerifyHints, AModelWithoutADistanceSaysWhy) {
   ASSERT_FALSE(models.empty()) << r.out << r.err;
   EXPECT_EQ(models.find("nan"), std::string::npos) << models;
   std::istringstream each(models.substr(models.find(':') + 1));
-  for (std::string model; std::getline(each, model, ';');)
-    if (model.find_first_not_of(' ') != std::string::npos)
-      EXPECT_TRUE(model.size() > 2 &&
-                  (model.compare(model.size() - 2, 2, " m") == 0 || model.find(" not run: ") != std::string::npos ||
-                   model.find(" not compared: ") != std::string::npos))
-          << model;
+  for (std::string model; std::getline(each, model, ';');) {
+    if (model.find_first_not_of(' ') == std::string::npos) continue;
+    EXPECT_TRUE(model.size() > 2 &&
+                (model.compare(model.size() - 2, 2, " m") == 0 || model.find(" not run: ") != std::string::npos ||
+                 model.find(" not compared: ") != std::string::npos))
+        << model;
+  }
 }
 
 // Item 4: a CSV of 6 significant digits (std::cout's default) cannot decide the 1e-9 m trajectory check of
@@ -141,16 +143,27 @@ TEST(VerifyDigits, TooFewDigitsAreFoundAndSaid) {
   rewrite(d / "six.csv", rows, "%.6g");
   const Result six = verifyCsv(d, "bounce_e08", "six.csv");
   EXPECT_EQ(six.code, 4) << six.out << six.err;
-  EXPECT_NE(six.err.find("six.csv:2:9: y: written with 6 significant digits (10.5): rounding moves a value by up to "
-                         "5e-05 m, at least the tolerance 1e-09 of check 2 (trajectory, max_deviation)"),
+  EXPECT_NE(six.err.find("six.csv:2:10: y: written with 6 significant digits (10.5): rounding moves a value by up to "
+                         "5e-05 m, at least the tolerance 1e-09 m of check 4 (trajectory, max_deviation)"),
             std::string::npos)
       << six.err;
   EXPECT_EQ(six.out.find("check "), std::string::npos) << six.out;  // nothing graded
+  EXPECT_NE(six.err.find("at least the tolerance 1e-12 m of check 6 (max_depth)"), std::string::npos) << six.err;
+  // 12 digits round by 5e-11 m: enough for the 1e-9 m check, not for max_depth's 1e-12 m; 15 (5e-14 m) for both.
   rewrite(d / "twelve.csv", rows, "%.12g");
   const Result twelve = verifyCsv(d, "bounce_e08", "twelve.csv");
-  EXPECT_EQ(twelve.code, 0) << twelve.out << twelve.err;
-  EXPECT_NE(twelve.out.find("warning: twelve.csv:2:9: y: written with 12 significant digits"), std::string::npos)
-      << twelve.out;
+  EXPECT_EQ(twelve.code, 4) << twelve.out << twelve.err;
+  EXPECT_EQ(twelve.err.find("check 4"), std::string::npos) << twelve.err;
+  EXPECT_NE(twelve.err.find("twelve.csv:2:10: y: written with 12 significant digits (10.5): rounding moves a value "
+                            "by up to 5e-11 m, at least the tolerance 1e-12 m of check 6 (max_depth)"),
+            std::string::npos)
+      << twelve.err;
+  rewrite(d / "fifteen.csv", rows, "%.15g");
+  const Result fifteen = verifyCsv(d, "bounce_e08", "fifteen.csv");
+  EXPECT_EQ(fifteen.code, 0) << fifteen.out << fifteen.err;
+  EXPECT_NE(fifteen.out.find("warning: fifteen.csv:2:10: y: written with 15 significant digits (10.5)"),
+            std::string::npos)
+      << fifteen.out;
   rewrite(d / "full.csv", rows, "%.17g");
   EXPECT_EQ(verifyCsv(d, "bounce_e08", "full.csv").out.find("warning"), std::string::npos);
 }
@@ -206,7 +219,7 @@ TEST(VerifyScenes, StabilityLimitIsNotGradedFromAFile) {
   writeCsv(d / "core.csv", scene, runProfile(scene, "core"));
   const Result r = verifyCsv(d, "spring_damped", "core.csv");
   EXPECT_EQ(r.code, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find("stability_limit of bob, not graded from a file\n  n/a  it takes single steps"),
+  EXPECT_NE(r.out.find("stability_limit of puck, not graded from a file\n  n/a  it takes single steps"),
             std::string::npos)
       << r.out;
 }
@@ -240,8 +253,8 @@ TEST(VerifyDivergence, ACorrectSolversCsvPassesSpringDiverge) {
     std::ofstream(d / name) << text;
     const Result r = verifyCsv(d, "spring_diverge", name);
     EXPECT_EQ(r.code, 0) << name << "\n" << r.out << r.err;
-    EXPECT_NE(r.out.find("pass  step: measured 30"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("diverged at step 30 (t = 0.75 s): body 'bob' "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("pass  step: measured 27"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("diverged at step 27 (t = 0.675 s): body 'bob' "), std::string::npos) << r.out;
     EXPECT_EQ(r.out.find("nan m"), std::string::npos) << r.out;
   }
 }

@@ -74,7 +74,7 @@ TEST(TrajectoryCsv, EveryBadLineIsReportedWhereItIs) {
       has(errorsOf(comma), "m.csv:4:1: (row): expected 4 fields (as in the header), found 5; a decimal comma?"));
   std::string word = kGood;
   word.replace(word.find("0.5,b,0.5,1"), 11, "0.5,b,abc,1");
-  EXPECT_TRUE(has(errorsOf(word), "m.csv:5:7: x: expected a finite number, found 'abc'"));
+  EXPECT_TRUE(has(errorsOf(word), "m.csv:5:7: x: expected a number, found 'abc'"));
   // A state may be nan or inf (a run that diverged: runner.h's stopAtDivergence judges it), a time may not.
   std::string nan = kGood;
   nan.replace(nan.find("0.5,b,0.5,1"), 11, "0.5,b,nan,1");
