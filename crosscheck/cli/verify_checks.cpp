@@ -104,11 +104,13 @@ void requireDigitsFor(const std::string& csv, const std::vector<ShortColumn>& sh
     for (const Row& r : g.rows) {
       const ShortColumn* c = coarsest(shortColumns, r.unit);
       if (!c || !(c->rounding >= r.tolerance)) continue;
-      problems.push_back(csv + ":" + std::to_string(c->line) + ":" + std::to_string(c->at) + ": " + c->column +
-                         ": written with " + std::to_string(c->digits) + " significant digits (" + c->text +
-                         "): rounding moves a value by up to " + g3(c->rounding) + " " + unitOf(c->column) +
-                         ", at least the tolerance " + formatNumber(r.tolerance) + " " + r.unit + " of check " +
-                         std::to_string(g.index + 1) + " (" + file.checks[g.index].metric +
+      problems.push_back(csv + ":" + std::to_string(c->line) + ":" + std::to_string(c->at) + ": " +
+                         (c->from.empty() ? c->column : c->from) + ": written with at most " +
+                         std::to_string(c->digits) + " significant digits (" + c->text + "): rounding moves " +
+                         (c->from.empty() ? "a value" : "the velocity " + c->column + " taken from it") + " by up to " +
+                         g3(c->rounding) + " " + unitOf(c->column) + ", at least the tolerance " +
+                         formatNumber(r.tolerance) + " " + r.unit + " of check " + std::to_string(g.index + 1) + " (" +
+                         file.checks[g.index].metric +
                          (r.quantity == file.checks[g.index].metric ? "" : ", " + r.quantity) +
                          "), which these digits cannot decide; write every value with 17 significant digits "
                          "(printf %.17g, std::setprecision(17), Python repr)");
@@ -120,10 +122,12 @@ void requireDigitsFor(const std::string& csv, const std::vector<ShortColumn>& sh
 
 void printShortColumns(std::ostream& out, const std::string& csv, const std::vector<ShortColumn>& shortColumns) {
   for (const ShortColumn& c : shortColumns)
-    out << "warning: " << csv << ":" << c.line << ":" << c.at << ": " << c.column << ": written with " << c.digits
-        << " significant digits (" << c.text << "), not the 17 that read back a double: rounding moves a value by up "
-        << "to " << g3(c.rounding) << " " << unitOf(c.column)
-        << ", below every judged tolerance in its unit; write %.17g to keep it exact\n";
+    if (c.from.empty())
+      out << "warning: " << csv << ":" << c.line << ":" << c.at << ": " << c.column << ": written with at most "
+          << c.digits << " significant digits (" << c.text
+          << "), not the 17 that read back a double: rounding moves a value by up "
+          << "to " << g3(c.rounding) << " " << unitOf(c.column)
+          << ", below every judged tolerance in its unit; write %.17g to keep it exact\n";
 }
 
 void printNearestModels(std::ostream& out, const Scene& scene, const Trajectory& mine,

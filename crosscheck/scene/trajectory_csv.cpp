@@ -144,7 +144,7 @@ struct ColumnDigits {
     if (digits >= kFullDigits || inexact.size() < kDigitsEvidence) return std::nullopt;
     // Half a unit of the last digit written, at the column's largest value: the most a value was moved.
     const double rounding = 0.5 * std::pow(10.0, std::floor(std::log10(largest)) - digits + 1);
-    return ShortColumn{name, digits, rounding, line, column, text};
+    return ShortColumn{name, digits, rounding, line, column, text, ""};
   }
 };
 
@@ -193,6 +193,13 @@ class TrajectoryReader {
       const auto it = digits_.find(name);
       if (it == digits_.end()) continue;
       if (const std::optional<ShortColumn> c = it->second.shortColumn(name)) out.push_back(*c);
+    }
+    if (at_.count("vx") && at_.count("vy")) return out;
+    for (std::size_t i = 0, n = out.size(); i < n; ++i) {  // velocities from positions: two roundings over dt
+      if (out[i].column != "x" && out[i].column != "y" && out[i].column != "z") continue;
+      ShortColumn v = out[i];
+      v.column = "v" + out[i].column, v.from = out[i].column, v.rounding = 2.0 * out[i].rounding / scene_.timeStep;
+      out.push_back(v);
     }
     return out;
   }

@@ -23,6 +23,9 @@ struct ShortColumn {
   int line = 0;         ///< where that largest value is (1-based line and column)
   int at = 0;
   std::string text;  ///< as written
+  /// For a velocity the file does not give (vx, vy, vz from the positions, (x_k - x_{k-1}) / dt): the position column
+  /// it comes from, whose rounding it carries twice over dt. Empty for a column of the file.
+  std::string from;
 };
 
 /// Reads `path` as the trajectory of `scene`: one row per body at every step t = k dt from 0 to the scene's

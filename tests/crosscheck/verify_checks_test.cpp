@@ -143,9 +143,10 @@ TEST(VerifyDigits, TooFewDigitsAreFoundAndSaid) {
   rewrite(d / "six.csv", rows, "%.6g");
   const Result six = verifyCsv(d, "bounce_e08", "six.csv");
   EXPECT_EQ(six.code, 4) << six.out << six.err;
-  EXPECT_NE(six.err.find("six.csv:2:10: y: written with 6 significant digits (10.5): rounding moves a value by up to "
-                         "5e-05 m, at least the tolerance 1e-09 m of check 4 (trajectory, max_deviation)"),
-            std::string::npos)
+  EXPECT_NE(
+      six.err.find("six.csv:2:10: y: written with at most 6 significant digits (10.5): rounding moves a value by up to "
+                   "5e-05 m, at least the tolerance 1e-09 m of check 4 (trajectory, max_deviation)"),
+      std::string::npos)
       << six.err;
   EXPECT_EQ(six.out.find("check "), std::string::npos) << six.out;  // nothing graded
   EXPECT_NE(six.err.find("at least the tolerance 1e-12 m of check 6 (max_depth)"), std::string::npos) << six.err;
@@ -154,18 +155,42 @@ TEST(VerifyDigits, TooFewDigitsAreFoundAndSaid) {
   const Result twelve = verifyCsv(d, "bounce_e08", "twelve.csv");
   EXPECT_EQ(twelve.code, 4) << twelve.out << twelve.err;
   EXPECT_EQ(twelve.err.find("check 4"), std::string::npos) << twelve.err;
-  EXPECT_NE(twelve.err.find("twelve.csv:2:10: y: written with 12 significant digits (10.5): rounding moves a value "
-                            "by up to 5e-11 m, at least the tolerance 1e-12 m of check 6 (max_depth)"),
-            std::string::npos)
+  EXPECT_NE(
+      twelve.err.find("twelve.csv:2:10: y: written with at most 12 significant digits (10.5): rounding moves a value "
+                      "by up to 5e-11 m, at least the tolerance 1e-12 m of check 6 (max_depth)"),
+      std::string::npos)
       << twelve.err;
   rewrite(d / "fifteen.csv", rows, "%.15g");
   const Result fifteen = verifyCsv(d, "bounce_e08", "fifteen.csv");
   EXPECT_EQ(fifteen.code, 0) << fifteen.out << fifteen.err;
-  EXPECT_NE(fifteen.out.find("warning: fifteen.csv:2:10: y: written with 15 significant digits (10.5)"),
+  EXPECT_NE(fifteen.out.find("warning: fifteen.csv:2:10: y: written with at most 15 significant digits (10.5)"),
             std::string::npos)
       << fifteen.out;
   rewrite(d / "full.csv", rows, "%.17g");
   EXPECT_EQ(verifyCsv(d, "bounce_e08", "full.csv").out.find("warning"), std::string::npos);
+}
+
+// Item 4: a file without velocities at 6 digits: the velocities taken from its positions carry their rounding
+// twice over dt, which head_on's final_velocity checks cannot take.
+TEST(VerifyDigits, VelocitiesFromShortPositionsAreFound) {
+  const fs::path d = freshDir("verify_digits_v");
+  const Scene scene = loadSuite({"head_on"}, PBA_SCENES_DIR).front().scene;
+  const Trajectory tr = runProfile(scene, "core");
+  {
+    std::ofstream out(d / "pos.csv");
+    out << "t,body,x,y\n";
+    char b[200];
+    for (std::size_t k = 0; k < tr.sampleCount(); ++k)
+      for (std::size_t i = 0; i < tr.bodyCount; ++i) {
+        std::snprintf(b, sizeof b, "%.17g,%s,%.6g,%.6g\n", tr.time(k), scene.bodies[i].name.c_str(),
+                      tr.at(k, i).position.x(), tr.at(k, i).position.y());
+        out << b;
+      }
+  }
+  const Result r = verifyCsv(d, "head_on", "pos.csv");
+  EXPECT_EQ(r.code, 4) << r.out << r.err;
+  EXPECT_NE(r.err.find("rounding moves the velocity vx taken from it by up to"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(final_velocity, vx)"), std::string::npos) << r.err;
 }
 
 // Item 4, the reader: short columns found from their inexact values; exact decimals (0.25) are no evidence.
@@ -190,10 +215,14 @@ TEST(VerifyDigits, TheReaderFindsShortColumnsOnly) {
     return out;
   };
   const std::vector<ShortColumn> six = shortOf("%.6g");
-  ASSERT_EQ(six.size(), 1u);
+  ASSERT_EQ(six.size(), 2u);
   EXPECT_EQ(six[0].column, "y");
   EXPECT_EQ(six[0].digits, 6);
   EXPECT_DOUBLE_EQ(six[0].rounding, 0.5e-4);  // the largest |y| is 43.3: its last digit is 1e-4
+  // The file gives no velocities: vy = (y_k - y_{k-1}) / dt carries two roundings of y over dt = 0.5 s.
+  EXPECT_EQ(six[1].column, "vy");
+  EXPECT_EQ(six[1].from, "y");
+  EXPECT_DOUBLE_EQ(six[1].rounding, 2e-4);
   EXPECT_TRUE(shortOf("%.17g").empty());
 }
 
