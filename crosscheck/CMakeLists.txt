@@ -39,10 +39,12 @@ else()
   set(PBA_TOML PkgConfig::TOMLPP)
 endif()
 
-# The analytic oracle: closed forms and event-exact motion of the course's scenes (the `analytic` profile).
+# The analytic oracle: closed forms and event-exact motion of the course's scenes (the `analytic` profile), with its
+# own contact mechanics (rigid_contact_oracle). It and the metrics link core's API only (pba_api), not the solver
+# (pba_core) they judge: test IndependentOracle.* checks it.
 pba_crosscheck_stage(oracle
-  SOURCES analytic_engine.cpp analytic_events.cpp analytic_oscillator.cpp analytic_rigid.cpp
-  LIBS_PUBLIC pba_core)
+  SOURCES analytic_engine.cpp analytic_events.cpp analytic_oscillator.cpp analytic_rigid.cpp rigid_contact_oracle.cpp
+  LIBS_PUBLIC pba_api)
 # The profile registry: every profile's name, kind, uses, description and engine (core's variants, the oracle, the
 # adapters that were built). Right after the oracle, because scene files name profiles.
 pba_crosscheck_stage(profiles
@@ -55,7 +57,7 @@ pba_crosscheck_stage(profiles
 pba_crosscheck_stage(metrics
   SOURCES metric_registry.cpp metrics.cpp metrics_oscillator.cpp metrics_scene.cpp
   STAGES_PRIVATE oracle
-  LIBS_PUBLIC pba_core)
+  LIBS_PUBLIC pba_api)
 # Scene files: the format, the loader and its limits, check expressions and their quantities, the suite's files,
 # and a solver's trajectory CSV (verify). The loader evaluates expressions with the scene's physical quantities,
 # which the oracle and the metrics compute: hence those two stages come first.

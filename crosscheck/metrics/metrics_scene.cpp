@@ -5,11 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/broadphase/broadphase.h"
-#include "core/collision/polygon_contact.h"
-#include "core/rigid2d/rigid_body.h"
 #include "crosscheck/metrics/metrics_oscillator.h"
-#include "crosscheck/oracle/analytic_rigid.h"
+#include "crosscheck/oracle/rigid_contact_oracle.h"
 
 namespace pba::crosscheck {
 namespace {
@@ -34,12 +31,31 @@ double kinetic(const Body& b, const BodyState& s) {
 
 // World outline of a box or polygon in state s.
 std::vector<Vec2> worldOutline(const Body& b, const BodyState& s) {
-  rigid2d::RigidBody rb;
-  rb.position = Vec2(s.position.x(), s.position.y());
-  rb.angle = s.angle;
-  std::vector<Vec2> w;
-  rigid2d::worldVertices(rb, outline(b), w);
-  return w;
+  return placeOutline(Vec2(s.position.x(), s.position.y()), s.angle, outline(b));
+}
+
+// Pairs of bodies whose bounding spheres (centre, reach) meet, i < j: sorted along the axis where the centres
+// spread most, then swept (n log n for bodies spread out). The harness's own culling, not core's broad phase (F29):
+// a pair that core's misses must still be measured here.
+std::vector<std::pair<std::size_t, std::size_t>> boundingSpheresMeeting(const std::vector<Vec3>& centre,
+                                                                        const std::vector<double>& reach) {
+  Vec3 lo = Vec3::Constant(HUGE_VAL), hi = Vec3::Constant(-HUGE_VAL);
+  for (const Vec3& c : centre) lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
+  int axis = 0;
+  if (!centre.empty()) (hi - lo).maxCoeff(&axis);
+  std::vector<std::size_t> order(centre.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto start = [&](std::size_t i) { return centre[i][axis] - reach[i]; };
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return start(a) < start(b); });
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  for (std::size_t a = 0; a < order.size(); ++a) {
+    const std::size_t i = order[a];
+    for (std::size_t b = a + 1; b < order.size() && start(order[b]) <= centre[i][axis] + reach[i]; ++b) {
+      const std::size_t j = order[b];
+      if ((centre[i] - centre[j]).norm() <= reach[i] + reach[j]) out.emplace_back(std::min(i, j), std::max(i, j));
+    }
+  }
+  return out;
 }
 }  // namespace
 
@@ -123,34 +139,34 @@ std::vector<Item> totalEnergyChange(const Trajectory& tr, const Scene& scene) {
 std::vector<Item> maxPenetration(const Trajectory& tr, const Scene& scene) {
   const std::size_t k = last(tr), n = tr.bodyCount;
   double worst = 0.0;
-  std::vector<double> x(n), y(n), z(n), r(n);
+  std::vector<Vec3> centre(n);
+  std::vector<double> reach(n);
   std::vector<std::vector<Vec2>> world(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& p = tr.at(k, i).position;
     const Body& b = scene.bodies[i];
-    x[i] = p.x(), y[i] = p.y(), z[i] = p.z(), r[i] = b.radius;
-    if (isRigid2D(b)) {  // the deepest vertex against each plane; pairs by F24 below
+    centre[i] = p, reach[i] = b.radius;
+    if (isRigid2D(b)) {  // the lowest vertex against each plane (its own distance); pairs by pairTouch below
       world[i] = worldOutline(b, tr.at(k, i));
-      r[i] = 0.0;
-      for (const Vec2& v : outline(b)) r[i] = std::max(r[i], v.norm());  // bounding circle for the broad phase
+      reach[i] = 0.0;
+      for (const Vec2& v : outline(b)) reach[i] = std::max(reach[i], v.norm());  // bounding circle for the culling
       for (const Plane& pl : scene.planes)
-        for (const Vec2& v : world[i]) worst = std::max(worst, -((Vec3(v.x(), v.y(), 0.0) - pl.point).dot(pl.normal)));
+        worst = std::max(
+            worst, planeTouch(world[i], Vec2(pl.point.x(), pl.point.y()), Vec2(pl.normal.x(), pl.normal.y())).depth);
       continue;
     }
-    for (const Plane& pl : scene.planes) worst = std::max(worst, r[i] - (p - pl.point).dot(pl.normal));
-    for (const StaticSphere& s : scene.staticSpheres) worst = std::max(worst, s.radius + r[i] - (p - s.center).norm());
+    for (const Plane& pl : scene.planes) worst = std::max(worst, reach[i] - (p - pl.point).dot(pl.normal));
+    for (const StaticSphere& s : scene.staticSpheres)
+      worst = std::max(worst, s.radius + reach[i] - (p - s.center).norm());
   }
-  std::vector<BodyPair> pairs;
-  makeBroadPhase(BroadPhaseKind::Grid)->findPairs(x.data(), y.data(), z.data(), r.data(), n, 0.0, pairs);
-  for (const BodyPair& pr : pairs) {
-    const auto i = static_cast<std::size_t>(pr.first), j = static_cast<std::size_t>(pr.second);
+  for (const auto& [i, j] : boundingSpheresMeeting(centre, reach)) {
     if (!world[i].empty() && !world[j].empty()) {
-      const rigid2d::PolygonContact c = rigid2d::polygonContact(world[i], world[j]);
+      const PairTouch c = pairTouch(world[i], world[j]);  // the least depth behind an edge (F24, F26)
       if (c.overlap) worst = std::max(worst, c.depth);
       continue;
     }
     if (!world[i].empty() || !world[j].empty()) continue;  // no circle/polygon test in this harness
-    worst = std::max(worst, r[i] + r[j] - (tr.at(k, i).position - tr.at(k, j).position).norm());
+    worst = std::max(worst, reach[i] + reach[j] - (centre[i] - centre[j]).norm());
   }
   return {item("max_penetration", worst, "m", tr.time(k))};
 }

@@ -9,8 +9,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include "core/collision/sphere_sphere.h"
-
 namespace pba::crosscheck {
 namespace {
 constexpr double kNone = std::numeric_limits<double>::infinity();
@@ -38,6 +36,17 @@ double quadraticContact(double s0, double u, double a) {
   for (double r : roots)
     if (r >= 0.0 && u + a * r < 0.0) best = std::min(best, r);
   return best;
+}
+
+// Whether p, projected on the plane of triangle abc, lands inside it or on an edge: its barycentric coordinates
+// (u, v) along b − a and c − a, from the normal equations of p − a ≈ u (b − a) + v (c − a), are ≥ 0 with u + v ≤ 1.
+// The harness's own test, not core's (whose same-side test uses edge cross products).
+bool landsInTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 e1 = b - a, e2 = c - a, d = p - a;
+  const double g11 = e1.dot(e1), g12 = e1.dot(e2), g22 = e2.dot(e2), r1 = d.dot(e1), r2 = d.dot(e2);
+  const double det = g11 * g22 - g12 * g12;  // > 0 for a triangle that is not degenerate (the loader's rule)
+  const double u = (g22 * r1 - g12 * r2) / det, v = (g11 * r2 - g12 * r1) / det;
+  return u >= 0.0 && v >= 0.0 && u + v <= 1.0;
 }
 
 // Pair: |d0 + w τ| = R with d0·w < 0; relative motion is linear because both fall alike.
@@ -108,7 +117,7 @@ double EventSimulation::nextEvent(const Snapshot& s, double horizon, int* kind, 
       const Triangle& t = sc.triangles[k];
       const Vec3 n = t.normal();
       const double tau = quadraticContact((bi.position - t.a).dot(n) - r, bi.velocity.dot(n), sc.gravity.dot(n));
-      if (tau != kNone && projectsInsideTriangle(ballistic(bi, sc.gravity, tau), t.a, t.b, t.c))
+      if (tau != kNone && landsInTriangle(ballistic(bi, sc.gravity, tau), t.a, t.b, t.c))
         consider(tau, kTriangle, i, k);
     }
     for (std::size_t k = 0; k < sc.staticSpheres.size(); ++k)

@@ -6,9 +6,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/collision/polygon_contact.h"
-#include "core/response/rigid_impulse.h"
-
 namespace pba::crosscheck {
 namespace {
 Vec2 xy(const Vec3& v) { return Vec2(v.x(), v.y()); }
@@ -22,17 +19,12 @@ constexpr double kTouching = 1e-11;  // m: a vertex this close to a plane at a c
 
 }  // namespace
 
-double rigidInertia(const Body& b) {
-  return b.shape == Shape::Box ? rigid2d::boxInertia(b.mass, b.size.x(), b.size.y())
-                               : rigid2d::polygonInertia(b.vertices, b.mass);
-}
-
 double RigidEventSimulation::angularAcceleration(const Scene& scene, std::size_t i) {
   const Body& b = scene.bodies.at(i);
   if (!isRigid2D(b)) return 0.0;
   double torque = 0.0;  // F18 about G, in the body frame (the moment of a body-frame couple does not change)
   for (const PointForce& f : scene.pointForces)
-    if (f.body == b.name) torque += rigid2d::cross(f.point, f.force);
+    if (f.body == b.name) torque += f.point.x() * f.force.y() - f.point.y() * f.force.x();
   return torque / rigidInertia(b);  // F20
 }
 
@@ -62,12 +54,12 @@ bool RigidEventSimulation::fits(const Scene& scene, std::string* why) {
   return true;
 }
 
-std::vector<rigid2d::RigidBody> RigidEventSimulation::advance(const Snapshot& s, double t) const {
+std::vector<PlanarBody> RigidEventSimulation::advance(const Snapshot& s, double t) const {
   const double tau = t - s.t;
   const Vec2 g = xy(scene_.gravity);
-  std::vector<rigid2d::RigidBody> out = s.bodies;
+  std::vector<PlanarBody> out = s.bodies;
   for (std::size_t i = 0; i < out.size(); ++i) {
-    rigid2d::RigidBody& b = out[i];
+    PlanarBody& b = out[i];
     b.position += b.velocity * tau + 0.5 * tau * tau * g;  // F2 for G
     b.velocity += g * tau;
     b.angle += b.angularVelocity * tau + 0.5 * alpha_[i] * tau * tau;  // F20 with a constant moment
@@ -76,20 +68,20 @@ std::vector<rigid2d::RigidBody> RigidEventSimulation::advance(const Snapshot& s,
   return out;
 }
 
-void RigidEventSimulation::gaps(const std::vector<rigid2d::RigidBody>& b, std::vector<double>& out) const {
+void RigidEventSimulation::gaps(const std::vector<PlanarBody>& b, std::vector<double>& out) const {
   out.clear();
   std::vector<std::vector<Vec2>> world(b.size());
-  for (std::size_t i = 0; i < b.size(); ++i) rigid2d::worldVertices(b[i], outlines_[i], world[i]);
+  for (std::size_t i = 0; i < b.size(); ++i) world[i] = placeOutline(b[i].position, b[i].angle, outlines_[i]);
   // One candidate per vertex and plane (a rocking body touches with one corner, then another), then per pair.
   for (std::size_t i = 0; i < b.size(); ++i)
     for (const Plane& p : scene_.planes)
       for (const Vec2& v : world[i]) out.push_back((v - xy(p.point)).dot(xy(p.normal)));
   for (std::size_t i = 0; i < b.size(); ++i)
-    for (std::size_t j = i + 1; j < b.size(); ++j) out.push_back(rigid2d::polygonSeparation(world[i], world[j]));
+    for (std::size_t j = i + 1; j < b.size(); ++j) out.push_back(pairGap(world[i], world[j]));
 }
 
-void RigidEventSimulation::apply(std::vector<rigid2d::RigidBody>& b, std::size_t c) const {
-  std::vector<Vec2> wi, wj;
+void RigidEventSimulation::apply(std::vector<PlanarBody>& b, std::size_t c) const {
+  std::vector<Vec2> wi;
   for (std::size_t i = 0; i < b.size(); ++i)
     for (const Plane& p : scene_.planes) {
       if (c >= outlines_[i].size()) {
@@ -101,29 +93,27 @@ void RigidEventSimulation::apply(std::vector<rigid2d::RigidBody>& b, std::size_t
       const Vec2 n = xy(p.normal);
       const double e = scene_.material(scene_.bodies[i].name, p.name).restitution;
       for (int pass = 0; pass < 32; ++pass) {
-        rigid2d::worldVertices(b[i], outlines_[i], wi);
+        wi = placeOutline(b[i].position, b[i].angle, outlines_[i]);
         std::size_t best = wi.size();
         double fastest = 0.0;
         for (std::size_t k = 0; k < wi.size(); ++k) {
           if ((wi[k] - xy(p.point)).dot(n) > kTouching) continue;
-          const double un = rigid2d::pointVelocity(b[i], wi[k]).dot(n);
+          const double un = normalSpeed(b[i], wi[k], n);
           if (un < fastest) fastest = un, best = k;
         }
         if (best == wi.size()) break;
-        rigid2d::applyPlaneImpulse(b[i], wi[best], n, e, FormulaVariant::Corrected);  // F22, F23
+        planeImpulse(b[i], wi[best], n, e);  // F22, F23
       }
       return;
     }
   for (std::size_t i = 0; i < b.size(); ++i)
     for (std::size_t j = i + 1; j < b.size(); ++j, --c) {
       if (c != 0) continue;
-      rigid2d::worldVertices(b[i], outlines_[i], wi);
-      rigid2d::worldVertices(b[j], outlines_[j], wj);
-      const rigid2d::PolygonContact k = rigid2d::polygonContact(wi, wj);  // F24, F26
+      const PairTouch k = pairTouch(placeOutline(b[i].position, b[i].angle, outlines_[i]),
+                                    placeOutline(b[j].position, b[j].angle, outlines_[j]));  // F24, F26
       if (k.overlap)
-        rigid2d::applyPairImpulse(b[i], b[j], k.point, k.normal,
-                                  scene_.material(scene_.bodies[i].name, scene_.bodies[j].name).restitution,
-                                  FormulaVariant::Corrected);  // F27
+        pairImpulse(b[i], b[j], k.point, k.normal,
+                    scene_.material(scene_.bodies[i].name, scene_.bodies[j].name).restitution);  // F27
       return;
     }
 }
@@ -137,8 +127,7 @@ RigidEventSimulation::Snapshot RigidEventSimulation::initialState(const Scene& s
     const Body& b = scene.bodies[i];
     outlines_.push_back(outline(b));
     alpha_.push_back(angularAcceleration(scene, i));
-    s.bodies.push_back(
-        {xy(b.position), xy(b.velocity), b.angle, b.angularVelocity, 1.0 / b.mass, 1.0 / rigidInertia(b)});
+    s.bodies.push_back({xy(b.position), xy(b.velocity), b.angle, b.angularVelocity, b.mass, rigidInertia(b)});
   }
   return s;
 }
@@ -222,7 +211,7 @@ std::vector<BodyState> RigidEventSimulation::at(double t) const {
   auto it =
       std::upper_bound(snapshots_.begin(), snapshots_.end(), t, [](double v, const Snapshot& s) { return v < s.t; });
   const Snapshot& s = it == snapshots_.begin() ? snapshots_.front() : *(it - 1);
-  const std::vector<rigid2d::RigidBody> b = advance(s, t);
+  const std::vector<PlanarBody> b = advance(s, t);
   std::vector<BodyState> out(b.size());
   for (std::size_t i = 0; i < b.size(); ++i) {
     out[i].position = Vec3(b[i].position.x(), b[i].position.y(), 0.0);
@@ -238,10 +227,7 @@ double flatDropOffset(const Scene& scene, std::size_t body) {
   if (!isRigid2D(b) || b.angularVelocity != 0.0 || scene.planes.size() != 1) return -1.0;
   if (RigidEventSimulation::angularAcceleration(scene, body) != 0.0) return -1.0;
   const Vec2 n = xy(scene.planes.front().normal);
-  rigid2d::RigidBody rb;
-  rb.angle = b.angle;
-  std::vector<Vec2> w;
-  rigid2d::worldVertices(rb, outline(b), w);  // relative to G
+  const std::vector<Vec2> w = placeOutline(Vec2::Zero(), b.angle, outline(b));  // relative to G
   double lowest = 1e300;
   for (const Vec2& v : w) lowest = std::min(lowest, v.dot(n));
   Vec2 mean = Vec2::Zero();
@@ -250,7 +236,7 @@ double flatDropOffset(const Scene& scene, std::size_t body) {
     if (v.dot(n) <= lowest + 1e-12) mean += v, ++count;
   mean /= count;
   // The impulse acts through G only if the contact point lies on the normal through G.
-  if (std::fabs(rigid2d::cross(mean, n)) > 1e-12) return -1.0;
+  if (std::fabs(mean.x() * n.y() - mean.y() * n.x()) > 1e-12) return -1.0;
   return -lowest;
 }
 

@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: MIT
 // Event-exact motion of 2D rigid bodies for the `analytic` profile: closed-form flights (F2 for G, θ quadratic
 // under a constant couple, F20) between exact contact instants, where F23 (plane) or F27 (pair) acts at the
-// F22/F26 contact point, in their corrected forms.
+// F22/F26 contact point, in their corrected forms. The contact mechanics are the harness's own
+// (rigid_contact_oracle.h), not core's: a defect in core cannot move this reference with it.
 #pragma once
 #include <string>
 #include <vector>
 
 #include "core/api/engine.h"
-#include "core/rigid2d/rigid_body.h"
+#include "crosscheck/oracle/rigid_contact_oracle.h"
 
 namespace pba::crosscheck {
 
@@ -29,12 +30,12 @@ class RigidEventSimulation {
  private:
   struct Snapshot {
     double t;
-    std::vector<rigid2d::RigidBody> bodies;  // right after the event's impulse
+    std::vector<PlanarBody> bodies;  // right after the event's impulse
   };
-  std::vector<rigid2d::RigidBody> advance(const Snapshot& s, double t) const;
+  std::vector<PlanarBody> advance(const Snapshot& s, double t) const;
   // Gaps of every contact candidate (body–plane, then body pairs) for bodies in these states.
-  void gaps(const std::vector<rigid2d::RigidBody>& b, std::vector<double>& out) const;
-  void apply(std::vector<rigid2d::RigidBody>& b, std::size_t candidate) const;
+  void gaps(const std::vector<PlanarBody>& b, std::vector<double>& out) const;
+  void apply(std::vector<PlanarBody>& b, std::size_t candidate) const;
   /// Takes the scene's bodies (outlines, constant angular accelerations) and returns their state at t = 0.
   Snapshot initialState(const Scene& scene);
   /// The armed candidate whose gap turns from > 0 at t0 to ≤ 0 at t1 (`after`, its gaps at t1) first, and its
@@ -49,9 +50,6 @@ class RigidEventSimulation {
   std::vector<double> alpha_;
   std::vector<Snapshot> snapshots_;
 };
-
-/// I_G of a box (F19) or polygon (uniform density), kg m².
-double rigidInertia(const Body& b);
 
 /// A body that falls flat onto a plane: not turning, no couple, and the mean of its lowest vertices right below G
 /// along the normal, so F23 acts through G and the body moves as a point (the bounce sequence applies). Returns
