@@ -36,6 +36,11 @@ get_property(PBA_STAGE_LIST GLOBAL PROPERTY PBA_CROSSCHECK_STAGES)
 string(REPLACE ";" "," PBA_STAGE_LIST "${PBA_STAGE_LIST}")
 set_property(SOURCE crosscheck/layout_test.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              PBA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PBA_CROSSCHECK_STAGES="${PBA_STAGE_LIST}")
+# IndependentOracle.* (oracle_independence_test.cpp): lists with nm the symbols that the oracle and metrics archives
+# use and that core's solver archive defines.
+set_property(SOURCE crosscheck/oracle_independence_test.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             PBA_NM="${CMAKE_NM}" PBA_CORE_ARCHIVE="$<TARGET_FILE:pba_core>"
+             PBA_ORACLE_ARCHIVE="$<TARGET_FILE:pba_cc_oracle>" PBA_METRICS_ARCHIVE="$<TARGET_FILE:pba_cc_metrics>")
 # SuiteCases.*: asks ctest (-N) which suite cases this folder registers.
 set_property(SOURCE crosscheck/suite_cases_test.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              PBA_CTEST_EXE="${CMAKE_CTEST_COMMAND}" PBA_TESTS_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
