@@ -23,6 +23,7 @@
 #include "core/response/rigid_impulse.h"
 #include "core/rigid2d/polygon.h"
 #include "core/rigid2d/rigid_body.h"
+#include "crosscheck/metrics/metrics_scene.h"
 #include "crosscheck/oracle/rigid_contact_oracle.h"
 
 namespace pba::crosscheck {
@@ -316,6 +317,59 @@ TEST(IndependentOracle, PairResponseAtTheContactAgreesWithCore) {
     }
   }
   EXPECT_GT(responses, kCases / 5);
+}
+
+}  // namespace
+}  // namespace pba::crosscheck
+
+namespace pba::crosscheck {
+namespace {
+
+Body boxBody(const std::string& name, double l, double h) {
+  Body b;
+  b.name = name, b.shape = Shape::Box, b.size = Vec2(l, h);
+  return b;
+}
+
+Trajectory lastState(const std::vector<BodyState>& states) {
+  Trajectory tr;
+  tr.dt = 0.01, tr.bodyCount = states.size(), tr.states = states;
+  return tr;
+}
+
+double penetration(const Trajectory& tr, const Scene& scene) { return maxPenetration(tr, scene).at(0).value; }
+
+// max_penetration measures with the harness's own code: the lowest vertex against a plane, and the least vertex
+// depth behind an edge between two boxes, on cases whose answer is known.
+TEST(IndependentOracle, MaxPenetrationOfBoxesIsTheKnownDepth) {
+  Scene scene;
+  scene.planes.push_back(Plane{"floor", Vec3::Zero(), Vec3::UnitY()});
+  scene.bodies = {boxBody("A", 1.0, 1.0), boxBody("B", 1.0, 1.0)};
+  BodyState a, b;
+  a.position = Vec3(0.0, 0.49, 0.0), b.position = Vec3(0.9, 0.6, 0.0);  // A 0.01 under the floor, B 0.1 into A
+  EXPECT_NEAR(penetration(lastState({a, b}), scene), 0.1, 1e-12);
+  b.position.x() = 1.5;
+  EXPECT_NEAR(penetration(lastState({a, b}), scene), 0.01, 1e-12);
+  a.angle = kPi / 4;  // a corner down, √2/2 − 0.6 under the floor; B now clear of A
+  a.position.y() = 0.6;
+  EXPECT_NEAR(penetration(lastState({a, b}), scene), std::sqrt(0.5) - 0.6, 1e-12);
+}
+
+// The pair culling is the harness's own sweep: among spheres spread along y (the sweep axis), the one overlapping
+// pair, far from the others and listed in reverse order, is found.
+TEST(IndependentOracle, MaxPenetrationFindsTheOverlappingPairAmongMany) {
+  Scene scene;
+  std::vector<BodyState> states;
+  for (int i = 0; i < 200; ++i) {
+    Body s;
+    s.name = "s" + std::to_string(i), s.shape = Shape::Sphere, s.radius = 0.1;
+    scene.bodies.push_back(s);
+    BodyState st;
+    st.position = Vec3(0.01 * (i % 3), -1.0 * i, 0.0);
+    states.push_back(st);
+  }
+  states[0].position = states[199].position + Vec3(0.15, 0.0, 0.0);  // 0.05 into the last one
+  EXPECT_NEAR(penetration(lastState(states), scene), 0.05, 1e-12);
 }
 
 }  // namespace
