@@ -135,10 +135,6 @@ std::vector<Vec2> placeOutline(const Vec2& position, double angle, const std::ve
   return out;
 }
 
-std::vector<Vec2> placeOutline(const Body& b, const PlanarBody& state) {
-  return placeOutline(state.position, state.angle, outline(b));
-}
-
 PlaneTouch planeTouch(const std::vector<Vec2>& vertices, const Vec2& planePoint, const Vec2& normal) {
   PlaneTouch t;
   Vec2 sum = Vec2::Zero();

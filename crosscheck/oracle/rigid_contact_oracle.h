@@ -35,8 +35,6 @@ struct PlanarBody {
 double rigidInertia(const Body& b);
 /// The body-frame outline `local` placed at G = position, turned by angle (world coordinates).
 std::vector<Vec2> placeOutline(const Vec2& position, double angle, const std::vector<Vec2>& local);
-/// The world outline of a box or polygon body.
-std::vector<Vec2> placeOutline(const Body& b, const PlanarBody& state);
 
 /// F22 as core reads it: the depth of the deepest vertex behind a plane, and the mean of the vertices behind it.
 struct PlaneTouch {
