@@ -32,4 +32,17 @@ bool Scene::hasRigid2D() const {
   return false;
 }
 
+bool mistakeAppliesToRigid(Mistake m) {
+  // F11's tangential part, F12/F15's factor and the radius have no rigid-body counterpart: core pushes a box out of a
+  // plane by its depth and F28 moves a pair by D (docs/formulas.md).
+  return m != Mistake::None && m != Mistake::WholeVelocityRestitution && m != Mistake::DepthOnlyCorrection &&
+         m != Mistake::IgnoreRadius;
+}
+
+bool mistakeAppliesToPoints(Mistake m) {
+  // Particles and spheres do not turn: no inertia, no angular update.
+  return m != Mistake::None && m != Mistake::AngularUpdateSign && m != Mistake::MissingInverseInertia &&
+         m != Mistake::WrongInertia;
+}
+
 }  // namespace pba

@@ -72,12 +72,26 @@ enum class Integrator { ExplicitEuler, SymplecticEuler, Midpoint, RungeKutta4 };
 /// Which form of a formula docs/formulas.md lists twice: the corrected one (default) or as printed.
 enum class FormulaVariant { Corrected, Printed };
 
-/// A classic mistake core can reproduce so that `crosscheck verify` can name it (set by code, never by a scene).
+/// A classic student mistake core can reproduce so that `crosscheck verify` can name it (set by code, never by a
+/// scene). Each is a deliberate error at the place where its formula becomes code; docs/verify.md lists them.
 enum class Mistake {
   None,
-  NoPositionCorrection,      ///< skip the position corrections F12 and F15 (velocities are still reflected)
+  NoPositionCorrection,      ///< skip F12, F15, F28 and a box's push out of a plane (velocities still reflected)
   WholeVelocityRestitution,  ///< F11 on the whole velocity, v_new = -ε v, instead of v_T - ε v_N
+  DepthOnlyCorrection,       ///< F12 and F15 move the body out by its depth D instead of (1 + ε) D
+  EInsteadOfOnePlusE,        ///< every (1 + ε) of F12, F14, F15, F23 and F27 written ε
+  IgnoreRadius,              ///< F10 tests a sphere's centre against a static collider, not the centre minus r
+  ImpulseWhileSeparating,    ///< F11, F14, F23, F27 applied even when the bodies already move apart
+  ForceNotDividedByMass,     ///< F4/F20: v += F dt instead of v += F/m dt
+  GravitySign,               ///< F6 with the sign of g reversed: the weight pulls up
+  AngularUpdateSign,         ///< F23, F27: ω -= (GP × j n)/I instead of +=
+  MissingInverseInertia,     ///< F20, F23, F27 without 1/I: ω += M dt, ω += GP × j n
+  WrongInertia,              ///< F19 about a corner (vertex 0) instead of G: a box's m (l² + h²)/3
 };
+
+/// Whether the mistake changes anything for 2D rigid bodies (boxes and polygons) / for particles and spheres.
+bool mistakeAppliesToRigid(Mistake m);
+bool mistakeAppliesToPoints(Mistake m);
 
 /// Broad phases of F29, behind one interface (core/broadphase).
 enum class BroadPhaseKind { BruteForce, SweepAndPrune, Grid };
@@ -93,7 +107,7 @@ struct SolverSettings {
 struct CoreVariant {
   Integrator integrator = Integrator::ExplicitEuler;    ///< F4 by default
   FormulaVariant formulas = FormulaVariant::Corrected;  ///< F8, F9, F14, F15, F23, F27, F28 corrected or as printed
-  /// Reproduces a classic mistake so `crosscheck verify` can name it (particles and spheres; hint models only).
+  /// Reproduces a classic mistake so `crosscheck verify` can name it (hint models only).
   Mistake mistake = Mistake::None;
 };
 inline bool operator==(const CoreVariant& a, const CoreVariant& b) {

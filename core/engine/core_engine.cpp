@@ -14,7 +14,11 @@ namespace pba {
 CoreEngine::CoreEngine(std::string name, CoreVariant variant) : name_(std::move(name)), variant_(variant) {}
 
 bool CoreEngine::supports(const Scene& scene, std::string* whyNot) const {
-  if (!scene.hasRigid2D()) return true;  // particles and spheres
+  if (!scene.hasRigid2D()) {  // particles and spheres
+    const bool ok = variant_.mistake == Mistake::None || mistakeAppliesToPoints(variant_.mistake);
+    if (!ok && whyNot) *whyNot = "this mistake model is about the rotation of boxes and polygons";
+    return ok;
+  }
   std::string why = RigidWorld::unsupported(scene);
   const Integrator integrator = variant_.integrator;
   const bool euler = integrator == Integrator::ExplicitEuler || integrator == Integrator::SymplecticEuler;
@@ -22,8 +26,10 @@ bool CoreEngine::supports(const Scene& scene, std::string* whyNot) const {
     why =
         "boxes and polygons integrate F20/F21 with explicit or semi-implicit Euler only; midpoint and RK4 are "
         "for particles and spheres";
-  if (why.empty() && variant_.mistake != Mistake::None)
-    why = "the mistake models (F11 on the whole velocity, no F12/F15 correction) are for particles and spheres";
+  if (why.empty() && variant_.mistake != Mistake::None && !mistakeAppliesToRigid(variant_.mistake))
+    why =
+        "this mistake model (F11's tangential part, F12/F15's factor, a sphere's radius) is about particles and "
+        "spheres";
   if (why.empty() && scene.hasPairForces()) why = "springs (F8) and attractions (F9) act on particles and spheres";
   if (whyNot && !why.empty()) *whyNot = why;
   return why.empty();
@@ -31,12 +37,14 @@ bool CoreEngine::supports(const Scene& scene, std::string* whyNot) const {
 
 void CoreEngine::load(const Scene& scene) {
   scene_ = scene;
+  // F6: a deliberate classic mistake kept for `crosscheck verify`: the weight taken as -m g (it pulls up).
+  if (variant_.mistake == Mistake::GravitySign) scene_.gravity = -scene.gravity;
   settings_ = scene.core;
   PBA_ASSERT(settings_.collisionPasses >= 1);
   rigid_.reset();
   if (scene.hasRigid2D()) {
     rigid_ = std::make_unique<RigidWorld>();
-    rigid_->load(scene, settings_, variant_);
+    rigid_->load(scene_, settings_, variant_);
     return;
   }
   const std::size_t n = scene.bodies.size();
@@ -66,7 +74,7 @@ void CoreEngine::load(const Scene& scene) {
   }
   triangleNormals_.clear();
   for (const Triangle& t : scene.triangles) triangleNormals_.push_back(t.normal());
-  forceField_.load(scene, variant_.formulas);
+  forceField_.load(scene_, variant_.formulas);
   broadPhase_ = makeBroadPhase(settings_.broadPhase);
   previousPositions_.resize(n);
 }
@@ -105,10 +113,13 @@ void CoreEngine::integrate() {
   if (variant_.integrator == Integrator::Midpoint) return stepMidpoint(bodies_, forces, dt, scratch_);
   if (variant_.integrator == Integrator::RungeKutta4) return stepRungeKutta4(bodies_, forces, dt, scratch_);
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    // F4: a deliberate classic mistake kept for `crosscheck verify`: v += F dt, the force not divided by m.
+    const Vec3 force =
+        variant_.mistake == Mistake::ForceNotDividedByMass ? Vec3(forces_[i] / bodies_[i].invMass) : forces_[i];
     if (variant_.integrator == Integrator::ExplicitEuler) {
-      stepExplicitEuler(bodies_[i], forces_[i], dt);
+      stepExplicitEuler(bodies_[i], force, dt);
     } else {
-      stepSymplecticEuler(bodies_[i], forces_[i], dt);
+      stepSymplecticEuler(bodies_[i], force, dt);
     }
   }
 }
@@ -144,9 +155,12 @@ void CoreEngine::resolveBodyPairs() {
     if (!(D < 0.0)) continue;
     SphereState s1{a.position, a.velocity, a.invMass}, s2{b.position, b.velocity, b.invMass};
     const double e = pairRestitution(pr.first, pr.second);
-    applyPairImpulse(s1, s2, e, variant_.formulas);  // F14
+    // F14's printed form has no approach test: the mistake "impulse while separating" is that form.
+    const FormulaVariant f14 =
+        variant_.mistake == Mistake::ImpulseWhileSeparating ? FormulaVariant::Printed : variant_.formulas;
+    applyPairImpulse(s1, s2, mistakenRestitution(e, Mistake::EInsteadOfOnePlusE), f14);  // F14
     if (variant_.mistake != Mistake::NoPositionCorrection)
-      correctPairPositions(s1, s2, D, e, variant_.formulas);  // F15
+      correctPairPositions(s1, s2, D, correctionRestitution(e), variant_.formulas);  // F15
     a.position = s1.position, a.velocity = s1.velocity;
     b.position = s2.position, b.velocity = s2.velocity;
   }
@@ -154,14 +168,14 @@ void CoreEngine::resolveBodyPairs() {
 
 void CoreEngine::respondStatic(std::size_t i, const Vec3& normal, double s, double restitution) {
   PointMass& p = bodies_[i];
-  // F11 only while approaching: a body already leaving keeps its velocity.
-  if (p.velocity.dot(normal) < 0.0) {
+  // F11 only while approaching: a body already leaving keeps its velocity (the mistake reflects it anyway).
+  if (p.velocity.dot(normal) < 0.0 || variant_.mistake == Mistake::ImpulseWhileSeparating) {
     p.velocity = variant_.mistake == Mistake::WholeVelocityRestitution
                      ? reflectWholeVelocity(p.velocity, restitution)
                      : reflectVelocity(p.velocity, normal, restitution);
   }
   if (variant_.mistake == Mistake::NoPositionCorrection) return;
-  p.position = correctPosition(p.position, normal, s, restitution);  // F12
+  p.position = correctPosition(p.position, normal, s, correctionRestitution(restitution));  // F12
 }
 
 void CoreEngine::resolveStaticContacts() {
@@ -170,26 +184,43 @@ void CoreEngine::resolveStaticContacts() {
     const double* e = statics ? &staticRestitution_[i * statics] : nullptr;
     for (const Plane& pl : scene_.planes) {
       // F10: behind the plane at t+dt. A body pushed behind by a pair correction (F15) counts too.
-      const double s = signedDistance(bodies_[i].position, pl.point, pl.normal, radius_[i]);
+      const double s = signedDistance(bodies_[i].position, pl.point, pl.normal, staticRadius(i));
       if (s < 0.0) respondStatic(i, pl.normal, s, *e);
       ++e;
     }
     for (const StaticSphere& sp : scene_.staticSpheres) {  // point/sphere: the centre against R + r
       Vec3 n;
-      const double s = pointSphereDistance(bodies_[i].position, radius_[i], sp.center, sp.radius, &n);
+      const double s = pointSphereDistance(bodies_[i].position, staticRadius(i), sp.center, sp.radius, &n);
       if (s < 0.0) respondStatic(i, n, s, *e);
       ++e;
     }
     for (std::size_t k = 0; k < scene_.triangles.size(); ++k) {  // point/triangle: plane test, then inside test
       const Triangle& t = scene_.triangles[k];
       const Vec3& n = triangleNormals_[k];
-      const double before = signedDistance(previousPositions_[i], t.a, n, radius_[i]);
-      const double after = signedDistance(bodies_[i].position, t.a, n, radius_[i]);
+      const double before = signedDistance(previousPositions_[i], t.a, n, staticRadius(i));
+      const double after = signedDistance(bodies_[i].position, t.a, n, staticRadius(i));
       if (crossedPlane(before, after) && projectsInsideTriangle(bodies_[i].position, t.a, t.b, t.c))
         respondStatic(i, n, after, *e);
       ++e;
     }
   }
+}
+
+double CoreEngine::staticRadius(std::size_t i) const {
+  // F10: a deliberate classic mistake kept for `crosscheck verify`: the sphere's centre tested, not its surface.
+  return variant_.mistake == Mistake::IgnoreRadius ? 0.0 : radius_[i];
+}
+
+double CoreEngine::mistakenRestitution(double e, Mistake factorMistake) const {
+  // The ε that makes F12/F14/F15's factor 1 + ε what the mistake writes: ε (deliberate classic mistakes kept for
+  // `crosscheck verify`).
+  return variant_.mistake == factorMistake ? e - 1.0 : e;
+}
+
+double CoreEngine::correctionRestitution(double e) const {
+  // F12, F15: (1 + ε) D as the course has it; the depth-only mistake moves by D (ε taken as 0), the other by ε D.
+  if (variant_.mistake == Mistake::DepthOnlyCorrection) return 0.0;
+  return mistakenRestitution(e, Mistake::EInsteadOfOnePlusE);
 }
 
 std::vector<BodyState> CoreEngine::state() const {
@@ -203,6 +234,23 @@ std::vector<BodyState> CoreEngine::state() const {
 }
 
 namespace {
+const char* mistakeText(Mistake m) {
+  switch (m) {
+    case Mistake::NoPositionCorrection: return "no position correction (F12, F15, F28, a box's push out skipped)";
+    case Mistake::WholeVelocityRestitution: return "F11 on the whole velocity (-e v)";
+    case Mistake::DepthOnlyCorrection: return "F12/F15 correct by the depth D, not (1 + e) D";
+    case Mistake::EInsteadOfOnePlusE: return "e instead of 1 + e in F12, F14, F15, F23, F27";
+    case Mistake::IgnoreRadius: return "F10 on a sphere's centre (its radius ignored)";
+    case Mistake::ImpulseWhileSeparating: return "F11, F14, F23, F27 applied while separating too";
+    case Mistake::ForceNotDividedByMass: return "v += F dt (F4/F20 without 1/m)";
+    case Mistake::GravitySign: return "gravity reversed (F6)";
+    case Mistake::AngularUpdateSign: return "omega -= (GP x jN)/I in F23/F27";
+    case Mistake::MissingInverseInertia: return "no 1/I in F20, F23, F27";
+    case Mistake::WrongInertia: return "I about a corner, not G (F19)";
+    default: return "none";
+  }
+}
+
 const char* integratorText(Integrator i) {
   switch (i) {
     case Integrator::ExplicitEuler: return "explicit Euler (F4: x += v_old dt)";
@@ -216,10 +264,7 @@ const char* integratorText(Integrator i) {
 std::string CoreEngine::settings() const {
   static const char* kBroad[] = {"brute force", "sweep and prune on x", "uniform grid"};
   std::string s = integratorText(variant_.integrator);
-  if (variant_.mistake == Mistake::NoPositionCorrection)
-    s += "; MISTAKE reproduced: no position correction (F12, F15 skipped)";
-  if (variant_.mistake == Mistake::WholeVelocityRestitution)
-    s += "; MISTAKE reproduced: F11 on the whole velocity (-e v)";
+  if (variant_.mistake != Mistake::None) s += std::string("; MISTAKE reproduced: ") + mistakeText(variant_.mistake);
   s += variant_.formulas == FormulaVariant::Corrected
            ? "; corrected formulas (F8 along the unit direction, F9 1/r^2, F14 only while approaching, F15 along the "
              "unit normal, F23/F27 omega += (GP x jN)/I, F28 the lighter body moves more)"

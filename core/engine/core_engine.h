@@ -40,6 +40,9 @@ class CoreEngine final : public Engine {
   void resolveStaticContacts();  // F10–F12 against planes, static spheres, triangles
   void respondStatic(std::size_t i, const Vec3& normal, double s, double restitution);  // F11 + F12
   double pairRestitution(std::int32_t i, std::int32_t j) const;
+  double staticRadius(std::size_t i) const;  // body i's radius in F10 against static colliders (0 for IgnoreRadius)
+  double mistakenRestitution(double e, Mistake factorMistake) const;  // ε giving 1 + ε = ε under that mistake
+  double correctionRestitution(double e) const;                       // the ε of F12/F15's factor 1 + ε
 
   std::string name_;
   CoreVariant variant_;

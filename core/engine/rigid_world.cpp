@@ -47,8 +47,11 @@ void RigidWorld::load(const Scene& scene, const SolverSettings& settings, const 
     const Body& b = scene.bodies[i];
     PBA_ASSERT(b.mass > 0.0);
     local_[i] = outline(b);
-    const double inertia = b.shape == Shape::Box ? rigid2d::boxInertia(b.mass, b.size.x(), b.size.y())  // F19
-                                                 : rigid2d::polygonInertia(local_[i], b.mass);
+    double inertia = b.shape == Shape::Box ? rigid2d::boxInertia(b.mass, b.size.x(), b.size.y())  // F19
+                                           : rigid2d::polygonInertia(local_[i], b.mass);
+    // F19: a deliberate classic mistake kept for `crosscheck verify`: I about a corner (vertex 0), not about G
+    // (Huygens' m d² added; a box's m (l² + h²)/12 becomes m (l² + h²)/3).
+    if (variant.mistake == Mistake::WrongInertia) inertia += b.mass * local_[i][0].squaredNorm();
     PBA_ASSERT(inertia > 0.0);
     bodies_[i] = {xy(b.position), xy(b.velocity), b.angle, b.angularVelocity, 1.0 / b.mass, 1.0 / inertia};
     for (const Vec2& v : local_[i]) boundingRadius_[i] = std::max(boundingRadius_[i], v.norm());
@@ -123,9 +126,14 @@ void RigidWorld::computeForces() {
 void RigidWorld::integrate() {
   const double dt = scene_.timeStep;
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    // F4, F20: deliberate classic mistakes kept for `crosscheck verify`: v += F dt (no 1/m), omega += M dt (no 1/I).
+    const Vec2 force =
+        variant_.mistake == Mistake::ForceNotDividedByMass ? Vec2(force_[i] / bodies_[i].invMass) : force_[i];
+    const double torque =
+        variant_.mistake == Mistake::MissingInverseInertia ? torque_[i] / bodies_[i].invInertia : torque_[i];
     if (variant_.integrator == Integrator::ExplicitEuler)
-      rigid2d::stepExplicitEuler(bodies_[i], force_[i], torque_[i], dt);  // F20, F21, F4
-    else rigid2d::stepSymplecticEuler(bodies_[i], force_[i], torque_[i], dt);
+      rigid2d::stepExplicitEuler(bodies_[i], force, torque, dt);  // F20, F21, F4
+    else rigid2d::stepSymplecticEuler(bodies_[i], force, torque, dt);
     refresh(i);
   }
 }
@@ -150,8 +158,15 @@ void RigidWorld::resolvePairs() {
     const rigid2d::PolygonContact c = rigid2d::polygonContact(world_[i], world_[j]);  // F24, F26
     if (!c.overlap) continue;
     // The normal points from j to i: body 1 of F27/F28 is i.
-    rigid2d::applyPairImpulse(bodies_[i], bodies_[j], c.point, c.normal, pairRestitution(i, j), variant_.formulas);
-    rigid2d::correctPairPositions(bodies_[i], bodies_[j], c.depth, c.normal, variant_.formulas);
+    const double spin1 = bodies_[i].angularVelocity, spin2 = bodies_[j].angularVelocity;
+    const double vn =
+        (rigid2d::pointVelocity(bodies_[i], c.point) - rigid2d::pointVelocity(bodies_[j], c.point)).dot(c.normal);
+    rigid2d::applyPairImpulse(bodies_[i], bodies_[j], c.point, impulseNormal(c.normal, vn),
+                              impulseRestitution(pairRestitution(i, j)), variant_.formulas);  // F27
+    mistakenSpin(bodies_[i], spin1);
+    mistakenSpin(bodies_[j], spin2);
+    if (variant_.mistake != Mistake::NoPositionCorrection)  // F28 skipped: a classic mistake kept for verify
+      rigid2d::correctPairPositions(bodies_[i], bodies_[j], c.depth, c.normal, variant_.formulas);
     refresh(i);
     refresh(j);
   }
@@ -163,12 +178,36 @@ void RigidWorld::resolvePlanes() {
     for (std::size_t k = 0; k < planes; ++k) {
       const rigid2d::PlaneContact c = rigid2d::polygonPlaneContact(world_[i], planePoint_[k], planeNormal_[k]);  // F22
       if (!c.hit) continue;
-      rigid2d::applyPlaneImpulse(bodies_[i], c.point, planeNormal_[k], planeRestitution_[i * planes + k],
-                                 variant_.formulas);  // F23
-      rigid2d::correctPlanePosition(bodies_[i], c.depth, planeNormal_[k]);
+      const Vec2& n = planeNormal_[k];
+      const double spin = bodies_[i].angularVelocity, vn = rigid2d::pointVelocity(bodies_[i], c.point).dot(n);
+      rigid2d::applyPlaneImpulse(bodies_[i], c.point, impulseNormal(n, vn),
+                                 impulseRestitution(planeRestitution_[i * planes + k]), variant_.formulas);  // F23
+      mistakenSpin(bodies_[i], spin);
+      if (variant_.mistake != Mistake::NoPositionCorrection)  // the push out skipped: a classic mistake kept for verify
+        rigid2d::correctPlanePosition(bodies_[i], c.depth, n);
       refresh(i);
     }
   }
+}
+
+Vec2 RigidWorld::impulseNormal(const Vec2& n, double vn) const {
+  // F23, F27 act only while the contact approaches (vn < 0). The deliberate classic mistake kept for
+  // `crosscheck verify` applies them to a separating contact too: the formulas are odd in n (j and the lever arm
+  // GP x n change sign with it), so that contact taken along -n gets exactly the impulse the formula gives along n.
+  return variant_.mistake == Mistake::ImpulseWhileSeparating && vn >= 0.0 ? Vec2(-n) : n;
+}
+
+void RigidWorld::mistakenSpin(rigid2d::RigidBody& b, double before) const {
+  // F23, F27 add (GP x j n)/I to omega. Deliberate classic mistakes kept for `crosscheck verify`: the opposite
+  // sign, or no 1/I (the change times I).
+  const double change = b.angularVelocity - before;
+  if (variant_.mistake == Mistake::AngularUpdateSign) b.angularVelocity = before - change;
+  if (variant_.mistake == Mistake::MissingInverseInertia) b.angularVelocity = before + change / b.invInertia;
+}
+
+double RigidWorld::impulseRestitution(double e) const {
+  // F23, F27: j ∝ (1 + ε); a deliberate classic mistake kept for `crosscheck verify` writes ε (ε - 1 makes 1 + ε = ε).
+  return variant_.mistake == Mistake::EInsteadOfOnePlusE ? e - 1.0 : e;
 }
 
 std::vector<BodyState> RigidWorld::state() const {

@@ -39,6 +39,9 @@ class RigidWorld {
   void resolvePlanes();         // F22, F23, push out
   void refresh(std::size_t i);  // world vertices and bounding box of body i after it moved
   double pairRestitution(std::size_t i, std::size_t j) const;
+  double impulseRestitution(double e) const;  // the ε F23/F27 use: e, or e - 1 under Mistake::EInsteadOfOnePlusE
+  Vec2 impulseNormal(const Vec2& n, double vn) const;             // n, or -n for a separating contact (a mistake)
+  void mistakenSpin(rigid2d::RigidBody& b, double before) const;  // the angular mistakes of F23/F27, after them
 
   Scene scene_;
   SolverSettings settings_;

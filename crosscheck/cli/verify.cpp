@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "crosscheck/checks/checks.h"
+#include "crosscheck/cli/verify_models.h"
 #include "crosscheck/metrics/metric_registry.h"
 #include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/run/number_format.h"
@@ -16,20 +17,6 @@
 
 namespace pba::crosscheck {
 namespace {
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// The other profile a solver's CSV may claim (the registry's kVerifyAs profiles are an explicit and a semi-implicit
-// Euler core).
-std::string other(const std::string& as) {
-  for (const std::string& p : profilesFor(kVerifyAs))
-    if (p != as) return p;
-  return as;
-}
-
-// The registry's hint model of `as` with a classic mistake.
-const std::string& withMistake(const std::string& as, Mistake mistake) {
-  return coreProfileName({profileInfo(as).core->integrator, FormulaVariant::Corrected, mistake});
-}
 
 // "a or b", "a, b or c": the profiles `verify --as` accepts.
 std::string verifyChoices() {
@@ -37,86 +24,6 @@ std::string verifyChoices() {
   std::string s;
   for (std::size_t i = 0; i < names.size(); ++i) s += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
   return s;
-}
-
-// What a failed check of this metric usually means when no model explains the trajectory better.
-std::string metricHint(const std::string& metric) {
-  const MetricDef* m = findMetric(metric);
-  const MetricHint hint = m ? m->hint : MetricHint::None;
-  if (hint == MetricHint::Bounce)
-    return "look at the bounce: F11 reverses only the normal part of the velocity and scales it by e "
-           "(v_new = v_T - e v_N), and F12 puts the point back on the free side by (1 + e) times its depth";
-  if (hint == MetricHint::PositionCorrection)
-    return "look at the position correction (F12, F15, F28): after the impulse the body must be back on the free "
-           "side, or it sinks a little every step";
-  if (hint == MetricHint::Integration)
-    return "look at the integration step (F4: v += F/m dt and x += v_old dt; forces F6, F7 summed first) and at "
-           "the time step";
-  if (hint == MetricHint::PairImpulse)
-    return "look at the pair impulse (F14, F27): equal and opposite, along the unit normal, only while approaching";
-  return "compare your trajectory with reports/trajectories/<scene>/" + coreProfileName({}) + ".csv step by step";
-}
-
-std::string formatDistance(double d) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", d);
-  return b;
-}
-}  // namespace
-
-std::vector<HintModel> hintModels(const std::string& as) {
-  const std::string o = other(as);
-  const bool explicitEuler = profileInfo(as).core->integrator == Integrator::ExplicitEuler;
-  const CoreVariant printedForms{Integrator::ExplicitEuler, FormulaVariant::Printed};
-  return {
-      {as, "your trajectory follows the course's scheme (" + as + ") closely; the difference is in a detail"},
-      {o, explicitEuler
-              ? "your positions move with the NEW velocity (x += v_new dt, semi-implicit Euler); the "
-                "course's F4 moves them with the old one: x += v_old dt, then v += F/m dt (or grade it "
-                "with --as core-symplectic)"
-              : "your positions move with the OLD velocity (F4, explicit Euler: x += v_old dt); "
-                "semi-implicit Euler updates v first and moves x with the new v (or grade it with --as core)"},
-      {coreProfileName(printedForms),
-       "you used a formula as printed where docs/formulas.md corrects it (F14 applied to separating "
-       "spheres, F15 along N/(N.N), F23/F27 omega += PG x jN, F28's mass weights swapped)"},
-      {withMistake(as, Mistake::NoPositionCorrection),
-       "no position correction after the impulse (F12 for planes, F15 or F28 for pairs): the "
-       "body stays behind the plane, or inside the other body, until its velocity carries it out"},
-      {withMistake(as, Mistake::WholeVelocityRestitution),
-       "restitution on the wrong component: F11 reverses and scales only the normal "
-       "velocity, v_new = v_T - e v_N; reversing the whole velocity also turns the "
-       "tangential motion back"},
-  };
-}
-
-double rmsDistance(const Trajectory& a, const Trajectory& b) {
-  if (!a.ok() || !b.ok() || a.bodyCount != b.bodyCount) return kNaN;
-  const std::size_t n = std::min(a.sampleCount(), b.sampleCount());
-  double sum = 0.0;
-  for (std::size_t k = 0; k < n; ++k)
-    for (std::size_t i = 0; i < a.bodyCount; ++i) sum += (a.at(k, i).position - b.at(k, i).position).squaredNorm();
-  return n ? std::sqrt(sum / static_cast<double>(n * a.bodyCount)) : kNaN;
-}
-
-namespace {
-/// The models of hintModels() nearest to a run (RMS distance of positions), for the hints of failed checks.
-struct NearestModel {
-  std::string engine, cause;                                  // the nearest, and what it says about a solver
-  double distance = std::numeric_limits<double>::infinity();  // its distance, m
-  double asDistance = kNaN;                                   // the distance to the scheme the solver claims
-  std::vector<std::pair<std::string, double>> distances;      // every model's, in the order of hintModels()
-};
-
-NearestModel nearestModel(const Scene& scene, const Trajectory& mine, const std::string& as) {
-  NearestModel n;
-  for (const HintModel& m : hintModels(as)) {
-    const Trajectory model = runProfile(scene, m.engine);
-    const double d = rmsDistance(mine, model);
-    n.distances.emplace_back(m.engine, d);
-    if (m.engine == as) n.asDistance = d;
-    if (d < n.distance) n.distance = d, n.engine = m.engine, n.cause = m.cause;
-  }
-  return n;
 }
 
 /// Prints check number i (its spec, then its rows); returns whether a row failed, and counts the n/a rows.
@@ -139,14 +46,6 @@ bool printCheck(std::ostream& out, std::size_t i, const CheckSpec& c, bool shows
   return checkFailed;
 }
 
-/// The hint for a failed check: the nearest model, when it explains the run better than the scheme the check
-/// expects; else what the check's metric usually means.
-void printHint(std::ostream& out, const NearestModel& n, const CheckSpec& c, const std::string& as) {
-  if (n.engine != as && n.distance < 0.5 * n.asDistance)
-    out << "  hint: " << n.cause << " (your run is " << formatDistance(n.distance) << " m RMS from " << n.engine << ", "
-        << formatDistance(n.asDistance) << " m from " << as << ")\n";
-  else out << "  hint: " << metricHint(c.metric) << "\n";
-}
 }  // namespace
 
 int runVerify(const VerifyOptions& o, std::ostream& out) {
@@ -163,7 +62,7 @@ int runVerify(const VerifyOptions& o, std::ostream& out) {
   out << "verify: " << o.trajectory << " as '" << o.as << "' on scene " << scene.name << " (" << scene.title
       << "), dt = " << formatNumber(scene.timeStep) << " s, " << scene.stepCount << " steps\n";
   // The nearest model of the whole run: the hint for the failures of checks on trajectories.
-  const NearestModel nearest = nearestModel(scene, mine, o.as);
+  const NearestModel nearest = nearestModel(scene, mine, o.as, o.scenesDir);
 
   int judged = 0, failed = 0, skipped = 0;
   const std::vector<std::string> selected = {o.as};

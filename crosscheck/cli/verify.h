@@ -28,7 +28,8 @@ struct HintModel {
 /// The models compared with the trajectory when `as` is the profile it should match.
 std::vector<HintModel> hintModels(const std::string& as);
 
-/// RMS distance between the positions of two runs over their common samples, m (NaN if either did not run).
+/// RMS distance between the positions of two runs over their common samples, m (NaN if either did not run);
+/// verify_models.h has the one that counts the turn of boxes and polygons too.
 double rmsDistance(const Trajectory& a, const Trajectory& b);
 
 /// Runs verify; writes the report to `out`. Returns 0 (every check passes), 1 (a check failed); throws

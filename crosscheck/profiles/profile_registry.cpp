@@ -60,7 +60,7 @@ ProfileInfo adapter(std::string name, ProfileKind kind, unsigned uses, AdapterFa
   return {std::move(name), kind, uses, std::nullopt, std::move(make), std::move(description)};
 }
 
-// A model of `crosscheck verify`: `base`'s integrator with a classic mistake (particles and spheres only).
+// A model of `crosscheck verify`: `base`'s integrator with a classic mistake.
 ProfileInfo hintModel(std::string name, Integrator base, Mistake mistake, std::string description) {
   return core(std::move(name), kNoOtherUse, {base, FormulaVariant::Corrected, mistake}, std::move(description),
               ProfileKind::HintModel);
@@ -112,14 +112,66 @@ const std::vector<ProfileInfo>& profileTable() {
       core("core-rk4", kNoOtherUse, {Integrator::RungeKutta4},
            "core with the classic Runge-Kutta 4 (fourth order): four slopes weighted 1, 2, 2, 1; particles and "
            "spheres"),
+      // The classic mistakes of `crosscheck verify`, after the course's scheme and after semi-implicit Euler; the
+      // cause each names is in crosscheck/cli/verify_models.cpp.
       hintModel("core+no-correction", Integrator::ExplicitEuler, Mistake::NoPositionCorrection,
-                "core without the position corrections F12 and F15: a hint model of `crosscheck verify`"),
+                "core without the position corrections F12, F15, F28 and a box's push out of a plane: a hint model of "
+                "`crosscheck verify`"),
       hintModel("core+whole-restitution", Integrator::ExplicitEuler, Mistake::WholeVelocityRestitution,
                 "core with F11 on the whole velocity (-e v): a hint model of `crosscheck verify`"),
       hintModel("core-symplectic+no-correction", Integrator::SymplecticEuler, Mistake::NoPositionCorrection,
-                "core-symplectic without the position corrections F12 and F15: a hint model of `crosscheck verify`"),
+                "core-symplectic without the position corrections F12, F15, F28 and a box's push out of a plane: a "
+                "hint model of `crosscheck verify`"),
       hintModel("core-symplectic+whole-restitution", Integrator::SymplecticEuler, Mistake::WholeVelocityRestitution,
                 "core-symplectic with F11 on the whole velocity (-e v): a hint model of `crosscheck verify`"),
+      hintModel("core+depth-correction", Integrator::ExplicitEuler, Mistake::DepthOnlyCorrection,
+                "core with F12 and F15 moving the body out by its depth D instead of (1 + e) D: a hint model of "
+                "`crosscheck verify`"),
+      hintModel(
+          "core+e-for-one-plus-e", Integrator::ExplicitEuler, Mistake::EInsteadOfOnePlusE,
+          "core with e written for every 1 + e of F12, F14, F15, F23 and F27: a hint model of `crosscheck verify`"),
+      hintModel("core+no-radius", Integrator::ExplicitEuler, Mistake::IgnoreRadius,
+                "core with F10 testing a sphere's centre against planes, static spheres and triangles (radius "
+                "ignored): a hint model of `crosscheck verify`"),
+      hintModel("core+separating-impulse", Integrator::ExplicitEuler, Mistake::ImpulseWhileSeparating,
+                "core with F11, F14, F23 and F27 applied even while the bodies move apart: a hint model of `crosscheck "
+                "verify`"),
+      hintModel("core+force-not-over-mass", Integrator::ExplicitEuler, Mistake::ForceNotDividedByMass,
+                "core with v += F dt instead of F/m dt (F4, F20): a hint model of `crosscheck verify`"),
+      hintModel("core+gravity-sign", Integrator::ExplicitEuler, Mistake::GravitySign,
+                "core with gravity reversed (F6 weight -m g): a hint model of `crosscheck verify`"),
+      hintModel("core+angular-sign", Integrator::ExplicitEuler, Mistake::AngularUpdateSign,
+                "core with omega -= (GP x jN)/I in F23 and F27: a hint model of `crosscheck verify`"),
+      hintModel("core+no-inverse-inertia", Integrator::ExplicitEuler, Mistake::MissingInverseInertia,
+                "core with no 1/I in F20, F23 and F27 (omega += M dt, omega += GP x jN): a hint model of `crosscheck "
+                "verify`"),
+      hintModel("core+corner-inertia", Integrator::ExplicitEuler, Mistake::WrongInertia,
+                "core with F19's moment of inertia about a corner instead of G (a box's m (l^2 + h^2)/3): a hint model "
+                "of `crosscheck verify`"),
+      hintModel("core-symplectic+depth-correction", Integrator::SymplecticEuler, Mistake::DepthOnlyCorrection,
+                "core-symplectic with F12 and F15 moving the body out by its depth D instead of (1 + e) D: a hint "
+                "model of `crosscheck verify`"),
+      hintModel("core-symplectic+e-for-one-plus-e", Integrator::SymplecticEuler, Mistake::EInsteadOfOnePlusE,
+                "core-symplectic with e written for every 1 + e of F12, F14, F15, F23 and F27: a hint model of "
+                "`crosscheck verify`"),
+      hintModel("core-symplectic+no-radius", Integrator::SymplecticEuler, Mistake::IgnoreRadius,
+                "core-symplectic with F10 testing a sphere's centre against planes, static spheres and triangles "
+                "(radius ignored): a hint model of `crosscheck verify`"),
+      hintModel("core-symplectic+separating-impulse", Integrator::SymplecticEuler, Mistake::ImpulseWhileSeparating,
+                "core-symplectic with F11, F14, F23 and F27 applied even while the bodies move apart: a hint model of "
+                "`crosscheck verify`"),
+      hintModel("core-symplectic+force-not-over-mass", Integrator::SymplecticEuler, Mistake::ForceNotDividedByMass,
+                "core-symplectic with v += F dt instead of F/m dt (F4, F20): a hint model of `crosscheck verify`"),
+      hintModel("core-symplectic+gravity-sign", Integrator::SymplecticEuler, Mistake::GravitySign,
+                "core-symplectic with gravity reversed (F6 weight -m g): a hint model of `crosscheck verify`"),
+      hintModel("core-symplectic+angular-sign", Integrator::SymplecticEuler, Mistake::AngularUpdateSign,
+                "core-symplectic with omega -= (GP x jN)/I in F23 and F27: a hint model of `crosscheck verify`"),
+      hintModel("core-symplectic+no-inverse-inertia", Integrator::SymplecticEuler, Mistake::MissingInverseInertia,
+                "core-symplectic with no 1/I in F20, F23 and F27 (omega += M dt, omega += GP x jN): a hint model of "
+                "`crosscheck verify`"),
+      hintModel("core-symplectic+corner-inertia", Integrator::SymplecticEuler, Mistake::WrongInertia,
+                "core-symplectic with F19's moment of inertia about a corner instead of G (a box's m (l^2 + h^2)/3): a "
+                "hint model of `crosscheck verify`"),
   };
   return table;
 }
