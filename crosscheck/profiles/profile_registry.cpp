@@ -65,12 +65,50 @@ ProfileInfo hintModel(std::string name, Integrator base, Mistake mistake, std::s
   return core(std::move(name), kNoOtherUse, {base, FormulaVariant::Corrected, mistake}, std::move(description),
               ProfileKind::HintModel);
 }
+// The classic student mistakes of `crosscheck verify`: the suffix of the model's name and what the model does (the
+// cause each names is in crosscheck/cli/verify_models.cpp).
+struct MistakeRow {
+  const char* suffix;
+  Mistake mistake;
+  const char* does;
+};
+const MistakeRow kMistakeRows[] = {
+    {"no-correction", Mistake::NoPositionCorrection,
+     "without the position corrections F12, F15, F28 and a box's push out of a plane"},
+    {"whole-restitution", Mistake::WholeVelocityRestitution, "with F11 on the whole velocity (-e v)"},
+    {"depth-correction", Mistake::DepthOnlyCorrection,
+     "with F12 and F15 moving the body out by its depth D instead of (1 + e) D"},
+    {"e-for-one-plus-e", Mistake::EInsteadOfOnePlusE, "with e written for every 1 + e of F12, F14, F15, F23 and F27"},
+    {"no-radius", Mistake::IgnoreRadius,
+     "with F10 testing a sphere's centre against planes, static spheres and triangles (radius ignored)"},
+    {"separating-impulse", Mistake::ImpulseWhileSeparating,
+     "with F11, F14, F23 and F27 applied even while the bodies move apart"},
+    {"force-not-over-mass", Mistake::ForceNotDividedByMass, "with v += F dt instead of F/m dt (F4, F20)"},
+    {"gravity-sign", Mistake::GravitySign, "with gravity reversed (F6 weight -m g)"},
+    {"angular-sign", Mistake::AngularUpdateSign, "with omega -= (GP x jN)/I in F23 and F27"},
+    {"no-inverse-inertia", Mistake::MissingInverseInertia,
+     "with no 1/I in F20, F23 and F27 (omega += M dt, omega += GP x jN)"},
+    {"corner-inertia", Mistake::WrongInertia,
+     "with F19's moment of inertia about a corner instead of G (a box's m (l^2 + h^2)/3)"},
+};
+
+// The report's profiles, then each mistake after the course's scheme (core+...) and after semi-implicit Euler
+// (core-symplectic+...).
+std::vector<ProfileInfo> withHintModels(std::vector<ProfileInfo> table) {
+  const std::pair<const char*, Integrator> bases[] = {{"core", Integrator::ExplicitEuler},
+                                                      {"core-symplectic", Integrator::SymplecticEuler}};
+  for (const auto& [base, integrator] : bases)
+    for (const MistakeRow& m : kMistakeRows)
+      table.push_back(hintModel(std::string(base) + "+" + m.suffix, integrator, m.mistake,
+                                std::string(base) + " " + m.does + ": a hint model of `crosscheck verify`"));
+  return table;
+}
 }  // namespace
 
 const std::vector<ProfileInfo>& profileTable() {
   // The Runge-Kutta profiles come after the engines: a profile's place sets its column and its plot style in every
   // report, so appending them left the earlier reports as they were. The hint models come last (no column).
-  static const std::vector<ProfileInfo> table = {
+  static const std::vector<ProfileInfo> table = withHintModels({
       analytic("analytic",
                "closed forms: F2, linear drag, event-exact bounce sequence, harmonic oscillator (F8, F7), circular "
                "orbit (F9)"),
@@ -112,67 +150,7 @@ const std::vector<ProfileInfo>& profileTable() {
       core("core-rk4", kNoOtherUse, {Integrator::RungeKutta4},
            "core with the classic Runge-Kutta 4 (fourth order): four slopes weighted 1, 2, 2, 1; particles and "
            "spheres"),
-      // The classic mistakes of `crosscheck verify`, after the course's scheme and after semi-implicit Euler; the
-      // cause each names is in crosscheck/cli/verify_models.cpp.
-      hintModel("core+no-correction", Integrator::ExplicitEuler, Mistake::NoPositionCorrection,
-                "core without the position corrections F12, F15, F28 and a box's push out of a plane: a hint model of "
-                "`crosscheck verify`"),
-      hintModel("core+whole-restitution", Integrator::ExplicitEuler, Mistake::WholeVelocityRestitution,
-                "core with F11 on the whole velocity (-e v): a hint model of `crosscheck verify`"),
-      hintModel("core-symplectic+no-correction", Integrator::SymplecticEuler, Mistake::NoPositionCorrection,
-                "core-symplectic without the position corrections F12, F15, F28 and a box's push out of a plane: a "
-                "hint model of `crosscheck verify`"),
-      hintModel("core-symplectic+whole-restitution", Integrator::SymplecticEuler, Mistake::WholeVelocityRestitution,
-                "core-symplectic with F11 on the whole velocity (-e v): a hint model of `crosscheck verify`"),
-      hintModel("core+depth-correction", Integrator::ExplicitEuler, Mistake::DepthOnlyCorrection,
-                "core with F12 and F15 moving the body out by its depth D instead of (1 + e) D: a hint model of "
-                "`crosscheck verify`"),
-      hintModel(
-          "core+e-for-one-plus-e", Integrator::ExplicitEuler, Mistake::EInsteadOfOnePlusE,
-          "core with e written for every 1 + e of F12, F14, F15, F23 and F27: a hint model of `crosscheck verify`"),
-      hintModel("core+no-radius", Integrator::ExplicitEuler, Mistake::IgnoreRadius,
-                "core with F10 testing a sphere's centre against planes, static spheres and triangles (radius "
-                "ignored): a hint model of `crosscheck verify`"),
-      hintModel("core+separating-impulse", Integrator::ExplicitEuler, Mistake::ImpulseWhileSeparating,
-                "core with F11, F14, F23 and F27 applied even while the bodies move apart: a hint model of `crosscheck "
-                "verify`"),
-      hintModel("core+force-not-over-mass", Integrator::ExplicitEuler, Mistake::ForceNotDividedByMass,
-                "core with v += F dt instead of F/m dt (F4, F20): a hint model of `crosscheck verify`"),
-      hintModel("core+gravity-sign", Integrator::ExplicitEuler, Mistake::GravitySign,
-                "core with gravity reversed (F6 weight -m g): a hint model of `crosscheck verify`"),
-      hintModel("core+angular-sign", Integrator::ExplicitEuler, Mistake::AngularUpdateSign,
-                "core with omega -= (GP x jN)/I in F23 and F27: a hint model of `crosscheck verify`"),
-      hintModel("core+no-inverse-inertia", Integrator::ExplicitEuler, Mistake::MissingInverseInertia,
-                "core with no 1/I in F20, F23 and F27 (omega += M dt, omega += GP x jN): a hint model of `crosscheck "
-                "verify`"),
-      hintModel("core+corner-inertia", Integrator::ExplicitEuler, Mistake::WrongInertia,
-                "core with F19's moment of inertia about a corner instead of G (a box's m (l^2 + h^2)/3): a hint model "
-                "of `crosscheck verify`"),
-      hintModel("core-symplectic+depth-correction", Integrator::SymplecticEuler, Mistake::DepthOnlyCorrection,
-                "core-symplectic with F12 and F15 moving the body out by its depth D instead of (1 + e) D: a hint "
-                "model of `crosscheck verify`"),
-      hintModel("core-symplectic+e-for-one-plus-e", Integrator::SymplecticEuler, Mistake::EInsteadOfOnePlusE,
-                "core-symplectic with e written for every 1 + e of F12, F14, F15, F23 and F27: a hint model of "
-                "`crosscheck verify`"),
-      hintModel("core-symplectic+no-radius", Integrator::SymplecticEuler, Mistake::IgnoreRadius,
-                "core-symplectic with F10 testing a sphere's centre against planes, static spheres and triangles "
-                "(radius ignored): a hint model of `crosscheck verify`"),
-      hintModel("core-symplectic+separating-impulse", Integrator::SymplecticEuler, Mistake::ImpulseWhileSeparating,
-                "core-symplectic with F11, F14, F23 and F27 applied even while the bodies move apart: a hint model of "
-                "`crosscheck verify`"),
-      hintModel("core-symplectic+force-not-over-mass", Integrator::SymplecticEuler, Mistake::ForceNotDividedByMass,
-                "core-symplectic with v += F dt instead of F/m dt (F4, F20): a hint model of `crosscheck verify`"),
-      hintModel("core-symplectic+gravity-sign", Integrator::SymplecticEuler, Mistake::GravitySign,
-                "core-symplectic with gravity reversed (F6 weight -m g): a hint model of `crosscheck verify`"),
-      hintModel("core-symplectic+angular-sign", Integrator::SymplecticEuler, Mistake::AngularUpdateSign,
-                "core-symplectic with omega -= (GP x jN)/I in F23 and F27: a hint model of `crosscheck verify`"),
-      hintModel("core-symplectic+no-inverse-inertia", Integrator::SymplecticEuler, Mistake::MissingInverseInertia,
-                "core-symplectic with no 1/I in F20, F23 and F27 (omega += M dt, omega += GP x jN): a hint model of "
-                "`crosscheck verify`"),
-      hintModel("core-symplectic+corner-inertia", Integrator::SymplecticEuler, Mistake::WrongInertia,
-                "core-symplectic with F19's moment of inertia about a corner instead of G (a box's m (l^2 + h^2)/3): a "
-                "hint model of `crosscheck verify`"),
-  };
+  });
   return table;
 }
 

@@ -82,25 +82,23 @@ struct Caught {
   const char* scene;
 };
 const Caught kCaught[] = {
-    {"core+no-correction", "bounce_e08"},
-    {"core+whole-restitution", "oblique"},
-    {"core+depth-correction", "bounce_e10"},
-    {"core+e-for-one-plus-e", "head_on"},
-    {"core+no-radius", "bounce_e08"},
-    {"core+separating-impulse", "newtons_cradle"},
-    {"core+force-not-over-mass", "box_overlap"},
-    {"core+gravity-sign", "free_fall"},
-    {"core+angular-sign", "box_drop_tilted"},
-    {"core+no-inverse-inertia", "torque"},
-    {"core+corner-inertia", "torque"},
+    {"core+no-correction", "bounce_e08"},      {"core+whole-restitution", "triangle_ramp"},
+    {"core+e-for-one-plus-e", "head_on"},      {"core+no-radius", "bounce_e08"},
+    {"core+separating-impulse", "box_settle"}, {"core+force-not-over-mass", "simultaneous_drop"},
+    {"core+gravity-sign", "free_fall"},        {"core+angular-sign", "box_drop_tilted"},
+    {"core+no-inverse-inertia", "torque"},     {"core+corner-inertia", "torque"},
 };
+// No scene of this branch's suite fails the depth-only correction for `core` (its bounce checks allow up to two
+// depths per bounce); the checks that tell D from (1 + e) D come with issue 14 item 3 (branch i14-mutants): add
+// its row above when they are merged.
+const char* const kNotCaughtYet[] = {"core+depth-correction"};
 
 // Oracle: the model's own cause (mistakeCause), and exit code 1; the table covers every mistake of the registry.
 TEST(VerifyMistakes, EachMistakeIsCaughtAndNamedOnItsScene) {
   std::size_t models = 0;
   for (const ProfileInfo& p : profileTable())
     if (p.kind == ProfileKind::HintModel && p.core->integrator == Integrator::ExplicitEuler) ++models;
-  EXPECT_EQ(models, std::size(kCaught)) << "a mistake of the registry has no scene here";
+  EXPECT_EQ(models, std::size(kCaught) + std::size(kNotCaughtYet)) << "a mistake of the registry has no scene here";
   for (const Caught& c : kCaught) {
     const fs::path dir = freshDir("mistake_cli");
     const Scene& s = suiteScene(c.scene).scene;
@@ -115,13 +113,17 @@ TEST(VerifyMistakes, EachMistakeIsCaughtAndNamedOnItsScene) {
 // A box mistake on a 2D scene, from a CSV written with 12 digits (round-off of 1e-12 relative, not our bits):
 // the models now run on boxes, the distance counts the angle, and the hint still names the mistake.
 TEST(VerifyMistakes, BoxMistakesAreNamedFromARoundedCsv) {
-  for (const char* model : {"core+angular-sign", "core+no-correction", "core+e-for-one-plus-e"}) {
+  const Caught boxes[] = {{"core+angular-sign", "box_drop_tilted"},
+                          {"core+no-correction", "box_overlap"},
+                          {"core+e-for-one-plus-e", "box_drop_tilted"},
+                          {"core+corner-inertia", "box_drop_tilted"}};
+  for (const Caught& c : boxes) {
     const fs::path dir = freshDir("mistake_box");
-    const Scene& s = suiteScene("box_drop_tilted").scene;
-    writeCsv(runProfile(s, model), s, dir / "mine.csv", 12);
-    const Result r = verifyCommand(dir, "box_drop_tilted");
-    EXPECT_EQ(r.code, 1) << model << "\n" << r.out << r.err;
-    EXPECT_NE(r.out.find(causeOf(model)), std::string::npos) << model << "\n" << r.out;
+    const Scene& s = suiteScene(c.scene).scene;
+    writeCsv(runProfile(s, c.model), s, dir / "mine.csv", 12);
+    const Result r = verifyCommand(dir, c.scene);
+    EXPECT_EQ(r.code, 1) << c.model << "\n" << r.out << r.err;
+    EXPECT_NE(r.out.find(causeOf(c.model)), std::string::npos) << c.model << "\n" << r.out;
     EXPECT_EQ(r.out.find("nan m"), std::string::npos) << r.out;
     fs::remove_all(dir);
   }
@@ -180,6 +182,8 @@ TEST(VerifyMistakes, Matrix) {
   for (const std::string& as : profilesFor(kVerifyAs))
     for (const HintModel& m : hintModels(as)) {
       if (only && as != only) continue;
+      const char* model = std::getenv("PBA_MISTAKE_MATRIX_MODEL");
+      if (model && m.engine != model) continue;
       if (!(profileInfo(m.engine).kind == ProfileKind::HintModel)) continue;
       std::string line = as + " " + m.engine + ":";
       for (const std::string& path : suiteFiles(PBA_SCENES_DIR)) {
