@@ -53,5 +53,56 @@ TEST(Mistake, WholeVelocityRestitutionReversesTheSlide) {
   EXPECT_NEAR(wrong->state()[0].position.y(), e * 0.001, 1e-15);  // F12 still applied
 }
 
+// One step of `crossingScene` under a mistake: the state after it.
+BodyState afterOneStep(const Scene& s, Mistake m) {
+  const auto engine =
+      std::make_unique<CoreEngine>("mistake", CoreVariant{Integrator::ExplicitEuler, FormulaVariant::Corrected, m});
+  engine->load(s);
+  engine->step();
+  return engine->state()[0];
+}
+
+// Oracle: by hand, as above: after the step the point is 1 mm behind. F12 moves it by (1 + e) 1 mm to +e mm; the
+// depth-only mistake by 1 mm (onto the plane); e instead of 1 + e by e mm (still (1 - e) mm behind).
+TEST(Mistake, TheCorrectionFactorMistakes) {
+  const double e = 0.5;
+  EXPECT_NEAR(afterOneStep(crossingScene(e), Mistake::DepthOnlyCorrection).position.y(), 0.0, 1e-15);
+  EXPECT_NEAR(afterOneStep(crossingScene(e), Mistake::EInsteadOfOnePlusE).position.y(), -0.0005, 1e-15);
+}
+
+// Oracle: by hand. A sphere of radius 0.1 m with its bottom 1 mm above the plane steps 2 mm down: its bottom is
+// 1 mm behind, and F12 puts the centre at 0.1 + e 1 mm. Ignoring the radius, the centre (99 mm up) is not behind.
+TEST(Mistake, IgnoringTheRadiusTestsTheCentre) {
+  Scene s = crossingScene(0.5);
+  s.bodies[0].shape = Shape::Sphere;
+  s.bodies[0].radius = 0.1;
+  s.bodies[0].position.y() = 0.101;  // bottom 1 mm above the plane
+  EXPECT_NEAR(afterOneStep(s, Mistake::None).position.y(), 0.1 + 0.5 * 0.001, 1e-15);
+  EXPECT_NEAR(afterOneStep(s, Mistake::IgnoreRadius).position.y(), 0.099, 1e-15);  // centre still in front
+}
+
+// Oracle: a point 10 mm behind the plane moving out at 1 m/s keeps its velocity (F11 only while approaching); the
+// mistake reflects it anyway, to -e 1 m/s.
+TEST(Mistake, TheImpulseWhileSeparating) {
+  Scene s = crossingScene(0.5);
+  s.bodies[0].position = Vec3(0, -0.01, 0);
+  s.bodies[0].velocity = Vec3(0, 1, 0);
+  EXPECT_EQ(afterOneStep(s, Mistake::None).velocity, Vec3(0, 1, 0));
+  EXPECT_EQ(afterOneStep(s, Mistake::ImpulseWhileSeparating).velocity, Vec3(0, -0.5, 0));
+}
+
+// Oracle: one F4 step of a free 2 kg body under g = -9.81: v = g dt; reversed gravity +9.81 dt; the force not
+// divided by the mass m g dt.
+TEST(Mistake, GravityAndMassMistakes) {
+  Scene s = crossingScene(0.5);
+  s.planes.clear();
+  s.gravity = Vec3(0, -9.81, 0);
+  s.bodies[0].mass = 2.0;
+  s.bodies[0].velocity = Vec3::Zero();
+  EXPECT_NEAR(afterOneStep(s, Mistake::None).velocity.y(), -9.81e-3, 1e-15);
+  EXPECT_NEAR(afterOneStep(s, Mistake::GravitySign).velocity.y(), 9.81e-3, 1e-15);
+  EXPECT_NEAR(afterOneStep(s, Mistake::ForceNotDividedByMass).velocity.y(), -2 * 9.81e-3, 1e-15);
+}
+
 }  // namespace
 }  // namespace pba
