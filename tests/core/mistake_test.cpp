@@ -104,5 +104,29 @@ TEST(Mistake, GravityAndMassMistakes) {
   EXPECT_NEAR(afterOneStep(s, Mistake::ForceNotDividedByMass).velocity.y(), -2 * 9.81e-3, 1e-15);
 }
 
+// A 1 m x 1 m box of 1 kg with a couple of 0.5 N m (F18), no gravity: one F4 step.
+BodyState boxAfterOneStep(Mistake m) {
+  Scene s;
+  s.dimension = 2;
+  s.gravity = Vec3::Zero();
+  s.timeStep = 0.01;
+  Body b;
+  b.name = "box";
+  b.shape = Shape::Box;
+  b.size = Vec2(1, 1);
+  s.bodies = {b};
+  s.pointForces = {PointForce{"box", Vec2(0, 1), Vec2(0.5, 0)}, PointForce{"box", Vec2(0, -1), Vec2(0, 0)}};
+  return afterOneStep(s, m);
+}
+
+// Oracle: by hand. F20: omega = M / I dt with M = 0.5 N m and I_G = m (l^2 + h^2) / 12 = 1/6: 3 dt. Without 1/I:
+// M dt = 0.5 dt. About a corner: I = 1/6 + m (0.5^2 + 0.5^2) = 2/3, so 0.75 dt.
+TEST(Mistake, TheInertiaMistakesOfABox) {
+  const double dt = 0.01;
+  EXPECT_NEAR(boxAfterOneStep(Mistake::None).angularVelocity, 3.0 * dt, 1e-15);
+  EXPECT_NEAR(boxAfterOneStep(Mistake::MissingInverseInertia).angularVelocity, 0.5 * dt, 1e-15);
+  EXPECT_NEAR(boxAfterOneStep(Mistake::WrongInertia).angularVelocity, 0.75 * dt, 1e-15);
+}
+
 }  // namespace
 }  // namespace pba
