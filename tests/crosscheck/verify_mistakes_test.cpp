@@ -175,9 +175,10 @@ TEST(VerifyMistakes, ASceneThatCannotTellTwoModelsApartSaysWhichCan) {
   fs::remove_all(dir);
 }
 
-// Not a test: PBA_MISTAKE_MATRIX=1 prints which suite scenes fail (F) and name (N) each model's run.
-TEST(VerifyMistakes, Matrix) {
-  if (!std::getenv("PBA_MISTAKE_MATRIX")) GTEST_SKIP() << "set PBA_MISTAKE_MATRIX=1 to print the matrix";
+// Not a test, a tool (disabled; run it with --gtest_also_run_disabled_tests): prints which suite scenes fail (F) and
+// name (N) each model's run, to choose kCaught's scenes. PBA_MISTAKE_MATRIX_AS and PBA_MISTAKE_MATRIX_MODEL restrict
+// it to one claimed scheme or one model (each line takes about a minute).
+TEST(VerifyMistakes, DISABLED_PrintTheMatrix) {
   const char* only = std::getenv("PBA_MISTAKE_MATRIX_AS");
   for (const std::string& as : profilesFor(kVerifyAs))
     for (const HintModel& m : hintModels(as)) {
