@@ -171,6 +171,7 @@ Row baseRow(const SceneFile& file, const CheckSpec& c, std::size_t index, const 
               (c.mode == CheckMode::Differ ? "differs from " : "vs ") +
               (c.reference.empty() ? "expected" : c.reference);
   row.checkIndex = index;
+  row.mode = c.mode;
   row.measured = row.reference = row.deviation = row.tolerance = kNaN;
   return row;
 }
@@ -287,6 +288,25 @@ std::vector<Row> rowsFor(const SceneFile& file, std::size_t index, RunCache& run
   return rows;
 }
 }  // namespace
+
+double rowUse(const Row& row) {
+  if (std::isnan(row.deviation) || std::isnan(row.tolerance)) return kNaN;
+  const double deviation = std::fabs(row.deviation);
+  if (row.tolerance == 0.0) return deviation == 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
+  return deviation / row.tolerance;
+}
+
+double checkUse(const std::vector<Row>& rows, std::size_t checkIndex, bool informational, const std::string& profile) {
+  double worst = kNaN;
+  for (const Row& row : rows) {
+    const bool judged = row.verdict == Verdict::Pass || row.verdict == Verdict::Fail;
+    const bool counted = informational ? row.verdict == Verdict::Info : judged;
+    if (row.checkIndex != checkIndex || !counted || (!profile.empty() && row.engine != profile)) continue;
+    const double use = rowUse(row);
+    if (!std::isnan(use) && !(use <= worst)) worst = use;  // the first use replaces NaN
+  }
+  return worst;
+}
 
 std::vector<Row> evaluateCheck(const SceneFile& file, std::size_t index, RunCache& runs,
                                const std::vector<std::string>& selected) {

@@ -18,7 +18,24 @@ struct Row {
   Verdict verdict = Verdict::Pass;  ///< a row verdict: pass, fail, info, n/a, error, diverged
   std::string note;                 ///< why n/a, the error, or extra detail
   std::size_t checkIndex = 0;
+  CheckMode mode = CheckMode::Agree;  ///< of its check: agree passes at use <= 1, differ at use > 1
 };
+
+/// A row's use of its tolerance, |deviation| / tolerance: 0.5 is half of what the check allows, 1 its edge. An agree
+/// row passes at use <= 1, a differ row at use > 1 (the use is then how many tolerances apart the two are); on an
+/// informational row it is the departure in tolerances, not judged. A tolerance of 0 gives 0 for a deviation of 0
+/// and infinity otherwise. NaN when the deviation or the tolerance is not a number (the row measured nothing).
+double rowUse(const Row& row);
+
+/// The use of check `checkIndex` in `rows` (a scene's): the largest rowUse over its judged rows (pass or fail), or
+/// with `informational` over its info rows; only rows of `profile` when it is not empty. NaN when no row has one.
+double checkUse(const std::vector<Row>& rows, std::size_t checkIndex, bool informational,
+                const std::string& profile = "");
+
+/// Below this use a judged agree check must give the reason in its `why` (kLowUseMarker), or a tighter bound.
+constexpr double kLowUse = 0.01;
+/// The phrase a check's `why` carries when its judged use is below kLowUse, followed by the reason (docs/scenes.md).
+inline constexpr const char* kLowUseMarker = "use below 1 %:";
 
 /// Evaluates one check of the scene for each of its profiles in `selected`.
 std::vector<Row> evaluateCheck(const SceneFile& file, std::size_t index, RunCache& runs,

@@ -330,15 +330,18 @@ std::string checkHtml(const SceneResult& r, std::size_t i) {
       esc(c.tolerance) + "</code>";
   std::string s =
       "<div class=\"check\"><h3>" + head + "</h3>\n<p class=\"why\">Why this tolerance: " + esc(c.why) + "</p>\n";
+  const std::string use = checkUseSentence(r, i);
+  if (!use.empty()) s += "<p class=\"use\">" + esc(use) + "</p>\n";
   s += "<div class=\"scroll\"><table "
        "class=\"checks\"><thead><tr><th>profile</th><th>quantity</th><th>measured</th><th>reference"
-       "</th><th>deviation</th><th>tolerance</th><th>unit</th><th>verdict</th></tr></thead><tbody>\n";
+       "</th><th>deviation</th><th>tolerance</th><th>use</th><th>unit</th><th>verdict</th></tr></thead><tbody>\n";
   std::set<std::string> notes;
   for (const Row& w : r.rows) {
     if (w.checkIndex != i) continue;
     s += "<tr><td>" + esc(w.engine) + "</td><td>" + esc(w.quantity) + "</td><td>" + formatNumber(w.measured) +
          "</td><td>" + formatNumber(w.reference) + "</td><td>" + formatNumber(w.deviation) + "</td><td>" +
-         formatNumber(w.tolerance) + "</td><td>" + esc(w.unit) + "</td><td class=\"" + verdictClass(w.verdict) + "\">" +
+         formatNumber(w.tolerance) + "</td><td>" + formatUse(rowUse(w)) + "</td><td>" + esc(w.unit) +
+         "</td><td class=\"" + verdictClass(w.verdict) + "\">" +
          esc(w.verdict == Verdict::Fail ? std::string("FAIL") : verdictText(w.verdict)) + "</td></tr>\n";
     if (!w.note.empty()) notes.insert(w.engine + ": " + w.note);
     if (w.verdict == Verdict::Info)

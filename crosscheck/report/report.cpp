@@ -62,12 +62,13 @@ std::string csvField(const std::string& s) {
 }
 
 std::string checksCsv(const std::vector<SceneResult>& results) {
-  std::string s = "scene,engine,check,quantity,measured,reference,deviation,tolerance,unit,verdict\n";
+  std::string s = "scene,engine,check,quantity,measured,reference,deviation,tolerance,unit,verdict,use\n";
   for (const SceneResult& r : results) {
     for (const Row& w : r.rows) {
       s += csvField(w.scene) + "," + w.engine + "," + csvField(w.check) + "," + w.quantity + "," +
            formatNumber(w.measured) + "," + formatNumber(w.reference) + "," + formatNumber(w.deviation) + "," +
-           formatNumber(w.tolerance) + "," + w.unit + "," + verdictText(w.verdict) + "\n";
+           formatNumber(w.tolerance) + "," + w.unit + "," + verdictText(w.verdict) + "," + formatNumber(rowUse(w)) +
+           "\n";
     }
   }
   return s;
@@ -91,6 +92,20 @@ std::string trajectoryCsv(const ReportedRun& run) {
   return s;
 }
 
+// Each check of the scene with its use over the judged rows and over the informational ones ("" when none).
+nlohmann::ordered_json checksJson(const SceneResult& r) {
+  nlohmann::ordered_json checks = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < r.file.checks.size(); ++i) {
+    const CheckSpec& c = r.file.checks[i];
+    checks.push_back({{"index", i + 1},
+                      {"metric", c.metric},
+                      {"mode", c.mode == CheckMode::Differ ? "differ" : "agree"},
+                      {"use", formatNumber(checkUse(r.rows, i, false))},
+                      {"informational_use", formatNumber(checkUse(r.rows, i, true))}});
+  }
+  return checks;
+}
+
 nlohmann::ordered_json resultsJson(const std::vector<SceneResult>& results) {
   nlohmann::ordered_json j;
   j["scenes"] = nlohmann::ordered_json::array();
@@ -108,8 +123,10 @@ nlohmann::ordered_json resultsJson(const std::vector<SceneResult>& results) {
                             {"tolerance", formatNumber(w.tolerance)},
                             {"unit", w.unit},
                             {"verdict", verdictText(w.verdict)},
+                            {"use", formatNumber(rowUse(w))},
                             {"note", w.note}});
     }
+    sc["checks"] = checksJson(r);
     j["scenes"].push_back(sc);
   }
   return j;

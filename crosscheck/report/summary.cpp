@@ -89,9 +89,10 @@ MatrixCell matrixCell(const SceneResult& r, const std::string& profile) {
   for (const Row& w : r.rows) {
     if (w.engine != profile) continue;
     c.passed += w.verdict == Verdict::Pass, fail += w.verdict == Verdict::Fail, info += w.verdict == Verdict::Info;
-    if (!(w.tolerance > 0) || std::isnan(w.deviation) || w.check.find("differs") != std::string::npos) continue;
+    const double use = rowUse(w);
+    if (std::isnan(use) || w.mode == CheckMode::Differ) continue;  // a differ row's use is its margin past the edge
     double& worst = w.verdict == Verdict::Info ? worstInfo : worstJudged;
-    worst = std::max(worst, std::fabs(w.deviation) / w.tolerance);
+    worst = std::max(worst, use);
   }
   c.judged = c.passed + fail;
   c.worst = c.judged ? worstJudged : worstInfo;
@@ -100,6 +101,26 @@ MatrixCell matrixCell(const SceneResult& r, const std::string& profile) {
               : info && !c.passed  ? Verdict::Info
                                    : Verdict::Pass;
   return c;
+}
+
+std::string formatUse(double use) {
+  if (std::isnan(use)) return "";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", use);
+  return text;
+}
+
+std::string checkUseSentence(const SceneResult& r, std::size_t check) {
+  const CheckSpec& c = r.file.checks[check];
+  const double judged = checkUse(r.rows, check, false), info = checkUse(r.rows, check, true);
+  if (std::isnan(judged) && std::isnan(info)) return "";
+  std::string s = "Use (worst |deviation| / tolerance): ";
+  if (!std::isnan(judged))
+    s += formatUse(judged) + (c.mode == CheckMode::Differ ? " (judged; a differ check passes above 1)" : " (judged)");
+  if (!std::isnan(info)) s += (std::isnan(judged) ? "" : "; ") + formatUse(info) + " (informational, not judged)";
+  s += ".";
+  if (c.mode == CheckMode::Agree && judged < kLowUse) s += " Below 1 %: the reason is in the why.";
+  return s;
 }
 
 std::string MatrixCell::label() const {
@@ -165,14 +186,17 @@ std::string checkSection(const SceneResult& r, std::size_t i) {
       (c.offset.empty() ? "" : ", expected offset `" + c.offset + "` " + metricDef(c.metric).offsetUnit) +
       (c.until > 0.0 ? ", on the runs up to t = " + formatNumber(c.until) + " s" : "") + "**, tolerance `" +
       c.tolerance + "`. Why: " + md(c.why) + "\n\n";
-  s += "| profile | quantity | measured | reference | deviation | tolerance | unit | verdict "
-       "|\n|---|---|---|---|---|---|---|---|\n";
+  const std::string use = checkUseSentence(r, i);
+  if (!use.empty()) s += md(use) + "\n\n";
+  s += "| profile | quantity | measured | reference | deviation | tolerance | use | unit | verdict "
+       "|\n|---|---|---|---|---|---|---|---|---|\n";
   std::set<std::string> notes, infos;
   for (const Row& w : r.rows) {
     if (w.checkIndex != i) continue;
     const std::string v = isFailure(w.verdict) ? "**" + verdictText(w.verdict) + "**" : verdictText(w.verdict);
     s += "| " + w.engine + " | " + w.quantity + " | " + formatNumber(w.measured) + " | " + formatNumber(w.reference) +
-         " | " + formatNumber(w.deviation) + " | " + formatNumber(w.tolerance) + " | " + w.unit + " | " + v + " |\n";
+         " | " + formatNumber(w.deviation) + " | " + formatNumber(w.tolerance) + " | " + formatUse(rowUse(w)) + " | " +
+         w.unit + " | " + v + " |\n";
     if (!w.note.empty()) notes.insert(w.engine + ": " + w.note);
     if (w.verdict == Verdict::Info) infos.insert(w.engine);
   }

@@ -27,6 +27,13 @@ std::vector<std::pair<std::string, std::string>> profileSettings(const std::vect
 /// The profiles shown in any scene of the report, in catalog order (the matrix's columns).
 std::vector<std::string> shownProfiles(const std::vector<SceneResult>& results);
 
+/// A use as the report prints it, to 3 significant digits ("0.372", "7.92e-05", "inf"; "" for NaN).
+std::string formatUse(double use);
+/// The sentence under a check's heading: its use over the judged rows (how close to the tolerance; for a differ check,
+/// how far past it), and over the informational rows (their departure, not judged), e.g. "Use: 0.372 (judged); 3.1
+/// (informational, not judged)."; for a judged agree check below kLowUse, that the reason is in its why.
+std::string checkUseSentence(const SceneResult& r, std::size_t check);
+
 /// summary.md: the counts, the profiles and their settings, the matrix, the errata, then per scene its note and
 /// its checks.
 std::string summaryMarkdown(const std::vector<SceneResult>& results);

@@ -110,10 +110,19 @@ ReportedRun runOf(const Json& j, std::size_t bodies) {
 }
 
 Json rowJson(const Row& w) {
-  return {{"scene", w.scene},          {"engine", w.engine},       {"check", w.check},
-          {"quantity", w.quantity},    {"measured", w.measured},   {"reference", w.reference},
-          {"deviation", w.deviation},  {"tolerance", w.tolerance}, {"unit", w.unit},
-          {"verdict", verdictJson(w)}, {"note", w.note},           {"checkIndex", w.checkIndex}};
+  return {{"scene", w.scene},
+          {"engine", w.engine},
+          {"check", w.check},
+          {"quantity", w.quantity},
+          {"measured", w.measured},
+          {"reference", w.reference},
+          {"deviation", w.deviation},
+          {"tolerance", w.tolerance},
+          {"unit", w.unit},
+          {"verdict", verdictJson(w)},
+          {"note", w.note},
+          {"checkIndex", w.checkIndex},
+          {"differ", w.mode == CheckMode::Differ}};
 }
 
 Row rowOf(const Json& j) {
@@ -130,6 +139,7 @@ Row rowOf(const Json& j) {
   readVerdict(w, j.at("verdict"));
   w.note = j.at("note").get<std::string>();
   w.checkIndex = j.at("checkIndex").get<std::size_t>();
+  w.mode = j.at("differ").get<bool>() ? CheckMode::Differ : CheckMode::Agree;
   return w;
 }
 }  // namespace

@@ -11,7 +11,7 @@
 namespace pba::crosscheck {
 
 /// The version of the message's fields, in the message: a message of another version is refused.
-constexpr int kResultMessageVersion = 1;
+constexpr int kResultMessageVersion = 2;
 
 /// The result's profiles, runs (as reportedRuns() made them: outcome and sampled states) and rows, as a CBOR map.
 /// Every double comes back bit for bit: CBOR keeps a float of 64 bits, or of 32 or 16 when that holds the same
