@@ -79,6 +79,23 @@ enum class Mistake {
   WholeVelocityRestitution,  ///< F11 on the whole velocity, v_new = -ε v, instead of v_T - ε v_N
 };
 
+/// Where the course leaves a box or polygon on a plane open, the readings it allows (docs/formulas.md, "Readings
+/// where the course is silent"). core takes the first of each; the others exist so that the tests can run a student
+/// who reads the text otherwise through the checks (CoreEngine::setPlaneReading, tests/crosscheck/readings_test.cpp);
+/// no profile uses them.
+enum class PlaneContactPoint {
+  MeanBehind,     ///< the mean of the vertices behind the plane (F26's rule; one vertex: F22's deepest vertex)
+  DeepestVertex,  ///< F22 to the letter: the single deepest vertex, the first of the outline on a tie
+};
+enum class PlanePositionCorrection {
+  Depth,                    ///< G += D n, the corrected F28 for a plane of infinite mass
+  OnePlusRestitutionDepth,  ///< G += (1 + ε) D n, F12 of a point applied to the deepest vertex
+};
+struct PlaneReading {
+  PlaneContactPoint contactPoint = PlaneContactPoint::MeanBehind;
+  PlanePositionCorrection correction = PlanePositionCorrection::Depth;
+};
+
 /// Broad phases of F29, behind one interface (core/broadphase).
 enum class BroadPhaseKind { BruteForce, SweepAndPrune, Grid };
 

@@ -19,7 +19,7 @@ PlaneContact polygonPlaneContact(const std::vector<Vec2>& vertices, const Vec2& 
     if (s >= 0.0) continue;
     sum += p;
     ++c.count;
-    c.depth = std::max(c.depth, -s);
+    if (-s > c.depth) c.depth = -s, c.deepest = p;
   }
   if (c.count == 0) return c;
   c.hit = true;

@@ -10,10 +10,11 @@ namespace pba::rigid2d {
 
 /// F22 contact of a polygon with a plane (a line in 2D).
 struct PlaneContact {
-  bool hit = false;           ///< some vertex is strictly behind the plane
-  Vec2 point = Vec2::Zero();  ///< the deepest vertex; if several vertices are behind, their mean (F26's rule)
-  double depth = 0.0;         ///< m, ≥ 0: how far the deepest vertex is behind
-  int count = 0;              ///< vertices behind the plane
+  bool hit = false;             ///< some vertex is strictly behind the plane
+  Vec2 point = Vec2::Zero();    ///< the deepest vertex; if several vertices are behind, their mean (F26's rule)
+  double depth = 0.0;           ///< m, ≥ 0: how far the deepest vertex is behind
+  int count = 0;                ///< vertices behind the plane
+  Vec2 deepest = Vec2::Zero();  ///< F22 to the letter: the deepest vertex alone (the first of the outline on a tie)
 };
 /// `normal` is unit and points to the free side; `vertices` are in world coordinates.
 PlaneContact polygonPlaneContact(const std::vector<Vec2>& vertices, const Vec2& planePoint, const Vec2& normal);

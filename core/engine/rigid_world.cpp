@@ -28,12 +28,14 @@ std::string RigidWorld::unsupported(const Scene& scene) {
   return {};
 }
 
-void RigidWorld::load(const Scene& scene, const SolverSettings& settings, const CoreVariant& variant) {
+void RigidWorld::load(const Scene& scene, const SolverSettings& settings, const CoreVariant& variant,
+                      const PlaneReading& reading) {
   PBA_ASSERT(unsupported(scene).empty());
   PBA_ASSERT(settings.collisionPasses >= 1);
   scene_ = scene;
   settings_ = settings;
   variant_ = variant;
+  reading_ = reading;
   steps_ = 0;
   const std::size_t n = scene.bodies.size();
   bodies_.assign(n, {});
@@ -163,9 +165,13 @@ void RigidWorld::resolvePlanes() {
     for (std::size_t k = 0; k < planes; ++k) {
       const rigid2d::PlaneContact c = rigid2d::polygonPlaneContact(world_[i], planePoint_[k], planeNormal_[k]);  // F22
       if (!c.hit) continue;
-      rigid2d::applyPlaneImpulse(bodies_[i], c.point, planeNormal_[k], planeRestitution_[i * planes + k],
+      const PlaneReading& reading = reading_;
+      const double e = planeRestitution_[i * planes + k];
+      const bool deepestAlone = reading.contactPoint == PlaneContactPoint::DeepestVertex;
+      rigid2d::applyPlaneImpulse(bodies_[i], deepestAlone ? c.deepest : c.point, planeNormal_[k], e,
                                  variant_.formulas);  // F23
-      rigid2d::correctPlanePosition(bodies_[i], c.depth, planeNormal_[k]);
+      const bool likeF12 = reading.correction == PlanePositionCorrection::OnePlusRestitutionDepth;
+      rigid2d::correctPlanePosition(bodies_[i], (likeF12 ? 1.0 + e : 1.0) * c.depth, planeNormal_[k]);
       refresh(i);
     }
   }

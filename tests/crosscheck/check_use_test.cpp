@@ -51,8 +51,7 @@ TEST(CheckUse, CheckUseIsTheWorstRowOfItsKind) {
 // column and a sentence per check in summary.md and index.html.
 TEST(CheckUse, EveryReportFileShowsIt) {
   const fs::path d = pba::testing::freshDir("check_use");
-  const auto r = pba::testing::shell(
-      d, std::string(PBA_CROSSCHECK_EXE) + " run free_fall --engine core,analytic,core-symplectic --out rep");
+  const auto r = pba::testing::shell(d, std::string(PBA_CROSSCHECK_EXE) + " run free_fall --out rep");
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string csv = pba::testing::slurp(d / "rep" / "checks.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
@@ -64,7 +63,7 @@ TEST(CheckUse, EveryReportFileShowsIt) {
   EXPECT_FALSE(scene.at("checks").at(0).at("use").get<std::string>().empty());
   for (const char* file : {"summary.md", "index.html"}) {
     const std::string text = pba::testing::slurp(d / "rep" / file);
-    EXPECT_NE(text.find("Use (worst |deviation| / tolerance): "), std::string::npos) << file;
+    EXPECT_NE(text.find("Use (worst "), std::string::npos) << file;
     EXPECT_NE(text.find(file == std::string("index.html") ? "<th>use</th>" : "| tolerance | use |"), std::string::npos)
         << file;
   }

@@ -310,6 +310,9 @@ std::vector<std::string> csvRows(const fs::path& report) {
   return rows;
 }
 
+// A row of checks.csv without its last column, the use: it then ends with the verdict.
+std::string withoutUse(const std::string& row) { return row.substr(0, row.rfind(',')); }
+
 // Oracle: issue 12 item 7: an engine that crashes costs its own rows only. With bullet crashing inside its first
 // step, bullet's rows of the scene are verdict error with a note naming the signal, and every other row, and every
 // trajectory file of the other profiles, is byte for byte the run without the crash; the run exits 3.
@@ -333,7 +336,7 @@ void expectCrashCostsItsProfileOnly(const std::string& how, const std::string& s
   for (const std::string& l : rows) (l.rfind("free_fall,bullet,", 0) == 0 ? bullet : others).push_back(l);
   EXPECT_EQ(others, expected);
   ASSERT_FALSE(bullet.empty());
-  for (const std::string& l : bullet) EXPECT_EQ(l.substr(l.size() - 6), ",error") << l;
+  for (const std::string& l : bullet) EXPECT_EQ(withoutUse(l).substr(withoutUse(l).size() - 6), ",error") << l;
   const auto ofFreeFall = [](const std::string& l) { return l.rfind("free_fall,", 0) == 0; };
   EXPECT_GT(std::count_if(expected.begin(), expected.end(), ofFreeFall), 3) << "free_fall's other profiles have rows";
   const fs::path trajectories = d / "rep" / "trajectories" / "free_fall";
@@ -361,12 +364,12 @@ TEST(Parallel, CrashOutsideAnEngineRunIsAnInternalErrorOfItsScene) {
   for (const std::string& l : csvRows(d / "rep")) {
     if (l.rfind("free_fall,", 0) == 0) {
       EXPECT_NE(l.find(",internal,"), std::string::npos) << l;
-      EXPECT_EQ(l.substr(l.size() - 6), ",error") << l;
+      EXPECT_EQ(withoutUse(l).substr(withoutUse(l).size() - 6), ",error") << l;
       ++internal;
     }
     if (l.rfind("bounce_e08,", 0) == 0) {
       EXPECT_EQ(l.find(",error"), std::string::npos) << l;
-      passes += l.substr(l.size() - 5) == ",pass";
+      passes += withoutUse(l).substr(withoutUse(l).size() - 5) == ",pass";
     }
   }
   EXPECT_GT(internal, 0);
