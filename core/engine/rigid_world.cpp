@@ -28,12 +28,14 @@ std::string RigidWorld::unsupported(const Scene& scene) {
   return {};
 }
 
-void RigidWorld::load(const Scene& scene, const SolverSettings& settings, const CoreVariant& variant) {
+void RigidWorld::load(const Scene& scene, const SolverSettings& settings, const CoreVariant& variant,
+                      const PlaneReading& reading) {
   PBA_ASSERT(unsupported(scene).empty());
   PBA_ASSERT(settings.collisionPasses >= 1);
   scene_ = scene;
   settings_ = settings;
   variant_ = variant;
+  reading_ = reading;
   steps_ = 0;
   const std::size_t n = scene.bodies.size();
   bodies_.assign(n, {});
@@ -179,12 +181,16 @@ void RigidWorld::resolvePlanes() {
       const rigid2d::PlaneContact c = rigid2d::polygonPlaneContact(world_[i], planePoint_[k], planeNormal_[k]);  // F22
       if (!c.hit) continue;
       const Vec2& n = planeNormal_[k];
-      const double spin = bodies_[i].angularVelocity, vn = rigid2d::pointVelocity(bodies_[i], c.point).dot(n);
-      rigid2d::applyPlaneImpulse(bodies_[i], c.point, impulseNormal(n, vn),
-                                 impulseRestitution(planeRestitution_[i * planes + k]), variant_.formulas);  // F23
+      const double e = planeRestitution_[i * planes + k];
+      const bool deepestAlone = reading_.contactPoint == PlaneContactPoint::DeepestVertex;
+      const Vec2& point = deepestAlone ? c.deepest : c.point;
+      const double spin = bodies_[i].angularVelocity, vn = rigid2d::pointVelocity(bodies_[i], point).dot(n);
+      rigid2d::applyPlaneImpulse(bodies_[i], point, impulseNormal(n, vn), impulseRestitution(e),
+                                 variant_.formulas);  // F23
       mistakenSpin(bodies_[i], spin);
+      const bool likeF12 = reading_.correction == PlanePositionCorrection::OnePlusRestitutionDepth;
       if (variant_.mistake != Mistake::NoPositionCorrection)  // the push out skipped: a classic mistake kept for verify
-        rigid2d::correctPlanePosition(bodies_[i], c.depth, n);
+        rigid2d::correctPlanePosition(bodies_[i], (likeF12 ? 1.0 + e : 1.0) * c.depth, n);
       refresh(i);
     }
   }
