@@ -29,6 +29,7 @@ const std::vector<std::string>& benchFiles() {
 }
 
 const char* const kReportMarker = ".crosscheck-report";
+const char* const kMutantsFile = "mutants.md";
 
 namespace {
 const char* const kMarkerHeader =
@@ -143,6 +144,7 @@ std::string judgeFolder(const fs::path& folder, std::vector<std::string>* ours) 
     if (!m)
       return std::string("its ") + kReportMarker + " is not one crosscheck wrote, so nothing in the folder is replaced";
     listed = *m;
+    listed.insert(kMutantsFile);  // scripts/mutants' file: carried over, never written by crosscheck
   } else if (!w.files.empty()) {
     return notOurs(w.files.front(), false);
   } else if (w.files.empty() && !w.dirs.empty()) {

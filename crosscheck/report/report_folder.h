@@ -12,6 +12,10 @@ namespace pba::crosscheck {
 /// The files `crosscheck bench` writes in a report folder (bench.md, bench.csv, bench_boxes.md, bench_boxes.csv): a
 /// suite run carries them over.
 const std::vector<std::string>& benchFiles();
+/// The mutation score `scripts/mutants` writes in the project's report folder (mutants.md). crosscheck never writes
+/// it: a run carries it over as it is, and a report folder may hold it although its marker does not list it (the
+/// script cannot add to the marker).
+extern const char* const kMutantsFile;
 
 /// The marker crosscheck writes in every report folder: the list of the files it wrote there.
 extern const char* const kReportMarker;

@@ -288,4 +288,26 @@ TEST(ReportFolder, ReadOnlyOutIsExitFourBeforeRunning) {
   EXPECT_EQ(suite.code, 4) << suite.err;
   EXPECT_TRUE(fs::is_empty(d / "ro"));
 }
+
+// mutants.md, which scripts/mutants writes into the project's report folder without the marker listing it: a run
+// keeps it as it is (and bench too), while a folder without the marker that holds one is still not a report.
+TEST(ReportFolder, MutantsReportIsCarriedOver) {
+  const fs::path d = freshDir("rf_mutants");
+  ASSERT_EQ(run(d, "run free_fall --engine core --out rep").code, 0);
+  std::ofstream(d / "rep" / "mutants.md") << "score\n";
+  const Result again = run(d, "run free_fall --engine core --out rep");
+  ASSERT_EQ(again.code, 0) << again.out << again.err;
+  EXPECT_EQ(slurp(d / "rep" / "mutants.md"), "score\n");
+  EXPECT_TRUE(fs::exists(d / "rep" / "summary.md"));
+  ASSERT_EQ(run(d, "bench --sizes 8 --steps 1 --engines core:grid --out rep").code, 0);
+  EXPECT_EQ(slurp(d / "rep" / "mutants.md"), "score\n");
+
+  fs::create_directories(d / "mine");
+  std::ofstream(d / "mine" / "mutants.md") << "mine\n";
+  const Result refused = run(d, "run free_fall --engine core --out mine");
+  EXPECT_EQ(refused.code, 4) << refused.out << refused.err;
+  EXPECT_NE(refused.err.find("which crosscheck did not write"), std::string::npos) << refused.err;
+  EXPECT_EQ(slurp(d / "mine" / "mutants.md"), "mine\n");
+  EXPECT_FALSE(hasLeftover(d));
+}
 }  // namespace
