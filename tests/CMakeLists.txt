@@ -69,3 +69,7 @@ if(NOT PBA_CLANG_FORMAT)
 endif()
 add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/scripts/format --check ${PBA_CLANG_FORMAT})
 set_tests_properties(format PROPERTIES SKIP_RETURN_CODE 77)
+
+# mutants.apply: every seeded defect of tests/mutants/ still applies to core/ as it is now and changes core/ only, and
+# reports/mutants.md lists exactly those patches (scripts/mutants --check builds nothing; docs/tests.md, "Mutants").
+add_test(NAME mutants.apply COMMAND ${PROJECT_SOURCE_DIR}/scripts/mutants --check)

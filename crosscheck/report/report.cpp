@@ -15,8 +15,8 @@
 //   SIGXFSZ is ignored so a file size limit is EFBIG). Only then D is checked again, renamed `.crosscheck-old-PID`,
 //   the new folder renamed D, and of the old one only the files it lists are removed, then the folders that leaves
 //   empty. A failure before the swap removes the temporary folder and leaves D as it was (exit 3).
-// - bench's files of an old report are carried over as they are: a file copied, a link recreated as the same link; so is
-//   mutants.md, the mutation score scripts/mutants writes, which a report folder may hold unlisted in its marker.
+// - bench's files of an old report are carried over as they are: a file copied, a link recreated as the same link. So
+//   is mutants.md, the mutation score scripts/mutants writes, which a report folder may hold unlisted in its marker.
 // - A run starts by removing the `.crosscheck-tmp-PID` and `.crosscheck-old-PID` folders next to D whose process is
 //   gone (kill(PID, 0) fails with ESRCH); those of a live process (a concurrent run) are left alone, and an old
 //   report loses only its own files.
