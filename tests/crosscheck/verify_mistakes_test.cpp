@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -82,23 +83,33 @@ struct Caught {
   const char* scene;
 };
 const Caught kCaught[] = {
-    {"core+no-correction", "bounce_e08"},      {"core+whole-restitution", "triangle_ramp"},
-    {"core+e-for-one-plus-e", "head_on"},      {"core+no-radius", "bounce_e08"},
-    {"core+separating-impulse", "box_settle"}, {"core+force-not-over-mass", "simultaneous_drop"},
-    {"core+gravity-sign", "free_fall"},        {"core+angular-sign", "box_drop_tilted"},
-    {"core+no-inverse-inertia", "torque"},     {"core+corner-inertia", "torque"},
+    {"core+no-correction", "bounce_e08"},
+    {"core+whole-restitution", "triangle_ramp"},
+    {"core+e-for-one-plus-e", "head_on"},
+    {"core+no-radius", "bounce_e08"},
+    {"core+separating-impulse", "box_settle"},
+    {"core+force-not-over-mass", "simultaneous_drop"},
+    {"core+gravity-sign", "free_fall"},
+    {"core+angular-sign", "box_drop_tilted"},
+    {"core+no-inverse-inertia", "torque"},
+    {"core+corner-inertia", "torque"},
+    {"core+depth-correction", "head_on_correction"},
+    {"core+depth-correction", "oblique_bounce"},
 };
-// No scene of this branch's suite fails the depth-only correction for `core` (its bounce checks allow up to two
-// depths per bounce); the checks that tell D from (1 + e) D come with issue 14 item 3 (branch i14-mutants): add
-// its row above when they are merged.
-const char* const kNotCaughtYet[] = {"core+depth-correction"};
+
+// The models kCaught names (a model may have several scenes).
+std::size_t modelsWithAScene() {
+  std::set<std::string> models;
+  for (const Caught& c : kCaught) models.insert(c.model);
+  return models.size();
+}
 
 // Oracle: the model's own cause (mistakeCause), and exit code 1; the table covers every mistake of the registry.
 TEST(VerifyMistakes, EachMistakeIsCaughtAndNamedOnItsScene) {
   std::size_t models = 0;
   for (const ProfileInfo& p : profileTable())
     if (p.kind == ProfileKind::HintModel && p.core->integrator == Integrator::ExplicitEuler) ++models;
-  EXPECT_EQ(models, std::size(kCaught) + std::size(kNotCaughtYet)) << "a mistake of the registry has no scene here";
+  EXPECT_EQ(models, modelsWithAScene()) << "a mistake of the registry has no scene here";
   for (const Caught& c : kCaught) {
     const fs::path dir = freshDir("mistake_cli");
     const Scene& s = suiteScene(c.scene).scene;
