@@ -81,6 +81,9 @@ std::string whyAFileCannotBeGraded(const CheckSpec& c) {
   if (m.runs == MetricRuns::DtSweep)
     return "it runs the scene at other time steps, and a trajectory read from a file has one";
   if (m.stepsTheEngine) return "it takes single steps of the engine from chosen states, which a trajectory cannot give";
+  if (!c.passes.empty())  // F16: the check is about core at these pass counts; a file cannot say how many it used
+    return "it runs core at its own collision pass counts (F16), and a trajectory read from a file is one run at "
+           "the solver's own count";
   return "";
 }
 

@@ -87,7 +87,7 @@ const Caught kCaught[] = {
     {"core+whole-restitution", "triangle_ramp"},
     {"core+e-for-one-plus-e", "head_on"},
     {"core+no-radius", "bounce_e08"},
-    {"core+separating-impulse", "box_settle"},
+    {"core+separating-impulse", "separating_overlap"},
     {"core+force-not-over-mass", "simultaneous_drop"},
     {"core+gravity-sign", "free_fall"},
     {"core+angular-sign", "box_drop_tilted"},
@@ -119,6 +119,17 @@ TEST(VerifyMistakes, EachMistakeIsCaughtAndNamedOnItsScene) {
     EXPECT_NE(r.out.find(causeOf(c.model)), std::string::npos) << c.model << " on " << c.scene << "\n" << r.out;
     fs::remove_all(dir);
   }
+}
+
+// The other side of every hint: a solver without a mistake passes every suite scene that grades its scheme from a
+// file (the course's scheme's own run, written with every digit). A check that no file can pass would fail it.
+TEST(VerifyMistakes, ACorrectSolverPassesEverySceneThatGradesIt) {
+  for (const std::string as : {"core", "core-symplectic"})
+    for (const SceneFile& f : loadSuite({}, PBA_SCENES_DIR)) {
+      const Result r = verifyModel(f.scene.name, as, as);
+      if (r.code == 4) continue;  // a scene that cannot grade `as` from a file (VerifyScenes.*)
+      EXPECT_EQ(r.code, 0) << as << " on " << f.scene.name << "\n" << r.out;
+    }
 }
 
 // A box mistake on a 2D scene, from a CSV written with 12 digits (round-off of 1e-12 relative, not our bits):
