@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "crosscheck/cli/verify_models.h"
 #include "crosscheck/metrics/metric_registry.h"
 #include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/run/number_format.h"
@@ -68,12 +69,6 @@ const ShortColumn* coarsest(const std::vector<ShortColumn>& shortColumns, const 
 // "diverged at step 30 (t = 0.75 s)": a run's message without the detail after its first ": ".
 std::string shortReason(const Trajectory& tr) { return tr.message.substr(0, tr.message.find(": ")); }
 
-// The other profile of kVerifyAs (the two Euler schemes).
-std::string otherScheme(const std::string& as) {
-  for (const std::string& p : profilesFor(kVerifyAs))
-    if (p != as) return p;
-  return as;
-}
 }  // namespace
 
 std::string whyAFileCannotBeGraded(const CheckSpec& c) {

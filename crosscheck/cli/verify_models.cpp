@@ -16,14 +16,6 @@ namespace pba::crosscheck {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// The other profile a solver's CSV may claim (the registry's kVerifyAs profiles are an explicit and a semi-implicit
-// Euler core).
-std::string other(const std::string& as) {
-  for (const std::string& p : profilesFor(kVerifyAs))
-    if (p != as) return p;
-  return as;
-}
-
 // What a failed check of this metric usually means when no model explains the trajectory better.
 // `compare`: the advice of a check with no advice of its own (how to get the claimed profile's run of this scene).
 std::string metricHint(const std::string& metric, const std::string& compare) {
@@ -56,6 +48,12 @@ std::vector<double> turnRadii(const Scene& scene) {
 }
 }  // namespace
 
+std::string otherScheme(const std::string& as) {
+  for (const std::string& p : profilesFor(kVerifyAs))
+    if (p != as) return p;
+  return as;
+}
+
 std::string formatDistance(double d) {
   char b[32];
   std::snprintf(b, sizeof b, "%.3g", d);
@@ -87,12 +85,12 @@ std::vector<HintModel> hintModels(const std::string& as) {
   const CoreVariant printedForms{Integrator::ExplicitEuler, FormulaVariant::Printed};
   std::vector<HintModel> models = {
       {as, "your trajectory follows the course's scheme (" + as + ") closely; the difference is in a detail"},
-      {other(as), explicitEuler
-                      ? "your positions move with the NEW velocity (x += v_new dt, semi-implicit Euler); the "
-                        "course's F4 moves them with the old one: x += v_old dt, then v += F/m dt (or grade it "
-                        "with --as core-symplectic)"
-                      : "your positions move with the OLD velocity (F4, explicit Euler: x += v_old dt); "
-                        "semi-implicit Euler updates v first and moves x with the new v (or grade it with --as core)"},
+      {otherScheme(as),
+       explicitEuler ? "your positions move with the NEW velocity (x += v_new dt, semi-implicit Euler); the "
+                       "course's F4 moves them with the old one: x += v_old dt, then v += F/m dt (or grade it "
+                       "with --as core-symplectic)"
+                     : "your positions move with the OLD velocity (F4, explicit Euler: x += v_old dt); "
+                       "semi-implicit Euler updates v first and moves x with the new v (or grade it with --as core)"},
       {coreProfileName(printedForms),
        "you used a formula as printed where docs/formulas.md corrects it (F14 applied to separating "
        "spheres, F15 along N/(N.N), F23/F27 omega += PG x jN, F28's mass weights swapped)"},

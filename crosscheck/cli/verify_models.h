@@ -46,6 +46,10 @@ const std::vector<std::string>& ambiguityLines(const NearestModel& n, const std:
 void printHint(std::ostream& out, const NearestModel& n, const CheckSpec& c, const std::string& as,
                const std::string& compare);
 
+/// The other profile a solver's CSV may claim (the registry's kVerifyAs profiles: an explicit and a semi-implicit
+/// Euler core).
+std::string otherScheme(const std::string& as);
+
 /// A distance in m as verify prints it (3 significant digits).
 std::string formatDistance(double d);
 

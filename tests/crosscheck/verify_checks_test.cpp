@@ -18,6 +18,7 @@
 #include "crosscheck/scene/suite.h"
 #include "crosscheck/scene/trajectory_csv.h"
 #include "shell.h"
+#include "student_csv.h"
 
 namespace fs = std::filesystem;
 
@@ -26,6 +27,7 @@ namespace {
 using pba::testing::freshDir;
 using pba::testing::Result;
 using pba::testing::shell;
+using pba::testing::writeStudentCsv;
 
 Result verifyCsv(const fs::path& dir, const std::string& scene, const std::string& csv, const std::string& as = "") {
   return shell(dir, std::string("'") + PBA_CROSSCHECK_EXE + "' --scenes '" PBA_SCENES_DIR "' verify --scene " + scene +
@@ -101,26 +103,11 @@ TEST(VerifyHints, NoPlaceholderInAHint) {
       << r.out;
 }
 
-// Writes `tr` (every step) as a trajectory CSV with every column, 17 digits.
-void writeCsv(const fs::path& file, const Scene& s, const Trajectory& tr) {
-  std::ofstream out(file);
-  out << "t,body,x,y,z,vx,vy,vz,angle,omega\n";
-  char b[400];
-  for (std::size_t k = 0; k < tr.sampleCount(); ++k)
-    for (std::size_t i = 0; i < tr.bodyCount; ++i) {
-      const BodyState& st = tr.at(k, i);
-      std::snprintf(b, sizeof b, "%.17g,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", tr.time(k),
-                    s.bodies[i].name.c_str(), st.position.x(), st.position.y(), st.position.z(), st.velocity.x(),
-                    st.velocity.y(), st.velocity.z(), st.angle, st.angularVelocity);
-      out << b;
-    }
-}
-
 // Item 3: every model of the closing line has a distance in metres or the reason it has none, never `nan m`.
 TEST(VerifyHints, AModelWithoutADistanceSaysWhy) {
   const fs::path d = freshDir("verify_nan");
   const Scene scene = loadSuite({"box_drop_flat"}, PBA_SCENES_DIR).front().scene;
-  writeCsv(d / "box.csv", scene, runProfile(scene, "core"));
+  writeStudentCsv(runProfile(scene, "core"), scene, d / "box.csv");
   const Result r = verifyCsv(d, "box_drop_flat", "box.csv");
   const std::string models = lineWith(r.out, "nearest models");
   ASSERT_FALSE(models.empty()) << r.out << r.err;
@@ -245,7 +232,7 @@ TEST(VerifyScenes, ASceneThatCannotGradeTheProfileIsBadInput) {
 TEST(VerifyScenes, StabilityLimitIsNotGradedFromAFile) {
   const fs::path d = freshDir("verify_stability");
   const Scene scene = loadSuite({"spring_damped"}, PBA_SCENES_DIR).front().scene;
-  writeCsv(d / "core.csv", scene, runProfile(scene, "core"));
+  writeStudentCsv(runProfile(scene, "core"), scene, d / "core.csv");
   const Result r = verifyCsv(d, "spring_damped", "core.csv");
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("stability_limit of puck, not graded from a file\n  n/a  it takes single steps"),

@@ -18,6 +18,7 @@
 #include "crosscheck/scene/loader.h"
 #include "crosscheck/scene/suite.h"
 #include "shell.h"
+#include "student_csv.h"
 
 namespace fs = std::filesystem;
 
@@ -26,6 +27,7 @@ namespace {
 using pba::testing::freshDir;
 using pba::testing::Result;
 using pba::testing::shell;
+using pba::testing::writeStudentCsv;
 
 const SceneFile& suiteScene(const std::string& name) {
   static const std::vector<SceneFile> suite = loadSuite({}, PBA_SCENES_DIR);
@@ -34,27 +36,11 @@ const SceneFile& suiteScene(const std::string& name) {
   throw std::runtime_error("no suite scene " + name);
 }
 
-// Writes a run as a student's CSV: every step, every column, with `digits` significant digits (17 round-trips).
-void writeCsv(const Trajectory& run, const Scene& scene, const fs::path& path, int digits = 17) {
-  std::ofstream f(path);
-  f << "t,body,x,y,z,vx,vy,vz,angle,omega\n";
-  char b[512];
-  for (std::size_t k = 0; k < run.sampleCount(); ++k)
-    for (std::size_t i = 0; i < run.bodyCount; ++i) {
-      const BodyState& s = run.at(k, i);
-      std::snprintf(b, sizeof b, "%.17g,%s,%.*g,%.*g,%.*g,%.*g,%.*g,%.*g,%.*g,%.*g\n", run.time(k),
-                    scene.bodies[i].name.c_str(), digits, s.position.x(), digits, s.position.y(), digits,
-                    s.position.z(), digits, s.velocity.x(), digits, s.velocity.y(), digits, s.velocity.z(), digits,
-                    s.angle, digits, s.angularVelocity);
-      f << b;
-    }
-}
-
 // verify in-process on the CSV of `model` run on `scene`; returns its exit code and output.
 Result verifyModel(const std::string& scene, const std::string& model, const std::string& as = "core") {
   const fs::path dir = freshDir("mistake_" + scene);
   const Scene& s = suiteScene(scene).scene;
-  writeCsv(runProfile(s, model), s, dir / "mine.csv");
+  writeStudentCsv(runProfile(s, model), s, dir / "mine.csv");
   std::ostringstream out;
   int code = 4;
   try {
@@ -113,7 +99,7 @@ TEST(VerifyMistakes, EachMistakeIsCaughtAndNamedOnItsScene) {
   for (const Caught& c : kCaught) {
     const fs::path dir = freshDir("mistake_cli");
     const Scene& s = suiteScene(c.scene).scene;
-    writeCsv(runProfile(s, c.model), s, dir / "mine.csv");
+    writeStudentCsv(runProfile(s, c.model), s, dir / "mine.csv");
     const Result r = verifyCommand(dir, c.scene);
     EXPECT_EQ(r.code, 1) << c.model << " on " << c.scene << "\n" << r.out << r.err;
     EXPECT_NE(r.out.find(causeOf(c.model)), std::string::npos) << c.model << " on " << c.scene << "\n" << r.out;
@@ -142,7 +128,7 @@ TEST(VerifyMistakes, BoxMistakesAreNamedFromARoundedCsv) {
   for (const Caught& c : boxes) {
     const fs::path dir = freshDir("mistake_box");
     const Scene& s = suiteScene(c.scene).scene;
-    writeCsv(runProfile(s, c.model), s, dir / "mine.csv", 12);
+    writeStudentCsv(runProfile(s, c.model), s, dir / "mine.csv", 12);
     const Result r = verifyCommand(dir, c.scene);
     EXPECT_EQ(r.code, 1) << c.model << "\n" << r.out << r.err;
     EXPECT_NE(r.out.find(causeOf(c.model)), std::string::npos) << c.model << "\n" << r.out;
@@ -187,7 +173,7 @@ TEST(VerifyMistakes, ASceneThatCannotTellTwoModelsApartSaysWhichCan) {
   const Scene& s = suiteScene("box_drop_flat").scene;
   Trajectory run = runProfile(s, "core");
   run.states.back().angle += 1e-6;
-  writeCsv(run, s, dir / "mine.csv");
+  writeStudentCsv(run, s, dir / "mine.csv");
   const Result r = verifyCommand(dir, "box_drop_flat");
   EXPECT_EQ(r.code, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("cannot tell: on scene box_drop_flat core and core+angular-sign run within round-off"),
