@@ -110,12 +110,16 @@ TEST(VerifyMistakes, EachMistakeIsCaughtAndNamedOnItsScene) {
 // The other side of every hint: a solver without a mistake passes every suite scene that grades its scheme from a
 // file (the course's scheme's own run, written with every digit). A check that no file can pass would fail it.
 TEST(VerifyMistakes, ACorrectSolverPassesEverySceneThatGradesIt) {
-  for (const std::string as : {"core", "core-symplectic"})
+  for (const std::string as : {"core", "core-symplectic"}) {
+    std::size_t graded = 0;
     for (const SceneFile& f : loadSuite({}, PBA_SCENES_DIR)) {
       const Result r = verifyModel(f.scene.name, as, as);
       if (r.code == 4) continue;  // a scene that cannot grade `as` from a file (VerifyScenes.*)
+      ++graded;
       EXPECT_EQ(r.code, 0) << as << " on " << f.scene.name << "\n" << r.out;
     }
+    EXPECT_GE(graded, 30u) << as << ": most suite scenes grade the course's schemes from a file";
+  }
 }
 
 // A box mistake on a 2D scene, from a CSV written with 12 digits (round-off of 1e-12 relative, not our bits):
