@@ -94,12 +94,13 @@ bool mistakeAppliesToRigid(Mistake m);
 bool mistakeAppliesToPoints(Mistake m);
 
 /// Where the course leaves a box or polygon on a plane open, the readings it allows (docs/formulas.md, "Readings
-/// where the course is silent"). core takes the first of each; the others exist so that the tests can run a student
-/// who reads the text otherwise through the checks (CoreEngine::setPlaneReading, tests/crosscheck/readings_test.cpp);
-/// no profile uses them.
+/// where the course is silent"). core takes the first of each; the others are the reading models of `crosscheck
+/// verify`, which judges a student who reads the text otherwise against core under that reading (no report column
+/// uses them).
 enum class PlaneContactPoint {
-  MeanBehind,     ///< the mean of the vertices behind the plane (F26's rule; one vertex: F22's deepest vertex)
-  DeepestVertex,  ///< F22 to the letter: the single deepest vertex, the first of the outline on a tie
+  MeanBehind,              ///< the mean of the vertices behind the plane (F26's rule; one vertex: F22's deepest vertex)
+  DeepestVertex,           ///< F22 to the letter: the single deepest vertex, the first of the outline on a tie
+  DeepestVertexLastOnTie,  ///< the same, the last of the outline on a tie (a student's outline may start elsewhere)
 };
 enum class PlanePositionCorrection {
   Depth,                    ///< G += D n, the corrected F28 for a plane of infinite mass
@@ -109,6 +110,9 @@ struct PlaneReading {
   PlaneContactPoint contactPoint = PlaneContactPoint::MeanBehind;
   PlanePositionCorrection correction = PlanePositionCorrection::Depth;
 };
+inline bool operator==(const PlaneReading& a, const PlaneReading& b) {
+  return a.contactPoint == b.contactPoint && a.correction == b.correction;
+}
 
 /// Broad phases of F29, behind one interface (core/broadphase).
 enum class BroadPhaseKind { BruteForce, SweepAndPrune, Grid };
@@ -126,9 +130,11 @@ struct CoreVariant {
   FormulaVariant formulas = FormulaVariant::Corrected;  ///< F8, F9, F14, F15, F23, F27, F28 corrected or as printed
   /// Reproduces a classic mistake so `crosscheck verify` can name it (hint models only).
   Mistake mistake = Mistake::None;
+  /// Where the course is silent about a polygon on a plane: core's reading, or another (reading models only).
+  PlaneReading reading = {};
 };
 inline bool operator==(const CoreVariant& a, const CoreVariant& b) {
-  return a.integrator == b.integrator && a.formulas == b.formulas && a.mistake == b.mistake;
+  return a.integrator == b.integrator && a.formulas == b.formulas && a.mistake == b.mistake && a.reading == b.reading;
 }
 
 /// A whole scene: physics only; the checks live in the harness (crosscheck/scene_file.h).

@@ -20,6 +20,7 @@ PlaneContact polygonPlaneContact(const std::vector<Vec2>& vertices, const Vec2& 
     sum += p;
     ++c.count;
     if (-s > c.depth) c.depth = -s, c.deepest = p;
+    if (-s >= c.depth) c.deepestLastOnTie = p;
   }
   if (c.count == 0) return c;
   c.hit = true;

@@ -15,6 +15,7 @@ struct PlaneContact {
   double depth = 0.0;           ///< m, ≥ 0: how far the deepest vertex is behind
   int count = 0;                ///< vertices behind the plane
   Vec2 deepest = Vec2::Zero();  ///< F22 to the letter: the deepest vertex alone (the first of the outline on a tie)
+  Vec2 deepestLastOnTie = Vec2::Zero();  ///< the same, the last of the outline on a tie
 };
 /// `normal` is unit and points to the free side; `vertices` are in world coordinates.
 PlaneContact polygonPlaneContact(const std::vector<Vec2>& vertices, const Vec2& planePoint, const Vec2& normal);

@@ -44,7 +44,7 @@ void CoreEngine::load(const Scene& scene) {
   rigid_.reset();
   if (scene.hasRigid2D()) {
     rigid_ = std::make_unique<RigidWorld>();
-    rigid_->load(scene_, settings_, variant_, planeReading_);
+    rigid_->load(scene_, settings_, variant_);
     return;
   }
   const std::size_t n = scene.bodies.size();

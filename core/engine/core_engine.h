@@ -29,8 +29,6 @@ class CoreEngine final : public Engine {
   void step() override;
   std::vector<BodyState> state() const override;
   std::string settings() const override;
-  /// Another reading of the course for a polygon on a plane (scene.h), from the next load(): for tests only.
-  void setPlaneReading(const PlaneReading& reading) { planeReading_ = reading; }
 
  private:
   void rememberPositions();      // x(t) into previousPositions_
@@ -48,7 +46,6 @@ class CoreEngine final : public Engine {
 
   std::string name_;
   CoreVariant variant_;
-  PlaneReading planeReading_;  // core's reading unless a test sets another
   SolverSettings settings_;
   Scene scene_;
   std::vector<PointMass> bodies_;

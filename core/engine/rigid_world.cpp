@@ -28,14 +28,13 @@ std::string RigidWorld::unsupported(const Scene& scene) {
   return {};
 }
 
-void RigidWorld::load(const Scene& scene, const SolverSettings& settings, const CoreVariant& variant,
-                      const PlaneReading& reading) {
+void RigidWorld::load(const Scene& scene, const SolverSettings& settings, const CoreVariant& variant) {
   PBA_ASSERT(unsupported(scene).empty());
   PBA_ASSERT(settings.collisionPasses >= 1);
   scene_ = scene;
   settings_ = settings;
   variant_ = variant;
-  reading_ = reading;
+  reading_ = variant.reading;
   steps_ = 0;
   const std::size_t n = scene.bodies.size();
   bodies_.assign(n, {});
@@ -182,8 +181,10 @@ void RigidWorld::resolvePlanes() {
       if (!c.hit) continue;
       const Vec2& n = planeNormal_[k];
       const double e = planeRestitution_[i * planes + k];
-      const bool deepestAlone = reading_.contactPoint == PlaneContactPoint::DeepestVertex;
-      const Vec2& point = deepestAlone ? c.deepest : c.point;
+      const PlaneContactPoint at = reading_.contactPoint;  // F22's point: core's mean, or a single deepest vertex
+      const Vec2& point = at == PlaneContactPoint::DeepestVertex            ? c.deepest
+                          : at == PlaneContactPoint::DeepestVertexLastOnTie ? c.deepestLastOnTie
+                                                                            : c.point;
       const double spin = bodies_[i].angularVelocity, vn = rigid2d::pointVelocity(bodies_[i], point).dot(n);
       rigid2d::applyPlaneImpulse(bodies_[i], point, impulseNormal(n, vn), impulseRestitution(e),
                                  variant_.formulas);  // F23

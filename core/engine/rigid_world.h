@@ -21,8 +21,7 @@ class RigidWorld {
  public:
   /// Why core cannot run `scene` as a rigid-body scene (empty if it can).
   static std::string unsupported(const Scene& scene);
-  void load(const Scene& scene, const SolverSettings& settings, const CoreVariant& variant,
-            const PlaneReading& reading = {});
+  void load(const Scene& scene, const SolverSettings& settings, const CoreVariant& variant);
   void step();
   std::vector<BodyState> state() const;
 
@@ -47,7 +46,7 @@ class RigidWorld {
   Scene scene_;
   SolverSettings settings_;
   CoreVariant variant_;
-  PlaneReading reading_;  // where the course is silent about a polygon on a plane (scene.h)
+  PlaneReading reading_;  // where the course is silent about a polygon on a plane (scene.h): variant_.reading
   long long steps_ = 0;   // steps taken
   std::vector<rigid2d::RigidBody> bodies_;
   std::vector<std::vector<Vec2>> local_, world_;  // outlines: body frame, and world frame at the current state

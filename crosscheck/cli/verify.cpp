@@ -9,6 +9,7 @@
 #include "crosscheck/checks/checks.h"
 #include "crosscheck/cli/verify_checks.h"
 #include "crosscheck/cli/verify_models.h"
+#include "crosscheck/cli/verify_readings.h"
 #include "crosscheck/metrics/metric_registry.h"
 #include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/run/number_format.h"
@@ -80,13 +81,17 @@ int runVerify(const VerifyOptions& o, std::ostream& out) {
 
   RunCache runs(scene);
   runs.inject(o.as, mine);
-  const std::vector<GradedCheck> graded = gradeChecks(file, runs, o.as);
+  std::vector<GradedCheck> graded = gradeChecks(file, runs, o.as);
   requireDigitsFor(o.trajectory, shortColumns, graded, file);
   out << "verify: " << o.trajectory << " as '" << o.as << "' on scene " << scene.name << " (" << scene.title
       << "), dt = " << formatNumber(scene.timeStep) << " s, " << scene.stepCount << " steps\n";
   printShortColumns(out, o.trajectory, shortColumns);
-  // The nearest model of the whole run: the hint for the failures of checks on trajectories.
+  // The nearest model of the whole run: the hint for the failures of checks on trajectories; where the course is
+  // silent (a polygon on a plane), the reading it runs under judges the run too.
   const NearestModel nearest = nearestModel(scene, mine, o.as, o.scenesDir);
+  const FollowedReading reading = followedReading(nearest, o.as);
+  printReading(out, reading, o.as);
+  judgeUnderReading(graded, file, reading, o.as);
   const std::string compare = compareStepByStep(o, scene.name);
 
   int judged = 0, failed = 0, skipped = 0;
@@ -105,8 +110,9 @@ int runVerify(const VerifyOptions& o, std::ostream& out) {
     ++failed;
     printHint(out, nearest, c, o.as, compare);
   }
-  printNearestModels(out, scene, mine, nearest.distances);
-  const bool otherScheme = printScheme(out, scene, mine, o.as, shortColumns, nearest.distances);
+  printNearestModels(out, scene, mine, nearest.distances, reading.alternative ? reading.engine : "");
+  const bool otherScheme =
+      printScheme(out, scene, mine, o.as, shortColumns, nearest.distances, reading.engine, reading.other);
   out << "verify: " << judged - failed << " passed, " << failed << " failed, " << skipped << " n/a"
       << (otherScheme ? ", not the claimed scheme" : "") << "\n";
   return failed || otherScheme ? 1 : 0;

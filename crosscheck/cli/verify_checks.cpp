@@ -129,8 +129,9 @@ void printShortColumns(std::ostream& out, const std::string& csv, const std::vec
 }
 
 void printNearestModels(std::ostream& out, const Scene& scene, const Trajectory& mine,
-                        const std::vector<std::pair<std::string, double>>& distances) {
-  out << "\nnearest models (RMS distance of positions over the run):";
+                        const std::vector<std::pair<std::string, double>>& distances, const std::string& reading) {
+  out << "\nnearest models (RMS distance of positions over the run"
+      << (reading.empty() ? "" : ", each under the reading of " + reading) << "):";
   if (!mine.ok()) {
     out << " not compared: your run " << shortReason(mine) << "\n";
     return;
@@ -150,11 +151,12 @@ void printNearestModels(std::ostream& out, const Scene& scene, const Trajectory&
 
 bool printScheme(std::ostream& out, const Scene& scene, const Trajectory& mine, const std::string& as,
                  const std::vector<ShortColumn>& shortColumns,
-                 const std::vector<std::pair<std::string, double>>& modelDistances) {
+                 const std::vector<std::pair<std::string, double>>& modelDistances, const std::string& claimedEngine,
+                 const std::string& otherEngine) {
   const std::string other = otherScheme(as);
   out << "scheme: ";
   if (!mine.ok()) return out << "not compared: your run " << shortReason(mine) << " (the checks judge it)\n", false;
-  const Trajectory claimedRun = runProfile(scene, as), otherRun = runProfile(scene, other);
+  const Trajectory claimedRun = runProfile(scene, claimedEngine), otherRun = runProfile(scene, otherEngine);
   for (const Trajectory* t : {&claimedRun, &otherRun})
     if (!t->ok()) return out << "not compared: " << t->profile << "'s own run " << shortReason(*t) << "\n", false;
   const double apart = rmsDistance(claimedRun, otherRun), toAs = rmsDistance(mine, claimedRun),
@@ -162,8 +164,8 @@ bool printScheme(std::ostream& out, const Scene& scene, const Trajectory& mine, 
   double rounding = 0.0;  // the most the CSV's digits move a position, m (the norm of its columns' roundings)
   for (const ShortColumn& c : shortColumns)
     if (names(columnsOf("m"), c.column)) rounding = std::hypot(rounding, c.rounding);
-  out << "your run is " << g3(toAs) << " m RMS from " << as << ", " << g3(toOther) << " m from " << other
-      << "; the two schemes are " << g3(apart) << " m apart on this scene";
+  out << "your run is " << g3(toAs) << " m RMS from " << claimedEngine << ", " << g3(toOther) << " m from "
+      << otherEngine << "; the two schemes are " << g3(apart) << " m apart on this scene";
   if (!(half > rounding))
     return out << (apart == 0.0 ? ": it cannot tell them apart" : ", no more than twice the CSV's rounding")
                << " (not judged)\n",

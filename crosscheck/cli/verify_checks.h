@@ -39,16 +39,19 @@ void requireDigitsFor(const std::string& csv, const std::vector<ShortColumn>& sh
 void printShortColumns(std::ostream& out, const std::string& csv, const std::vector<ShortColumn>& shortColumns);
 
 /// The line of the distances to the hint models: a model whose distance is no number (it did not run, or one of the
-/// runs diverged) is listed with the reason instead of `nan m`.
+/// runs diverged) is listed with the reason instead of `nan m`; `reading`: the reading model they ran under ("":
+/// core's reading).
 void printNearestModels(std::ostream& out, const Scene& scene, const Trajectory& mine,
-                        const std::vector<std::pair<std::string, double>>& distances);
+                        const std::vector<std::pair<std::string, double>>& distances, const std::string& reading = "");
 
 /// The scheme line: whether `mine` is the scheme `as` claims (within half the distance between the two schemes of
 /// kVerifyAs on this scene), the other one (also nearer it than any of `modelDistances`, the hint models), or
-/// neither; returns true when it is the other one (a failure).
+/// neither; returns true when it is the other one (a failure). `claimedRun` and `otherRun` are the two schemes under
+/// the reading the run follows (verify_readings.h): `as` and its other scheme under core's.
 bool printScheme(std::ostream& out, const Scene& scene, const Trajectory& mine, const std::string& as,
                  const std::vector<ShortColumn>& shortColumns,
-                 const std::vector<std::pair<std::string, double>>& modelDistances);
+                 const std::vector<std::pair<std::string, double>>& modelDistances, const std::string& claimedRun,
+                 const std::string& otherRun);
 
 /// The fallback hint's step-by-step comparison, with the real scene and a command that writes the claimed
 /// profile's trajectory.

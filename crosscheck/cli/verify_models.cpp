@@ -102,14 +102,31 @@ std::vector<HintModel> hintModels(const std::string& as) {
   return models;
 }
 
-NearestModel nearestModel(const Scene& scene, const Trajectory& mine, const std::string& as,
-                          const std::string& scenesDir) {
+std::vector<std::string> readingsFor(const Scene& scene, const std::string& as) {
+  std::vector<std::string> readings = {as};
+  if (!scene.hasRigid2D() || scene.planes.empty()) return readings;  // elsewhere every reading is the same run
+  for (const ProfileInfo& p : profileTable())
+    if (p.kind == ProfileKind::ReadingModel && p.core->integrator == profileInfo(as).core->integrator)
+      readings.push_back(p.name);
+  return readings;
+}
+
+Trajectory runUnderReading(const Scene& scene, const std::string& model, const std::string& reading) {
+  const CoreVariant& own = *profileInfo(model).core;
+  CoreVariant variant = own;
+  variant.reading = profileInfo(reading).core->reading;
+  return variant == own ? runProfile(scene, model) : runEngine(scene, makeCoreEngine(model, variant), model);
+}
+
+namespace {
+// nearestModel() under one reading.
+NearestModel nearestUnder(const Scene& scene, const Trajectory& mine, const std::string& as,
+                          const std::string& reading) {
   NearestModel n;
-  n.scene = &scene;
-  n.scenesDir = scenesDir;
+  n.reading = reading;
   const std::vector<double> radii = turnRadii(scene);
   for (const HintModel& m : hintModels(as)) {
-    const Trajectory model = runProfile(scene, m.engine);
+    const Trajectory model = runUnderReading(scene, m.engine, reading);
     if (!model.ok()) continue;  // this model does not apply to the scene (e.g. an angular mistake on spheres)
     const double d = rmsDistance(mine, model, radii);
     n.distances.emplace_back(m.engine, d);
@@ -117,6 +134,22 @@ NearestModel nearestModel(const Scene& scene, const Trajectory& mine, const std:
     if (d < n.distance) n.distance = d, n.engine = m.engine, n.cause = m.cause;
   }
   return n;
+}
+}  // namespace
+
+NearestModel nearestModel(const Scene& scene, const Trajectory& mine, const std::string& as,
+                          const std::string& scenesDir) {
+  NearestModel best;
+  double asUnderCore = kNaN;
+  for (const std::string& reading : readingsFor(scene, as)) {
+    NearestModel n = nearestUnder(scene, mine, as, reading);
+    if (reading == as) asUnderCore = n.asDistance;
+    if (best.reading.empty() || n.distance + kSameRunDistance < best.distance) best = std::move(n);
+  }
+  best.asDistanceUnderCoreReading = asUnderCore;
+  best.scene = &scene;
+  best.scenesDir = scenesDir;
+  return best;
 }
 
 std::string mistakeCause(Mistake mistake) {
@@ -168,10 +201,11 @@ std::vector<std::string> tiedModels(const NearestModel& n) {
   std::vector<std::string> tied;
   if (n.engine.empty()) return tied;
   const std::vector<double> radii = turnRadii(*n.scene);
-  const Trajectory nearest = runProfile(*n.scene, n.engine);
+  const Trajectory nearest = runUnderReading(*n.scene, n.engine, n.reading);
   for (const auto& [engine, d] : n.distances) {
     if (engine == n.engine || !(std::abs(d - n.distance) <= kSameRunDistance)) continue;
-    if (rmsDistance(nearest, runProfile(*n.scene, engine), radii) <= kSameRunDistance) tied.push_back(engine);
+    if (rmsDistance(nearest, runUnderReading(*n.scene, engine, n.reading), radii) <= kSameRunDistance)
+      tied.push_back(engine);
   }
   return tied;
 }
@@ -195,11 +229,11 @@ std::map<std::string, Separation> separations(const NearestModel& n, const std::
   std::map<std::string, Separation> best;
   for (const SceneFile& f : loadSuite({}, n.scenesDir)) {
     if (f.scene.name == n.scene->name || !judges(f, as)) continue;
-    const Trajectory nearest = runProfile(f.scene, n.engine);
+    const Trajectory nearest = runUnderReading(f.scene, n.engine, n.reading);
     if (!nearest.ok()) continue;
     const std::vector<double> radii = turnRadii(f.scene);
     for (const std::string& t : tied) {
-      const double d = rmsDistance(nearest, runProfile(f.scene, t), radii);
+      const double d = rmsDistance(nearest, runUnderReading(f.scene, t, n.reading), radii);
       if (d > best[t].distance) best[t] = {f.scene.name, d};  // NaN (a model that cannot run) never wins
     }
   }
@@ -231,9 +265,11 @@ const std::vector<std::string>& ambiguityLines(const NearestModel& n, const std:
 
 void printHint(std::ostream& out, const NearestModel& n, const CheckSpec& c, const std::string& as,
                const std::string& compare) {
+  const bool otherReading = n.reading != as;  // the models ran under another reading (verify_readings.h)
   if (n.engine != as && n.distance < 0.5 * n.asDistance)
-    out << "  hint: " << n.cause << " (your run is " << formatDistance(n.distance) << " m RMS from " << n.engine << ", "
-        << formatDistance(n.asDistance) << " m from " << as << ")\n";
+    out << "  hint: " << n.cause << " (your run is " << formatDistance(n.distance) << " m RMS from " << n.engine
+        << (otherReading ? " under the reading of " + n.reading : "") << ", " << formatDistance(n.asDistance)
+        << " m from " << (otherReading ? n.reading : as) << ")\n";
   else out << "  hint: " << metricHint(c.metric, compare) << "\n";
   if (n.ambiguityPrinted) return;
   n.ambiguityPrinted = true;

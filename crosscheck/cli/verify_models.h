@@ -24,16 +24,27 @@ struct NearestModel {
   double distance = std::numeric_limits<double>::infinity();     // its distance, m
   double asDistance = std::numeric_limits<double>::quiet_NaN();  // the distance to the scheme the solver claims
   std::vector<std::pair<std::string, double>> distances;         // every model that ran, in the order of hintModels()
-  const Scene* scene = nullptr;                                  // the scene graded, and where its suite is
+  // Where the course is silent (a polygon on a plane), the models run under each reading it allows, and these are
+  // the runs under the reading of the nearest: `as` (core's reading) or a reading model of `as`'s scheme.
+  std::string reading;
+  double asDistanceUnderCoreReading = std::numeric_limits<double>::quiet_NaN();  // to `as` itself, m
+  const Scene* scene = nullptr;  // the scene graded, and where its suite is
   std::string scenesDir;
   mutable std::optional<std::vector<std::string>> ambiguity;  // the lines of ambiguityLines(), once computed
   mutable bool ambiguityPrinted = false;                      // printHint() prints them under the first hint only
 };
 
 /// Runs every model of hintModels(as) on `scene` and measures its distance to `mine` (models that cannot run
-/// this scene are left out).
+/// this scene are left out); where a polygon meets a plane, under each reading of readingsFor(), keeping the reading
+/// of the nearest model (core's unless another's is nearer by more than kSameRunDistance).
 NearestModel nearestModel(const Scene& scene, const Trajectory& mine, const std::string& as,
                           const std::string& scenesDir);
+
+/// The readings of the course a run of `scene` may follow, as `as` runs under each: `as` itself (core's reading),
+/// then, where a polygon meets a plane, the reading models of `as`'s scheme (core/api/scene.h PlaneReading).
+std::vector<std::string> readingsFor(const Scene& scene, const std::string& as);
+/// `model`'s run of `scene` under the reading of `reading` (a reading model, or a profile under core's reading).
+Trajectory runUnderReading(const Scene& scene, const std::string& model, const std::string& reading);
 
 /// When the nearest model runs within round-off of another model (or of the claimed scheme) on this scene, one line
 /// per such pair naming the suite scene where the two differ most; empty otherwise. Runs the models on the suite

@@ -92,23 +92,59 @@ const MistakeRow kMistakeRows[] = {
      "with F19's moment of inertia about a corner instead of G (a box's m (l^2 + h^2)/3)"},
 };
 
+// The other readings of the course for a polygon on a plane (core/api/scene.h PlaneReading; docs/formulas.md,
+// "Readings where the course is silent"): the suffix of the model's name and what the model does. core's own reading
+// (the mean of the vertices behind, moved out by the depth) is not in the list.
+struct ReadingRow {
+  const char* suffix;
+  PlaneReading reading;
+  const char* does;
+};
+constexpr PlanePositionCorrection kByDepth = PlanePositionCorrection::Depth,
+                                  kByOnePlusE = PlanePositionCorrection::OnePlusRestitutionDepth;
+const ReadingRow kReadingRows[] = {
+    {"deepest-vertex",
+     {PlaneContactPoint::DeepestVertex, kByDepth},
+     "with F22's contact at the single deepest vertex (the first of the outline on a tie)"},
+    {"deepest-vertex-last",
+     {PlaneContactPoint::DeepestVertexLastOnTie, kByDepth},
+     "with F22's contact at the single deepest vertex (the last of the outline on a tie)"},
+    {"one-plus-e-depth",
+     {PlaneContactPoint::MeanBehind, kByOnePlusE},
+     "with a polygon moved out of a plane by (1 + e) times its depth, F12's rule"},
+    {"deepest-vertex~one-plus-e-depth",
+     {PlaneContactPoint::DeepestVertex, kByOnePlusE},
+     "with F22's single deepest vertex (first on a tie) and a push out by (1 + e) times the depth"},
+    {"deepest-vertex-last~one-plus-e-depth",
+     {PlaneContactPoint::DeepestVertexLastOnTie, kByOnePlusE},
+     "with F22's single deepest vertex (last on a tie) and a push out by (1 + e) times the depth"},
+};
+
 // The report's profiles, then each mistake after the course's scheme (core+...) and after semi-implicit Euler
-// (core-symplectic+...).
-std::vector<ProfileInfo> withHintModels(std::vector<ProfileInfo> table) {
+// (core-symplectic+...), then each other reading after both (core~..., core-symplectic~...).
+std::vector<ProfileInfo> withVerifyModels(std::vector<ProfileInfo> table) {
   const std::pair<const char*, Integrator> bases[] = {{"core", Integrator::ExplicitEuler},
                                                       {"core-symplectic", Integrator::SymplecticEuler}};
   for (const auto& [base, integrator] : bases)
     for (const MistakeRow& m : kMistakeRows)
       table.push_back(hintModel(std::string(base) + "+" + m.suffix, integrator, m.mistake,
                                 std::string(base) + " " + m.does + ": a hint model of `crosscheck verify`"));
+  for (const auto& [base, integrator] : bases)
+    for (const ReadingRow& r : kReadingRows) {
+      CoreVariant variant{integrator};
+      variant.reading = r.reading;
+      table.push_back(core(std::string(base) + "~" + r.suffix, kNoOtherUse, variant,
+                           std::string(base) + " " + r.does + ": a reading model of `crosscheck verify`",
+                           ProfileKind::ReadingModel));
+    }
   return table;
 }
 }  // namespace
 
 const std::vector<ProfileInfo>& profileTable() {
   // The Runge-Kutta profiles come after the engines: a profile's place sets its column and its plot style in every
-  // report, so appending them left the earlier reports as they were. The hint models come last (no column).
-  static const std::vector<ProfileInfo> table = withHintModels({
+  // report, so appending them left the earlier reports as they were. The verify models come last (no column).
+  static const std::vector<ProfileInfo> table = withVerifyModels({
       analytic("analytic",
                "closed forms: F2, linear drag, event-exact bounce sequence, harmonic oscillator (F8, F7), circular "
                "orbit (F9)"),
@@ -191,6 +227,10 @@ std::vector<std::string> profilesFor(ProfileUse use) {
   for (const ProfileInfo& p : profileTable())
     if (p.uses & use) out.push_back(p.name);
   return out;
+}
+
+std::unique_ptr<Engine> makeCoreEngine(const std::string& name, const CoreVariant& variant) {
+  return std::make_unique<CoreEngine>(name, variant);
 }
 
 std::unique_ptr<Engine> makeEngine(const std::string& name) {

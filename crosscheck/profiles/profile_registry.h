@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The one registry of profiles: every name the harness runs (report columns in report order, then the hint models
-// of `crosscheck verify`), what each is for, its description (docs/profiles.md) and how its engine is made. No
-// other file spells a profile name; callers ask this registry by role or by core variant.
+// and the reading models of `crosscheck verify`), what each is for, its description (docs/profiles.md) and how its
+// engine is made. No other file spells a profile name; callers ask this registry by role or by core variant.
 #pragma once
 #include <functional>
 #include <memory>
@@ -19,6 +19,8 @@ enum class ProfileKind {
   Judged,         ///< a report column whose checks pass or fail
   Informational,  ///< a report column shown with its documented cause, never failed (the -defaults profiles)
   HintModel,      ///< no report column: a model `crosscheck verify` compares a solver's trajectory with
+  ReadingModel,   ///< no report column: a core profile under another reading of the course (scene.h PlaneReading),
+                  ///< which `crosscheck verify` judges a solver that reads the text so against
 };
 
 /// What else may name a profile, besides the report (bit flags of ProfileInfo::uses).
@@ -44,10 +46,10 @@ struct ProfileInfo {
   std::string description;          ///< what the profile is, and for -defaults why it departs from the textbook
 
   bool informational() const { return kind == ProfileKind::Informational; }
-  bool reportColumn() const { return kind != ProfileKind::HintModel; }
+  bool reportColumn() const { return kind != ProfileKind::HintModel && kind != ProfileKind::ReadingModel; }
 };
 
-/// Every profile, report columns first in report order, then the hint models.
+/// Every profile, report columns first in report order, then the hint models, then the reading models.
 const std::vector<ProfileInfo>& profileTable();
 /// The report's profiles (built or not), in report order: the names a scene file may use.
 const std::vector<std::string>& profileNames();
@@ -65,5 +67,8 @@ std::vector<std::string> profilesFor(ProfileUse use);
 bool profileBuilt(const std::string& name);
 /// A fresh engine for the profile (any of profileTable()), or nullptr if unknown or not built.
 std::unique_ptr<Engine> makeEngine(const std::string& name);
+/// A fresh core engine called `name` with any variant, one of the registry or not (a hint model under another
+/// reading, for `crosscheck verify`).
+std::unique_ptr<Engine> makeCoreEngine(const std::string& name, const CoreVariant& variant);
 
 }  // namespace pba::crosscheck

@@ -57,11 +57,15 @@ void testCrashHook(const Scene& scene, const std::string& profile) {
 }
 
 Trajectory runProfile(const Scene& scene, const std::string& profile, const std::function<void(int)>& stepping) {
+  return runEngine(scene, makeEngine(profile), profile, stepping);
+}
+
+Trajectory runEngine(const Scene& scene, std::unique_ptr<Engine> engine, const std::string& profile,
+                     const std::function<void(int)>& stepping) {
   Trajectory tr;
   tr.profile = profile;
   tr.dt = scene.timeStep;
   tr.bodyCount = scene.bodies.size();
-  std::unique_ptr<Engine> engine = makeEngine(profile);
   if (!engine) {
     tr.status = RunStatus::NotBuilt;
     tr.message = "not built (its Debian package was not found when configuring)";

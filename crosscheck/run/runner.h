@@ -3,6 +3,7 @@
 #pragma once
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -45,6 +46,9 @@ struct RunWatch {
 /// `<scene>:harness:abort` (or segv) runScene() crashes after the scene's runs, outside any engine run.
 /// `stepping`, if given, is called before each step k (0: loading and the initial state).
 Trajectory runProfile(const Scene& scene, const std::string& profile, const std::function<void(int)>& stepping = {});
+/// runProfile() with an engine made by the caller (nullptr: not built); `name` is the run's profile.
+Trajectory runEngine(const Scene& scene, std::unique_ptr<Engine> engine, const std::string& name,
+                     const std::function<void(int)>& stepping = {});
 /// The same rule for a run that did not come from an engine (a trajectory read from a file): at the first sample where
 /// a body's state is diverged (isDivergedState), the run becomes Diverged there, with runProfile()'s message and the
 /// states before it. A run that is not Ok, or has no such sample, is left as it is.

@@ -173,10 +173,12 @@ TEST(ProfileRegistry, SolverSettingsHoldsOnlyTheScenesChoices) {
   const auto [passes, broadPhase] = SolverSettings{};
   EXPECT_EQ(passes, 1);
   EXPECT_EQ(broadPhase, BroadPhaseKind::Grid);
-  const auto [integrator, formulas, mistake] = CoreVariant{};
+  const auto [integrator, formulas, mistake, reading] = CoreVariant{};
   EXPECT_EQ(integrator, Integrator::ExplicitEuler);
   EXPECT_EQ(formulas, FormulaVariant::Corrected);
   EXPECT_EQ(mistake, Mistake::None);
+  EXPECT_EQ(reading.contactPoint, PlaneContactPoint::MeanBehind);
+  EXPECT_EQ(reading.correction, PlanePositionCorrection::Depth);
 }
 
 }  // namespace
