@@ -182,6 +182,7 @@ CLI::App* addVerifyCommand(CLI::App& app, VerifyOptions& o) {
       ->required();
   verify->add_option("--as", o.as, "the scheme your solver implements: core (F4, explicit) or core-symplectic")
       ->capture_default_str();
+  verify->add_flag("--json", o.json, "print one JSON object (docs/verify.md) instead of the text");
   return verify;
 }
 

@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "crosscheck/checks/checks.h"
 #include "crosscheck/cli/verify_checks.h"
+#include "crosscheck/cli/verify_json.h"
 #include "crosscheck/cli/verify_models.h"
 #include "crosscheck/cli/verify_readings.h"
 #include "crosscheck/metrics/metric_registry.h"
@@ -67,6 +69,31 @@ std::vector<GradedCheck> gradeChecks(const SceneFile& file, RunCache& runs, cons
 }
 }  // namespace
 
+namespace {
+// The checks' part of the output: each graded check's block and, for a failed judged one, its hint.
+VerifyCounts printChecks(const SceneFile& file, const std::vector<GradedCheck>& graded, const NearestModel& nearest,
+                         const VerifyOptions& o, std::vector<CheckText>& texts) {
+  const std::string compare = compareStepByStep(o, file.scene.name);
+  VerifyCounts n;
+  for (const GradedCheck& g : graded) {
+    const CheckSpec& c = file.checks[g.index];
+    std::ostringstream block, hint;
+    bool checkFailed = false;
+    if (!g.cannot.empty()) {
+      block << "\ncheck " << g.index + 1 << ": " << c.metric << (c.body.empty() ? "" : " of " + c.body)
+            << ", not graded from a file\n  n/a  " << g.cannot << "\n";
+      ++n.skipped;
+    } else {
+      checkFailed = printCheck(block, g.index, c, g.shows, g.rows, n.skipped);
+      n.judged += g.judges;
+      if (g.judges && checkFailed) ++n.failed, printHint(hint, nearest, c, o.as, compare);
+    }
+    texts.push_back({block.str(), hint.str(), g.judges && checkFailed});
+  }
+  return n;
+}
+}  // namespace
+
 int runVerify(const VerifyOptions& o, std::ostream& out) {
   const ProfileInfo* claimed = findProfile(o.as);
   if (!claimed || !(claimed->uses & kVerifyAs))
@@ -81,41 +108,34 @@ int runVerify(const VerifyOptions& o, std::ostream& out) {
 
   RunCache runs(scene);
   runs.inject(o.as, mine);
-  std::vector<GradedCheck> graded = gradeChecks(file, runs, o.as);
-  requireDigitsFor(o.trajectory, shortColumns, graded, file);
-  out << "verify: " << o.trajectory << " as '" << o.as << "' on scene " << scene.name << " (" << scene.title
-      << "), dt = " << formatNumber(scene.timeStep) << " s, " << scene.stepCount << " steps\n";
-  printShortColumns(out, o.trajectory, shortColumns);
+  VerifyReport v{file, o, gradeChecks(file, runs, o.as)};
+  requireDigitsFor(o.trajectory, shortColumns, v.graded, file);
+  std::ostringstream head, tail;
+  head << "verify: " << o.trajectory << " as '" << o.as << "' on scene " << scene.name << " (" << scene.title
+       << "), dt = " << formatNumber(scene.timeStep) << " s, " << scene.stepCount << " steps\n";
+  printShortColumns(head, o.trajectory, shortColumns);
   // The nearest model of the whole run: the hint for the failures of checks on trajectories; where the course is
   // silent (a polygon on a plane), the reading it runs under judges the run too.
-  const NearestModel nearest = nearestModel(scene, mine, o.as, o.scenesDir);
-  const FollowedReading reading = followedReading(nearest, o.as);
-  printReading(out, reading, o.as);
-  judgeUnderReading(graded, file, reading, o.as);
-  const std::string compare = compareStepByStep(o, scene.name);
-
-  int judged = 0, failed = 0, skipped = 0;
-  for (const GradedCheck& g : graded) {
-    const CheckSpec& c = file.checks[g.index];
-    if (!g.cannot.empty()) {
-      out << "\ncheck " << g.index + 1 << ": " << c.metric << (c.body.empty() ? "" : " of " + c.body)
-          << ", not graded from a file\n  n/a  " << g.cannot << "\n";
-      ++skipped;
-      continue;
-    }
-    const bool checkFailed = printCheck(out, g.index, c, g.shows, g.rows, skipped);
-    if (!g.judges) continue;
-    ++judged;
-    if (!checkFailed) continue;
-    ++failed;
-    printHint(out, nearest, c, o.as, compare);
+  v.nearest = nearestModel(scene, mine, o.as, o.scenesDir);
+  v.reading = followedReading(v.nearest, o.as);
+  printReading(head, v.reading, o.as);
+  judgeUnderReading(v.graded, file, v.reading, o.as);
+  v.counts = printChecks(file, v.graded, v.nearest, o, v.checks);
+  printNearestModels(tail, scene, mine, v.nearest.distances, v.reading.alternative ? v.reading.engine : "");
+  std::ostringstream scheme;
+  v.counts.otherScheme =
+      printScheme(scheme, scene, mine, o.as, shortColumns, v.nearest.distances, v.reading.engine, v.reading.other);
+  v.head = head.str(), v.nearestLine = tail.str(), v.schemeLine = scheme.str();
+  const VerifyCounts& n = v.counts;
+  v.closing = "verify: " + std::to_string(n.judged - n.failed) + " passed, " + std::to_string(n.failed) + " failed, " +
+              std::to_string(n.skipped) + " n/a" + (n.otherScheme ? ", not the claimed scheme" : "") + "\n";
+  if (o.json) writeVerifyJson(out, v);
+  else {
+    out << v.head;
+    for (const CheckText& t : v.checks) out << t.block << t.hint;
+    out << v.nearestLine << v.schemeLine << v.closing;
   }
-  printNearestModels(out, scene, mine, nearest.distances, reading.alternative ? reading.engine : "");
-  const bool otherScheme =
-      printScheme(out, scene, mine, o.as, shortColumns, nearest.distances, reading.engine, reading.other);
-  out << "verify: " << judged - failed << " passed, " << failed << " failed, " << skipped << " n/a"
-      << (otherScheme ? ", not the claimed scheme" : "") << "\n";
-  return failed || otherScheme ? 1 : 0;
+  return v.exitCode();
 }
 
 }  // namespace pba::crosscheck

@@ -17,6 +17,7 @@ struct VerifyOptions {
   /// The profile whose checks judge it: one the registry marks kVerifyAs (core, F4, by default; or core-symplectic).
   std::string as = profilesFor(kVerifyAs).front();
   std::string scenesDir;
+  bool json = false;  ///< one JSON object instead of the text (docs/verify.md, "JSON")
 };
 
 /// A model of what the solver under test may have done: a core profile, or core with a classic mistake.
