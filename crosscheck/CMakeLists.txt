@@ -59,12 +59,13 @@ pba_crosscheck_stage(metrics
   STAGES_PRIVATE oracle
   LIBS_PUBLIC pba_api)
 # Scene files: the format, the loader and its limits, check expressions and their quantities, the suite's files,
-# and a solver's trajectory CSV (verify). The loader evaluates expressions with the scene's physical quantities,
-# which the oracle and the metrics compute: hence those two stages come first.
+# a solver's trajectory CSV (verify), and the resolved scene as JSON for a solver (`crosscheck scene --json`, with
+# its small JSON writer). The loader evaluates expressions with the scene's physical quantities, which the oracle
+# and the metrics compute: hence those two stages come first.
 pba_crosscheck_stage(scene
-  SOURCES expr.cpp expression_fields.cpp input_file.cpp loader.cpp loader_checks.cpp loader_forces.cpp
+  SOURCES expr.cpp expression_fields.cpp input_file.cpp json_writer.cpp loader.cpp loader_checks.cpp loader_forces.cpp
           loader_problems.cpp loader_values.cpp object_names.cpp one_sided_triangles.cpp overlap_and_run_size.cpp quantities.cpp
-          suite.cpp table_reader.cpp trajectory_csv.cpp
+          scene_json.cpp suite.cpp table_reader.cpp trajectory_csv.cpp
   STAGES_PUBLIC metrics profiles
   STAGES_PRIVATE oracle
   LIBS_PUBLIC pba_core ${PBA_TOML})

@@ -28,6 +28,12 @@ std::string RigidWorld::unsupported(const Scene& scene) {
   return {};
 }
 
+double RigidWorld::inertiaAboutG(const Body& b) {
+  PBA_ASSERT(isRigid2D(b));
+  return b.shape == Shape::Box ? rigid2d::boxInertia(b.mass, b.size.x(), b.size.y())
+                               : rigid2d::polygonInertia(outline(b), b.mass);
+}
+
 void RigidWorld::load(const Scene& scene, const SolverSettings& settings, const CoreVariant& variant,
                       const PlaneReading& reading) {
   PBA_ASSERT(unsupported(scene).empty());
@@ -49,8 +55,7 @@ void RigidWorld::load(const Scene& scene, const SolverSettings& settings, const 
     const Body& b = scene.bodies[i];
     PBA_ASSERT(b.mass > 0.0);
     local_[i] = outline(b);
-    double inertia = b.shape == Shape::Box ? rigid2d::boxInertia(b.mass, b.size.x(), b.size.y())  // F19
-                                           : rigid2d::polygonInertia(local_[i], b.mass);
+    double inertia = inertiaAboutG(b);  // F19
     // F19: a deliberate classic mistake kept for `crosscheck verify`: I about a corner (vertex 0), not about G
     // (Huygens' m d² added; a box's m (l² + h²)/12 becomes m (l² + h²)/3).
     if (variant.mistake == Mistake::WrongInertia) inertia += b.mass * local_[i][0].squaredNorm();

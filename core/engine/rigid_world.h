@@ -21,6 +21,9 @@ class RigidWorld {
  public:
   /// Why core cannot run `scene` as a rigid-body scene (empty if it can).
   static std::string unsupported(const Scene& scene);
+  /// F19: the moment of inertia about G of a box (m (l² + h²)/12) or polygon (uniform density) that core uses
+  /// (kg m²); `crosscheck scene --json` prints it, so a solver written elsewhere uses the same number.
+  static double inertiaAboutG(const Body& body);
   void load(const Scene& scene, const SolverSettings& settings, const CoreVariant& variant,
             const PlaneReading& reading = {});
   void step();

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The `crosscheck` command line (docs/cli.md): list, run. Exit codes 0 1 2 3 4.
+// The `crosscheck` command line (docs/cli.md): list, run, scene, bench, verify. Exit codes 0 1 2 3 4.
 // `run -j N` runs each scene in a worker process of its own, N at a time (parallel.h); --in-process runs them here.
 // `run` exits with the first that applies: 4 bad input (nothing run or written); 2 interrupted (SIGINT, SIGTERM or
 // SIGHUP; the report is not written); 3 internal error (an engine crashed: the rows of its run are verdict error;
@@ -22,6 +22,7 @@
 #include "crosscheck/report/report_folder.h"
 #include "crosscheck/run/number_format.h"
 #include "crosscheck/scene/loader.h"
+#include "crosscheck/scene/scene_json.h"
 #include "crosscheck/scene/suite.h"
 #include "crosscheck/workers/parallel.h"
 
@@ -185,12 +186,56 @@ CLI::App* addVerifyCommand(CLI::App& app, VerifyOptions& o) {
   return verify;
 }
 
+/// The arguments of `scene`: one scene, and whether --json was given.
+struct SceneArgs {
+  std::string scene;
+  bool json = false;
+};
+
+CLI::App* addSceneCommand(CLI::App& app, SceneArgs& a) {
+  CLI::App* scene = app.add_subcommand(
+      "scene", "print a scene with every default and material resolved, as JSON for your own solver");
+  scene->add_option("scene", a.scene, "scene name or path to a .toml file")->required();
+  scene->add_flag("--json", a.json, "print the scene as JSON (docs/solver-protocol.md); required");
+  return scene;
+}
+
+// `scene S --json`. JSON is its only form: a human form would be a second format to keep in step, and the scene
+// file is already the human one. Without --json it is bad input, reported with the scene's own problems if any.
+int sceneCommand(const SceneArgs& a, const std::string& scenesDir) {
+  std::vector<std::string> problems;
+  if (!a.json)
+    problems.push_back(
+        "(command line):1:1: --json: is required: 'crosscheck scene' prints a scene only as JSON "
+        "(docs/solver-protocol.md); run 'crosscheck scene " +
+        a.scene + " --json'");
+  std::vector<SceneFile> files;
+  try {
+    files = loadSuite({a.scene}, scenesDir);
+  } catch (const InputError& e) {
+    problems.insert(problems.end(), e.messages().begin(), e.messages().end());
+  }
+  if (!problems.empty()) throw InputError(problems);
+  writeSceneJson(files.front().scene, std::cout);
+  if (!std::cout.flush()) throw std::runtime_error("writing the scene to stdout failed");
+  return 0;
+}
+
+/// "list, run, … and verify": the commands registered with `app`, in their order (the list has one place: main).
+std::string commandNames(CLI::App& app) {
+  const std::vector<CLI::App*> commands = app.get_subcommands([](CLI::App*) { return true; });
+  std::string names;
+  for (std::size_t i = 0; i < commands.size(); ++i)
+    names += (i == 0 ? "" : i + 1 == commands.size() ? " and " : ", ") + commands[i]->get_name();
+  return names;
+}
+
 /// A command line CLI11 refused, as a bad input (exit 4): an unknown command by name, else CLI11's message.
 int badCommandLine(CLI::App& app, const CLI::ParseError& e) {
   const std::vector<std::string> rest = app.remaining();
   if (app.get_subcommands().empty() && !rest.empty() && rest.front().rfind("-", 0) != 0)
-    std::cerr << "(command line):1:1: unknown command '" << rest.front()
-              << "'; the commands are list, run, bench and verify\n";
+    std::cerr << "(command line):1:1: unknown command '" << rest.front() << "'; the commands are " << commandNames(app)
+              << "\n";
   else std::cerr << "(command line):1:1: " << e.what() << "\n";
   std::cerr << "crosscheck: bad input, nothing was run or written\n";
   return 4;
@@ -214,6 +259,8 @@ int main(int argc, char** argv) {
   CLI::App* bench = addBenchCommand(app, benchOptions);
   VerifyOptions verifyOptions;
   CLI::App* verify = addVerifyCommand(app, verifyOptions);
+  SceneArgs sceneArgs;
+  CLI::App* scene = addSceneCommand(app, sceneArgs);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
@@ -226,6 +273,7 @@ int main(int argc, char** argv) {
   try {
     if (*list) return profilesOnly ? listProfiles() : casesOnly ? listCases(scenesDir) : listCommand(scenesDir);
     if (*bench) return runBench(benchOptions);
+    if (*scene) return sceneCommand(sceneArgs, scenesDir);
     if (*verify) {
       verifyOptions.scenesDir = scenesDir;
       return runVerify(verifyOptions, std::cout);

@@ -122,6 +122,23 @@ Shape shapeOf(const std::string& name) {
   return name == "box" ? Shape::Box : Shape::Polygon;
 }
 
+BroadPhaseKind broadPhaseOf(const std::string& name) {
+  return name == "brute_force"       ? BroadPhaseKind::BruteForce
+         : name == "sweep_and_prune" ? BroadPhaseKind::SweepAndPrune
+                                     : BroadPhaseKind::Grid;
+}
+
+ForceFrame frameOf(const std::string& name) { return name == "body" ? ForceFrame::Body : ForceFrame::World; }
+
+/// The name of `list` that `of` maps to `value`: the keyword functions read the lists of names above, not a copy.
+template <typename Enum>
+std::string keywordOf(Enum value, const std::vector<std::string>& list, Enum (*of)(const std::string&)) {
+  for (const std::string& name : list)
+    if (of(name) == value) return name;
+  PBA_ASSERT(false);  // every value of the enum has a name in its list
+  return {};
+}
+
 /// A polygon's vertices: convex, either orientation (turned counter-clockwise), shifted so that their area
 /// centroid is the body's origin: `position` is then the centre of mass G (uniform density).
 void readVertices(const TableReader& r, Body& b) {
@@ -286,9 +303,7 @@ void readCoreTable(const TableReader& r, Scene& s) {
     s.core.collisionPasses = static_cast<int>(*v);
   if (auto v = r.string("broad_phase", false)) {
     if (checkChoice(*v, r.posOfField("broad_phase"), r.keyOf("broad_phase"), kBroadPhases, "broad phase", r.problems()))
-      s.core.broadPhase = *v == "brute_force"       ? BroadPhaseKind::BruteForce
-                          : *v == "sweep_and_prune" ? BroadPhaseKind::SweepAndPrune
-                                                    : BroadPhaseKind::Grid;
+      s.core.broadPhase = broadPhaseOf(*v);
   }
 }
 
@@ -358,8 +373,7 @@ void readPointForce(const TableReader& r, Scene& s, const ObjectNames& names) {
   if (auto v = r.vec2("force", true)) f.force = *v;
   if (auto v = r.vec2("point", false)) f.point = *v;
   if (auto v = r.string("frame", false)) {
-    if (checkChoice(*v, r.posOfField("frame"), r.keyOf("frame"), kFrames, "frame", r.problems()))
-      f.frame = *v == "body" ? ForceFrame::Body : ForceFrame::World;
+    if (checkChoice(*v, r.posOfField("frame"), r.keyOf("frame"), kFrames, "frame", r.problems())) f.frame = frameOf(*v);
   }
   if (auto v = r.number("until", false, detail::kPositive)) f.until = *v;
   s.pointForces.push_back(f);
@@ -438,6 +452,10 @@ std::string joinLines(const std::vector<std::string>& lines) {
   return out;
 }
 }  // namespace
+
+std::string shapeKeyword(Shape shape) { return keywordOf(shape, kShapes, shapeOf); }
+std::string broadPhaseKeyword(BroadPhaseKind kind) { return keywordOf(kind, kBroadPhases, broadPhaseOf); }
+std::string frameKeyword(ForceFrame frame) { return keywordOf(frame, kFrames, frameOf); }
 
 InputError::InputError(std::vector<std::string> messages)
     : std::runtime_error(joinLines(messages)), messages_(std::move(messages)) {}

@@ -19,6 +19,12 @@ class InputError : public std::runtime_error {
   std::vector<std::string> messages_;
 };
 
+/// How a scene file spells a shape, a broad phase and a point force's frame ("sphere", "grid", "world"), from the
+/// loader's own lists of them: `crosscheck scene --json` prints these.
+std::string shapeKeyword(Shape shape);
+std::string broadPhaseKeyword(BroadPhaseKind kind);
+std::string frameKeyword(ForceFrame frame);
+
 /// Parses and validates a scene file; throws InputError listing every problem found.
 SceneFile loadSceneFile(const std::string& path);
 /// Same, from text (`path` only names it in messages).
