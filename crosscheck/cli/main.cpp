@@ -6,8 +6,10 @@
 // or a scene's worker failed otherwise: its rows are check "internal"; the report is written either way; or an
 // exception, and no report); 1 a check failed; 0, or --skip-code's N when no row was judged (every row n/a or info).
 #include <algorithm>
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <thread>
 
@@ -216,8 +218,11 @@ int sceneCommand(const SceneArgs& a, const std::string& scenesDir) {
     problems.insert(problems.end(), e.messages().begin(), e.messages().end());
   }
   if (!problems.empty()) throw InputError(problems);
+  errno = 0;
   writeSceneJson(files.front().scene, std::cout);
-  if (!std::cout.flush()) throw std::runtime_error("writing the scene to stdout failed");
+  if (!std::cout.flush())  // a full disk, a closed stdout: exit 3 with the system's reason, as for the report
+    throw std::runtime_error(std::string("writing the scene to stdout: ") +
+                             (errno != 0 ? std::strerror(errno) : "the write failed"));
   return 0;
 }
 

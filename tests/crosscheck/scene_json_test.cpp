@@ -314,6 +314,31 @@ TEST(SceneJson, BadInputPrintsNothingOnStdout) {
   EXPECT_LT(unknown.err.find(" scene", list), unknown.err.find('\n', list)) << unknown.err;
 }
 
+// Oracle: docs/cli.md: a write that fails is an internal error (exit 3) with the system's reason.
+TEST(SceneJson, AFailedWriteIsAnInternalError) {
+  const Result r = pba::testing::shell(freshDir("scene_json_full"),
+                                       "('" PBA_CROSSCHECK_EXE "' scene bounce_e08 --json >/dev/full; echo exit $?)");
+  EXPECT_NE(r.err.find("internal error: writing the scene to stdout: No space left on device"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.out, "exit 3\n");
+}
+
+// Oracle: docs/scenes.md: a polygon given clockwise and off its centroid is turned counter-clockwise and centred;
+// a square of side 2 and mass 3 has I_G = 3 (2² + 2²)/12 = 2.
+TEST(SceneJson, AClockwisePolygonIsTurnedAndCentred) {
+  const fs::path d = freshDir("scene_json_polygon");
+  std::ofstream(d / "square.toml") << "name = \"square\"\ntitle = \"t\"\nnote = \"n\"\ndimension = 2\ndt = 0.01\n"
+                                      "duration = 0.1\n[[bodies]]\nname = \"sq\"\nshape = \"polygon\"\n"
+                                      "vertices = [[10, 10], [10, 12], [12, 12], [12, 10]]\nmass = 3.0\n"
+                                      "position = [0, 5, 0]\n";
+  const Result r = sceneCommand(d, "square.toml");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json body = json::parse(r.out)["bodies"][0];
+  EXPECT_EQ(body["vertices"], json::parse("[[1.0, -1.0], [1.0, 1.0], [-1.0, 1.0], [-1.0, -1.0]]"));  // reversed
+  EXPECT_NEAR(body["inertia"].get<double>(), 2.0, 1e-15);
+  EXPECT_EQ(body["position"], json::array({0.0, 5.0, 0.0}));
+}
+
 // Oracle: the shortest round-trip form (std::to_chars) reads back bit for bit with strtod, and always looks like a
 // real number.
 TEST(JsonWriter, NumbersReadBackExactly) {
