@@ -278,8 +278,18 @@ void readTriangle(const TableReader& r, Scene& s, ObjectNames& names) {
     t.b = (*v)[1];
     t.c = (*v)[2];
     // The free side is the one the normal (b - a) × (c - a) points to: a degenerate triangle has none.
-    const double area = 0.5 * (t.b - t.a).cross(t.c - t.a).stableNorm();
-    if (!(area >= kMinTriangleArea))
+    const Vec3 twiceArea = (t.b - t.a).cross(t.c - t.a);
+    const double area = 0.5 * twiceArea.stableNorm();
+    // Triangle::normal() divides by the norm through its square: beyond a double (sides of about 1e77 m) it would be
+    // 0 or NaN, a triangle no engine can use and `crosscheck scene --json` cannot print.
+    if (!std::isfinite(twiceArea.squaredNorm()))
+      r.report(
+          "vertices",
+          "too large: the length squared of (b − a) × (c − a), which gives the normal, is beyond a "
+          "double (sides of about 1e77 m and more); found a side of " +
+              formatShortest(std::max({(t.b - t.a).stableNorm(), (t.c - t.b).stableNorm(), (t.a - t.c).stableNorm()})) +
+              " m");
+    else if (!(area >= kMinTriangleArea))
       r.report("vertices", "degenerate triangle: area " + formatShortest(area) +
                                " m² is below 1e-12 m², so it has no normal; the free side is the one (b − a) × "
                                "(c − a) points to, with a, b, c the vertices in order");
@@ -348,13 +358,19 @@ void readMaterial(const TableReader& r, Scene& s, const ObjectNames& names, std:
   s.materials.push_back(m);
 }
 
-void readDamping(const TableReader& r, Scene& s, const ObjectNames& names) {
+/// `total` sums the entries read so far per body.
+void readDamping(const TableReader& r, Scene& s, const ObjectNames& names, std::map<std::string, double>& total) {
   r.rejectUnknown(kDampingKeys);
   LinearDamping d;
   if (auto v = r.string("body", true)) {
     if (checkBody(r, "body", *v, names)) d.body = *v;
   }
   if (auto v = r.number("k", true, detail::kNonNegative)) d.k = *v;
+  // F7 adds a body's entries (Scene::dampingOf): their sum must stay a number too.
+  const double sum = total[d.body] += d.k;
+  if (!std::isfinite(sum))
+    r.report("k", "the damping on '" + d.body + "' adds up to " + formatShortest(sum) +
+                      " N·s/m with its entries before this one, beyond a double");
   s.dampings.push_back(d);
 }
 
@@ -403,7 +419,8 @@ void readScene(const toml::table& root, const std::optional<std::string>& stem, 
   forEachTable(root, "triangles", p, [&](const TableReader& r) { readTriangle(r, s, names); });
   std::map<PairKey, std::string> seen;
   forEachTable(root, "materials", p, [&](const TableReader& r) { readMaterial(r, s, names, seen); });
-  forEachTable(root, "damping", p, [&](const TableReader& r) { readDamping(r, s, names); });
+  std::map<std::string, double> dampingTotal;
+  forEachTable(root, "damping", p, [&](const TableReader& r) { readDamping(r, s, names, dampingTotal); });
   forEachTable(root, "point_forces", p, [&](const TableReader& r) { readPointForce(r, s, names); });
   forEachTable(root, "springs", p, [&](const TableReader& r) { detail::readSpring(r, s, names); });
   forEachTable(root, "attractions", p, [&](const TableReader& r) { detail::readAttraction(r, s, names); });
