@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
 #include <string>
 
 #include "crosscheck/scene/loader.h"
+#include "crosscheck/scene/scene_json.h"
 #include "crosscheck/scene/trajectory_csv.h"
 #include "shell.h"
 
@@ -35,7 +37,11 @@ void readsOrRefuses(const fs::path& file, Read read) {
 TEST(FuzzRegressions, SceneLoaderInputsAreRefusedCleanly) {
   int n = 0;
   for (const fs::directory_entry& e : fs::directory_iterator(PBA_FUZZ_REGRESSIONS_DIR "/scene_loader")) {
-    readsOrRefuses(e.path(), [](const std::string& t) { parseSceneText(t, "fuzz.toml"); });
+    // As fuzz_scene_loader: what loads is also written as `crosscheck scene --json` prints it (finite numbers only).
+    readsOrRefuses(e.path(), [](const std::string& t) {
+      std::ostringstream json;
+      writeSceneJson(parseSceneText(t, "fuzz.toml").scene, json);
+    });
     ++n;
   }
   EXPECT_GE(n, 3);

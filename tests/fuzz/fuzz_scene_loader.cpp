@@ -1,19 +1,21 @@
 // SPDX-License-Identifier: MIT
-// libFuzzer target: the TOML scene loader (parseSceneText). Any input must either load or throw InputError
-// listing its problems; a crash, a hang, a sanitizer report or any other exception is a bug; a bug found is kept in
-// tests/fuzz/regressions/scene_loader/ (tests/fuzz/CMakeLists.txt).
+// libFuzzer target: the TOML scene loader (parseSceneText), and the JSON of what loads (`crosscheck scene --json`).
+// Any input must either load or throw InputError listing its problems; a crash, a hang, a sanitizer report or any
+// other exception is a bug; a bug found is kept in tests/fuzz/regressions/scene_loader/ (tests/fuzz/CMakeLists.txt).
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <map>
+#include <sstream>
 #include <string>
 #include <typeinfo>
 
 #include "core/rigid2d/polygon.h"
 #include "crosscheck/scene/expr.h"
 #include "crosscheck/scene/loader.h"
+#include "crosscheck/scene/scene_json.h"
 
 namespace {
 using namespace pba;
@@ -41,6 +43,13 @@ void touch(const SceneFile& f) {
     }
     for (const Plane& p : s.planes) sink = sink + s.material(b.name, p.name).restitution;
     for (std::size_t j = i + 1; j < n; ++j) sink = sink + s.material(b.name, s.bodies[j].name).restitution;
+  }
+  // What `crosscheck scene --json` prints: every number of a scene that loaded is finite (jsonNumber asserts it).
+  // Bounded like the pairs above: the JSON lists every pair of bodies.
+  if (s.bodies.size() <= 16) {
+    std::ostringstream json;
+    writeSceneJson(s, json);
+    sink = sink + static_cast<double>(json.tellp());
   }
   // Every expression the loader accepted parses again and evaluates with all known quantities defined (the loader
   // rejects unknown names, so eval must not throw).
