@@ -2,7 +2,9 @@
 // The scene as JSON (see scene_json.h); docs/solver-protocol.md documents every key in the order written here.
 #include "crosscheck/scene/scene_json.h"
 
+#include <map>
 #include <string>
+#include <utility>
 
 #include "core/engine/rigid_world.h"
 #include "crosscheck/scene/json_writer.h"
@@ -123,16 +125,39 @@ void writePairForces(JsonWriter& w, const Scene& scene) {
   w.endArray();
 }
 
-void writeContact(JsonWriter& w, const Scene& scene, const std::string& body, const std::string& other,
+/// The scene's [[materials]] entries by pair of names (the smaller name first): a lookup per pair in log time, where
+/// Scene::material searches them all.
+class MaterialIndex {
+ public:
+  explicit MaterialIndex(const Scene& scene) : default_(scene.defaultMaterial) {
+    for (const Material& m : scene.materials) byPair_.emplace(key(m.first, m.second), &m);
+  }
+  /// The material of the pair (a, b) and whether it is the default.
+  const Material& of(const std::string& a, const std::string& b, bool& isDefault) const {
+    const auto found = byPair_.find(key(a, b));
+    isDefault = found == byPair_.end();
+    return isDefault ? default_ : *found->second;
+  }
+
+ private:
+  static std::pair<std::string, std::string> key(const std::string& a, const std::string& b) {
+    return a < b ? std::make_pair(a, b) : std::make_pair(b, a);
+  }
+  const Material& default_;
+  std::map<std::pair<std::string, std::string>, const Material*> byPair_;
+};
+
+void writeContact(JsonWriter& w, const MaterialIndex& materials, const std::string& body, const std::string& other,
                   const char* kind) {
-  const Material& m = scene.material(body, other);
+  bool isDefault = false;
+  const Material& m = materials.of(body, other, isDefault);
   w.beginObject(true);
   w.key("body").value(body);
   w.key("other").value(other);
   w.key("other_kind").value(kind);
   w.key("restitution").value(m.restitution);
   w.key("friction").value(m.friction);
-  w.key("from").value(&m == &scene.defaultMaterial ? "default_material" : "materials");
+  w.key("from").value(isDefault ? "default_material" : "materials");
   w.endObject();
 }
 
@@ -140,16 +165,18 @@ void writeContact(JsonWriter& w, const Scene& scene, const std::string& body, co
 /// (i, j), i < j, by i then j (two particles never meet); then each body against the planes, the static spheres
 /// and the triangles.
 void writeContacts(JsonWriter& w, const Scene& scene) {
+  PBA_ASSERT(contactCount(scene) <= kMaxSceneJsonContacts);  // the command refuses a larger scene as bad input
   const std::vector<Body>& bodies = scene.bodies;
+  const MaterialIndex materials(scene);
   w.key("contacts").beginArray();
   for (std::size_t i = 0; i < bodies.size(); ++i)
     for (std::size_t j = i + 1; j < bodies.size(); ++j)
       if (bodies[i].shape != Shape::Particle || bodies[j].shape != Shape::Particle)
-        writeContact(w, scene, bodies[i].name, bodies[j].name, "body");
+        writeContact(w, materials, bodies[i].name, bodies[j].name, "body");
   for (const Body& b : bodies) {
-    for (const Plane& p : scene.planes) writeContact(w, scene, b.name, p.name, "plane");
-    for (const StaticSphere& s : scene.staticSpheres) writeContact(w, scene, b.name, s.name, "static_sphere");
-    for (const Triangle& t : scene.triangles) writeContact(w, scene, b.name, t.name, "triangle");
+    for (const Plane& p : scene.planes) writeContact(w, materials, b.name, p.name, "plane");
+    for (const StaticSphere& s : scene.staticSpheres) writeContact(w, materials, b.name, s.name, "static_sphere");
+    for (const Triangle& t : scene.triangles) writeContact(w, materials, b.name, t.name, "triangle");
   }
   w.endArray();
 }
@@ -166,6 +193,14 @@ void writeSettings(JsonWriter& w, const Scene& scene) {
 }
 
 }  // namespace
+
+std::size_t contactCount(const Scene& scene) {
+  const std::size_t n = scene.bodies.size();
+  std::size_t particles = 0;
+  for (const Body& b : scene.bodies) particles += b.shape == Shape::Particle;
+  const std::size_t statics = scene.planes.size() + scene.staticSpheres.size() + scene.triangles.size();
+  return n * (n - 1) / 2 - particles * (particles - 1) / 2 + n * statics;  // two particles never meet (0 for 0)
+}
 
 void writeSceneJson(const Scene& scene, std::ostream& out) {
   JsonWriter w(out);

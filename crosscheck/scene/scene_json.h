@@ -2,6 +2,7 @@
 // `crosscheck scene S --json`: a loaded scene with every default and material resolved, in the schema of
 // docs/solver-protocol.md, for a solver written in any language.
 #pragma once
+#include <cstddef>
 #include <ostream>
 
 #include "core/api/scene.h"
@@ -11,6 +12,13 @@ namespace pba::crosscheck {
 /// The schema's version: the "schema_version" key. A change that a reader of the previous version could misread
 /// (a key renamed, removed or given another meaning or unit) increments it; a key added does not.
 inline constexpr int kSceneSchemaVersion = 1;
+
+/// Entries of `contacts` (every pair that can touch) the JSON holds at most. Each is a line of about 130 bytes, and a
+/// dict of a few hundred bytes in a reader such as Python's: 10^6 pairs are 130 MB of text and about 1 GB in such a
+/// reader, eight times the suite's largest (elastic_gas, 500 spheres: 124 750 pairs). A scene with more is refused.
+inline constexpr std::size_t kMaxSceneJsonContacts = 1000000;
+/// The entries `contacts` would have, counted without listing them.
+std::size_t contactCount(const Scene& scene);
 
 /// Writes `scene` as JSON (docs/solver-protocol.md): its keys in a fixed order, numbers that read back exactly, pure
 /// ASCII; the same scene gives the same bytes.

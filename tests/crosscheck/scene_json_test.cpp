@@ -339,6 +339,32 @@ TEST(SceneJson, AClockwisePolygonIsTurnedAndCentred) {
   EXPECT_EQ(body["position"], json::array({0.0, 5.0, 0.0}));
 }
 
+// A scene of `n` spheres in a row, none touching, one step long (within the run-size limit).
+std::string manySpheres(int n) {
+  std::string toml = "name = \"many\"\ntitle = \"t\"\nnote = \"n\"\ndt = 0.01\nduration = 0.01\n";
+  for (int i = 0; i < n; ++i)
+    toml += "[[bodies]]\nname = \"s" + std::to_string(i) + "\"\nshape = \"sphere\"\nradius = 0.1\nmass = 1.0\n" +
+            "position = [" + std::to_string(i) + ", 1, 0]\n";
+  return toml;
+}
+
+// Oracle: scene_json.h: at most 10^6 pairs are listed; 1415 spheres are 1415 * 1414 / 2 = 1000405 pairs, refused
+// with the count before anything is printed, and 1414 (998991 pairs) are printed, each pair once.
+TEST(SceneJson, AtMostAMillionPairs) {
+  const fs::path d = freshDir("scene_json_many");
+  std::ofstream(d / "many.toml") << manySpheres(1415);
+  const Result refused = sceneCommand(d, "many.toml");
+  EXPECT_EQ(refused.code, 4) << refused.err;
+  EXPECT_EQ(refused.out, "");
+  EXPECT_NE(refused.err.find("many.toml:1:1: bodies: 'many' has 1000405 pairs that can touch, more than the 1000000"),
+            std::string::npos)
+      << refused.err;
+  std::ofstream(d / "many.toml") << manySpheres(1414);
+  const Result printed =
+      pba::testing::shell(d, "'" PBA_CROSSCHECK_EXE "' scene many.toml --json | grep -c '\"other_kind\": \"body\"'");
+  EXPECT_EQ(printed.out, "998991\n") << printed.err;
+}
+
 // Oracle: the shortest round-trip form (std::to_chars) reads back bit for bit with strtod, and always looks like a
 // real number.
 TEST(JsonWriter, NumbersReadBackExactly) {
