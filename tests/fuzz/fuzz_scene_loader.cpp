@@ -45,8 +45,8 @@ void touch(const SceneFile& f) {
     for (std::size_t j = i + 1; j < n; ++j) sink = sink + s.material(b.name, s.bodies[j].name).restitution;
   }
   // What `crosscheck scene --json` prints: every number of a scene that loaded is finite (jsonNumber asserts it).
-  // Bounded like the pairs above: the JSON lists every pair of bodies.
-  if (s.bodies.size() <= 16) {
+  // Bounded like the pairs above: the JSON lists every pair that can touch.
+  if (contactCount(s) <= 1000) {
     std::ostringstream json;
     writeSceneJson(s, json);
     sink = sink + static_cast<double>(json.tellp());
