@@ -218,14 +218,9 @@ int sceneCommand(const SceneArgs& a, const std::string& scenesDir) {
     problems.insert(problems.end(), e.messages().begin(), e.messages().end());
   }
   if (!problems.empty()) throw InputError(problems);
-  const SceneFile& file = files.front();
-  const std::size_t pairs = contactCount(file.scene);
-  if (pairs > kMaxSceneJsonContacts)
-    throw InputError({file.path + ":1:1: bodies: '" + file.scene.name + "' has " + std::to_string(pairs) +
-                      " pairs that can touch, more than the " + std::to_string(kMaxSceneJsonContacts) +
-                      " that 'crosscheck scene --json' lists (one entry of contacts each, about 130 bytes)"});
+  requireSceneJsonSize(files.front());
   errno = 0;
-  writeSceneJson(file.scene, std::cout);
+  writeSceneJson(files.front().scene, std::cout);
   if (!std::cout.flush())  // a full disk, a closed stdout: exit 3 with the system's reason, as for the report
     throw std::runtime_error(std::string("writing the scene to stdout: ") +
                              (errno != 0 ? std::strerror(errno) : "the write failed"));

@@ -202,6 +202,14 @@ std::size_t contactCount(const Scene& scene) {
   return n * (n - 1) / 2 - particles * (particles - 1) / 2 + n * statics;  // two particles never meet (0 for 0)
 }
 
+void requireSceneJsonSize(const SceneFile& file) {
+  const std::size_t pairs = contactCount(file.scene);
+  if (pairs > kMaxSceneJsonContacts)
+    throw InputError({file.path + ":1:1: bodies: '" + file.scene.name + "' has " + std::to_string(pairs) +
+                      " pairs that can touch, more than the " + std::to_string(kMaxSceneJsonContacts) +
+                      " that 'crosscheck scene --json' lists (one entry of contacts each, about 130 bytes)"});
+}
+
 void writeSceneJson(const Scene& scene, std::ostream& out) {
   JsonWriter w(out);
   w.beginObject();

@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <ostream>
 
-#include "core/api/scene.h"
+#include "crosscheck/scene/scene_file.h"
 
 namespace pba::crosscheck {
 
@@ -19,6 +19,8 @@ inline constexpr int kSceneSchemaVersion = 1;
 inline constexpr std::size_t kMaxSceneJsonContacts = 1000000;
 /// The entries `contacts` would have, counted without listing them.
 std::size_t contactCount(const Scene& scene);
+/// Throws InputError ("file:1:1: bodies: …", exit 4) when the scene has more than kMaxSceneJsonContacts pairs.
+void requireSceneJsonSize(const SceneFile& file);
 
 /// Writes `scene` as JSON (docs/solver-protocol.md): its keys in a fixed order, numbers that read back exactly, pure
 /// ASCII; the same scene gives the same bytes.
