@@ -13,9 +13,9 @@ namespace pba::crosscheck {
 /// (a key renamed, removed or given another meaning or unit) increments it; a key added does not.
 inline constexpr int kSceneSchemaVersion = 1;
 
-/// Entries of `contacts` (every pair that can touch) the JSON holds at most. Each is a line of about 130 bytes, and a
-/// dict of a few hundred bytes in a reader such as Python's: 10^6 pairs are 130 MB of text and about 1 GB in such a
-/// reader, eight times the suite's largest (elastic_gas, 500 spheres: 124 750 pairs). A scene with more is refused.
+/// Entries of `contacts` (every pair that can touch) the JSON holds at most. Each is a line of about 130 bytes, and
+/// about 680 bytes once Python's json.load holds it (elastic_gas, 500 spheres: 124 750 pairs, 16 MB, 85 MB in Python,
+/// measured): 10^6 pairs, eight times the suite's largest, are 130 MB of text and 700 MB in Python. More is refused.
 inline constexpr std::size_t kMaxSceneJsonContacts = 1000000;
 /// The entries `contacts` would have, counted without listing them.
 std::size_t contactCount(const Scene& scene);
