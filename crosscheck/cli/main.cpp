@@ -219,6 +219,7 @@ int sceneCommand(const SceneArgs& a, const std::string& scenesDir) {
     problems.insert(problems.end(), e.messages().begin(), e.messages().end());
   }
   if (!problems.empty()) throw InputError(problems);
+  requireSceneJsonSize(files.front());
   errno = 0;
   writeSceneJson(files.front().scene, std::cout);
   if (!std::cout.flush())  // a full disk, a closed stdout: exit 3 with the system's reason, as for the report
