@@ -111,6 +111,15 @@ std::vector<ReportedRun> reportedRuns(const Scene& scene, const std::vector<Traj
   return out;
 }
 
+namespace {
+SolverColumnRunner& solverColumnRunner() {
+  static SolverColumnRunner runner;
+  return runner;
+}
+}  // namespace
+
+void setSolverColumnRunner(SolverColumnRunner runner) { solverColumnRunner() = std::move(runner); }
+
 SceneResult runScene(const SceneFile& file, const std::vector<std::string>& engines, const RunWatch* watch) {
   SceneResult r;
   r.file = file;
@@ -125,6 +134,7 @@ SceneResult runScene(const SceneFile& file, const std::vector<std::string>& engi
     std::vector<Row> rows = evaluateCheck(file, i, cache, r.profiles);
     r.rows.insert(r.rows.end(), rows.begin(), rows.end());
   }
+  if (!solverColumns().empty() && solverColumnRunner()) solverColumnRunner()(file, r.profiles, runs, r.rows);
   r.runs = reportedRuns(file.scene, runs);
   return r;
 }

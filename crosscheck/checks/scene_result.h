@@ -2,6 +2,7 @@
 // A scene's result: every selected profile run on it, reduced to what the report shows of each run, then each of
 // its checks (what a worker sends the parent and the report is written from).
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,13 @@ struct SceneResult {
   std::vector<ReportedRun> runs;      ///< same order as profiles
   std::vector<Row> rows;
 };
+
+/// What adds the solver columns (solverColumns() of the profile registry) to a scene: their names to `profiles`, their
+/// runs to `runs` and their rows to `rows`. Set by the command line, which knows how to run and grade a program;
+/// runScene() calls it after the profiles' checks when there is a solver column (a forked worker inherits it).
+using SolverColumnRunner = std::function<void(const SceneFile& file, std::vector<std::string>& profiles,
+                                              std::vector<Trajectory>& runs, std::vector<Row>& rows)>;
+void setSolverColumnRunner(SolverColumnRunner runner);
 
 /// Runs the scene in `engines` (empty: every profile) plus the references its checks need; its engine runs under
 /// `watch` if given (RunWatch). The runs come back as reportedRuns() of them.

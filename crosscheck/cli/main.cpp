@@ -18,6 +18,7 @@
 #include <CLI/CLI.hpp>
 
 #include "crosscheck/cli/bench.h"
+#include "crosscheck/cli/solver_columns.h"
 #include "crosscheck/cli/verify.h"
 #include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/report/report.h"
@@ -123,7 +124,8 @@ struct RunArgs {
   std::vector<std::string> targets, engines;
   std::string out = "reports";
   RunOptions options;
-  int skipCode = 0;  ///< the exit code of a run that judged no row (--skip-code; 0 by default)
+  int skipCode = 0;      ///< the exit code of a run that judged no row (--skip-code; 0 by default)
+  SolverOptions solver;  ///< programs as columns (--solver, --as, --solver-seconds, --sandbox)
 };
 
 /// --skip-code's value: outside crosscheck's own codes 0 to 4 and below the shell's 126 to 255.
@@ -160,6 +162,15 @@ CLI::App* addRunCommand(CLI::App& app, RunArgs& a) {
   run->add_option("--skip-code", a.skipCode,
                   "exit with this code instead of 0 when no row was judged (every row n/a or info; for ctest)")
       ->check(skipCodeValidator());
+  run->add_option("--solver", a.solver.solvers,
+                  "NAME=COMMAND: your solver as a column of the report, run on each scene's JSON (repeatable; "
+                  "docs/solver-protocol.md)");
+  run->add_option("--as", a.solver.as, "the profile whose checks judge the solvers: core or core-symplectic")
+      ->capture_default_str();
+  run->add_option("--solver-seconds", a.solver.limits.wallSeconds, "each solver run's time limit, s")
+      ->check(CLI::Range(0.1, 86400.0))
+      ->capture_default_str();
+  run->add_flag("--sandbox", a.solver.sandbox, "run the solvers in a bubblewrap sandbox (no network, no other file)");
   return run;
 }
 
@@ -285,6 +296,7 @@ int main(int argc, char** argv) {
       verifyOptions.scenesDir = scenesDir;
       return runVerify(verifyOptions, std::cout);
     }
+    configureSolverColumns(runArgs.solver, scenesDir);
     return runCommand(runArgs.targets, runArgs.engines, runArgs.out, scenesDir, runArgs.options, runArgs.skipCode);
   } catch (const InputError& e) {
     for (const std::string& m : e.messages()) std::cerr << m << "\n";

@@ -94,23 +94,14 @@ VerifyCounts printChecks(const SceneFile& file, const std::vector<GradedCheck>& 
 }
 }  // namespace
 
-int runVerify(const VerifyOptions& o, std::ostream& out) {
-  const ProfileInfo* claimed = findProfile(o.as);
-  if (!claimed || !(claimed->uses & kVerifyAs))
-    throw InputError({"(command line):1:1: --as: expected " + verifyChoices() + ", found '" + o.as + "'"});
-  const std::vector<SceneFile> files = loadSuite({o.scene}, o.scenesDir);
-  const SceneFile& file = files.front();
+VerifyReport gradeRun(const SceneFile& file, const Trajectory& mine, const VerifyOptions& o,
+                      const std::vector<ShortColumn>& shortColumns) {
   const Scene& scene = file.scene;
-  requireACheckFor(file, o.as, o.scenesDir);
-  std::vector<ShortColumn> shortColumns;
-  Trajectory mine = readTrajectoryCsv(o.trajectory, scene, o.as, &shortColumns);
-  stopAtDivergence(scene, mine);  // the divergence rule of an engine's run
-
   RunCache runs(scene);
   runs.inject(o.as, mine);
   VerifyReport v{file, o, gradeChecks(file, runs, o.as)};
   requireDigitsFor(o.trajectory, shortColumns, v.graded, file);
-  std::ostringstream head, tail;
+  std::ostringstream head, tail, scheme;
   head << "verify: " << o.trajectory << " as '" << o.as << "' on scene " << scene.name << " (" << scene.title
        << "), dt = " << formatNumber(scene.timeStep) << " s, " << scene.stepCount << " steps\n";
   printShortColumns(head, o.trajectory, shortColumns);
@@ -122,13 +113,26 @@ int runVerify(const VerifyOptions& o, std::ostream& out) {
   judgeUnderReading(v.graded, file, v.reading, o.as);
   v.counts = printChecks(file, v.graded, v.nearest, o, v.checks);
   printNearestModels(tail, scene, mine, v.nearest.distances, v.reading.alternative ? v.reading.engine : "");
-  std::ostringstream scheme;
   v.counts.otherScheme =
       printScheme(scheme, scene, mine, o.as, shortColumns, v.nearest.distances, v.reading.engine, v.reading.other);
   v.head = head.str(), v.nearestLine = tail.str(), v.schemeLine = scheme.str();
   const VerifyCounts& n = v.counts;
   v.closing = "verify: " + std::to_string(n.judged - n.failed) + " passed, " + std::to_string(n.failed) + " failed, " +
               std::to_string(n.skipped) + " n/a" + (n.otherScheme ? ", not the claimed scheme" : "") + "\n";
+  return v;
+}
+
+int runVerify(const VerifyOptions& o, std::ostream& out) {
+  const ProfileInfo* claimed = findProfile(o.as);
+  if (!claimed || !(claimed->uses & kVerifyAs))
+    throw InputError({"(command line):1:1: --as: expected " + verifyChoices() + ", found '" + o.as + "'"});
+  const std::vector<SceneFile> files = loadSuite({o.scene}, o.scenesDir);
+  const SceneFile& file = files.front();
+  requireACheckFor(file, o.as, o.scenesDir);
+  std::vector<ShortColumn> shortColumns;
+  Trajectory mine = readTrajectoryCsv(o.trajectory, file.scene, o.as, &shortColumns);
+  stopAtDivergence(file.scene, mine);  // the divergence rule of an engine's run
+  const VerifyReport v = gradeRun(file, mine, o, shortColumns);
   if (o.json) writeVerifyJson(out, v);
   else {
     out << v.head;

@@ -37,6 +37,12 @@ struct VerifyReport {
   int exitCode() const { return counts.failed || counts.otherScheme ? 1 : 0; }
 };
 
+/// verify's grading of `mine` (read from a CSV or from a solver's stdout, `o.trajectory` naming it) on `file` as
+/// `o.as`: the checks' rows, judged again under the reading the run follows, and every section of the output, nothing
+/// printed. Throws InputError (exit 4) when the run's digits cannot support a judged check (requireDigitsFor).
+VerifyReport gradeRun(const SceneFile& file, const Trajectory& mine, const VerifyOptions& o,
+                      const std::vector<ShortColumn>& shortColumns);
+
 /// `verify --json`: one JSON object (schema in docs/verify.md), the numbers as numbers (null when not measured), the
 /// prose (hints, the reading and scheme lines) as the text output words it.
 void writeVerifyJson(std::ostream& out, const VerifyReport& v);

@@ -229,6 +229,37 @@ std::vector<std::string> profilesFor(ProfileUse use) {
   return out;
 }
 
+namespace {
+std::vector<SolverColumn>& solverTable() {
+  static std::vector<SolverColumn> solvers;
+  return solvers;
+}
+}  // namespace
+
+void setSolverColumns(std::vector<SolverColumn> solvers) { solverTable() = std::move(solvers); }
+const std::vector<SolverColumn>& solverColumns() { return solverTable(); }
+
+const SolverColumn* findSolverColumn(const std::string& name) {
+  for (const SolverColumn& s : solverTable())
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+std::vector<std::string> reportColumns() {
+  std::vector<std::string> columns = profileNames();
+  for (const SolverColumn& s : solverTable()) columns.push_back(s.name);
+  return columns;
+}
+
+std::string columnDescription(const std::string& name) {
+  if (const SolverColumn* s = findSolverColumn(name))
+    return "a solver run as `" + s->command +
+           "` on each scene's JSON (docs/solver-protocol.md), judged by the checks "
+           "of " +
+           s->as;
+  return profileInfo(name).description;
+}
+
 std::unique_ptr<Engine> makeCoreEngine(const std::string& name, const CoreVariant& variant) {
   return std::make_unique<CoreEngine>(name, variant);
 }

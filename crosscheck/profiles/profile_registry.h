@@ -67,6 +67,22 @@ std::vector<std::string> profilesFor(ProfileUse use);
 bool profileBuilt(const std::string& name);
 /// A fresh engine for the profile (any of profileTable()), or nullptr if unknown or not built.
 std::unique_ptr<Engine> makeEngine(const std::string& name);
+/// A program given on the command line as a report column (`crosscheck run --solver NAME=CMD --as P`,
+/// docs/solver-protocol.md): run once per scene, its trajectory judged by the checks of profile `as`.
+struct SolverColumn {
+  std::string name;     ///< the column's name: letters, digits, '-', '_' and '.', no profile's
+  std::string command;  ///< a shell command line, given the scene's JSON file as its argument
+  std::string as;       ///< the profile whose checks judge it (one marked kVerifyAs)
+};
+/// Sets the solver columns of this process's runs (before any scene runs; a forked worker inherits them).
+void setSolverColumns(std::vector<SolverColumn> solvers);
+const std::vector<SolverColumn>& solverColumns();
+const SolverColumn* findSolverColumn(const std::string& name);
+/// The report's columns: profileNames() in report order, then the solver columns.
+std::vector<std::string> reportColumns();
+/// What a column is: a profile's description, or a solver's command and the profile that judges it.
+std::string columnDescription(const std::string& name);
+
 /// A fresh core engine called `name` with any variant, one of the registry or not (a hint model under another
 /// reading, for `crosscheck verify`).
 std::unique_ptr<Engine> makeCoreEngine(const std::string& name, const CoreVariant& variant);

@@ -226,8 +226,8 @@ std::string profilesHtml(const std::vector<SceneResult>& results) {
       "<th>what it is</th><th>settings</th></tr></thead><tbody>\n";
   for (const auto& [p, settings] : profileSettings(results)) {
     s += "<tr><td><span class=\"swatch\" style=\"background:" + std::string(profileColour(p)) + "\"></span><code>" +
-         esc(p) + "</code></td><td>" + esc(profileInfo(p).description) +
-         "</td><td><details><summary>settings</summary>" + esc(settings) + "</details></td></tr>\n";
+         esc(p) + "</code></td><td>" + esc(columnDescription(p)) + "</td><td><details><summary>settings</summary>" +
+         esc(settings) + "</details></td></tr>\n";
   }
   return s + "</tbody></table></section>\n";
 }
@@ -345,7 +345,7 @@ std::string checkHtml(const SceneResult& r, std::size_t i) {
          esc(w.verdict == Verdict::Fail ? std::string("FAIL") : verdictText(w.verdict)) + "</td></tr>\n";
     if (!w.note.empty()) notes.insert(w.engine + ": " + w.note);
     if (w.verdict == Verdict::Info)
-      notes.insert(w.engine + " is informational, not judged: " + profileInfo(w.engine).description + ".");
+      notes.insert(w.engine + " is informational, not judged: " + columnDescription(w.engine) + ".");
   }
   s += "</tbody></table></div>\n";
   if (!notes.empty()) {

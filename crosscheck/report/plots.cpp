@@ -74,7 +74,7 @@ const char* kDashes[] = {"", "6 3", "2 2", "8 3 2 3"};
 
 // The same colour and dash for a profile in every plot: its place in the catalog.
 std::size_t styleIndex(const std::string& profile) {
-  const std::vector<std::string>& names = profileNames();
+  const std::vector<std::string> names = reportColumns();
   return static_cast<std::size_t>(std::find(names.begin(), names.end(), profile) - names.begin());
 }
 

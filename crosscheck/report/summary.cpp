@@ -44,7 +44,7 @@ std::string header(const std::vector<SceneResult>& results) {
        " skipped` (counted per check and profile; `info` rows are reported, not judged).\n\n";
   s += "## Profiles and their settings\n\n| profile | what it is | settings |\n|---|---|---|\n";
   for (const auto& [p, settings] : profileSettings(results))
-    s += "| `" + p + "` | " + md(profileInfo(p).description) + " | " + md(settings) + " |\n";
+    s += "| `" + p + "` | " + md(columnDescription(p)) + " | " + md(settings) + " |\n";
   return s;
 }
 
@@ -141,7 +141,7 @@ std::vector<std::pair<std::string, std::string>> profileSettings(const std::vect
     for (const ReportedRun& tr : r.runs)
       if (!tr.settings.empty()) settings.emplace(tr.profile, tr.settings);
   std::vector<std::pair<std::string, std::string>> out;
-  for (const std::string& p : profileNames()) {
+  for (const std::string& p : reportColumns()) {
     if (settings.count(p)) out.emplace_back(p, settings[p]);
     else if (!profileBuilt(p)) out.emplace_back(p, "not built");
   }
@@ -152,7 +152,7 @@ std::vector<std::string> shownProfiles(const std::vector<SceneResult>& results) 
   std::set<std::string> shown;
   for (const SceneResult& r : results) shown.insert(r.profiles.begin(), r.profiles.end());
   std::vector<std::string> ordered;
-  for (const std::string& p : profileNames())
+  for (const std::string& p : reportColumns())
     if (shown.count(p)) ordered.push_back(p);
   return ordered;
 }
@@ -203,7 +203,7 @@ std::string checkSection(const SceneResult& r, std::size_t i) {
   for (const std::string& n : notes) s += "\n- " + md(n);
   for (const std::string& p : infos) {
     s += "\n- `" + p + "` is informational, not judged." + largestDeparture(r, i, p) +
-         " Why it differs: " + md(profileInfo(p).description) + ".";
+         " Why it differs: " + md(columnDescription(p)) + ".";
   }
   return s + "\n";
 }

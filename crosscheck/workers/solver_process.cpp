@@ -73,8 +73,8 @@ std::vector<std::string> commandLine(const SolverCommand& c, const std::string& 
 }
 
 // In the child, after fork(): limits, pipes, folder, exec. Never returns.
-[[noreturn]] void execSolver(const std::vector<std::string>& argv, const std::string& dir, int out, int err,
-                             const SolverLimits& limits) {
+[[noreturn]] void execSolver(const std::vector<std::string>& argv, const std::string& dir, const std::string& input,
+                             int out, int err, const SolverLimits& limits) {
   ::setpgid(0, 0);  // its own process group: killed together
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   const rlimit memory{limits.memoryBytes, limits.memoryBytes}, noCore{0, 0};
@@ -82,8 +82,8 @@ std::vector<std::string> commandLine(const SolverCommand& c, const std::string& 
   ::setrlimit(RLIMIT_CORE, &noCore);
   ::dup2(out, STDOUT_FILENO);
   ::dup2(err, STDERR_FILENO);
-  const int devNull = ::open("/dev/null", O_RDONLY);
-  if (devNull >= 0) ::dup2(devNull, STDIN_FILENO);
+  const int in = ::open(input.c_str(), O_RDONLY);  // the input on stdin too
+  if (in >= 0) ::dup2(in, STDIN_FILENO);
   if (::chdir(dir.c_str()) != 0) ::_exit(127);
   std::vector<char*> args;
   for (const std::string& s : argv) args.push_back(const_cast<char*>(s.c_str()));
@@ -195,10 +195,12 @@ SolverOutcome runSolver(const SolverCommand& command, const std::string& inputNa
   int out[2], err[2];
   if (::pipe2(out, O_CLOEXEC) != 0) return fs::remove_all(dir), o;
   if (::pipe2(err, O_CLOEXEC) != 0) return ::close(out[0]), ::close(out[1]), fs::remove_all(dir), o;
-  const std::vector<std::string> argv = commandLine(command, dir, inputName);
-  const Clock::time_point start = Clock::now();
+  const std::vector<std::string> argv = commandLine(command, dir, (fs::path(dir) / inputName).string());
+  const Clock::time_point started = Clock::now();
   const pid_t pid = ::fork();
-  if (pid == 0) execSolver(argv, dir, out[1], err[1], limits);
+  const std::string inputPath = (fs::path(dir) / inputName).string();
+  const std::string start = command.sandbox || command.workingDir.empty() ? dir : command.workingDir;
+  if (pid == 0) execSolver(argv, start, inputPath, out[1], err[1], limits);
   ::close(out[1]);
   ::close(err[1]);
   if (pid > 0) {
@@ -206,7 +208,7 @@ SolverOutcome runSolver(const SolverCommand& command, const std::string& inputNa
     const SolverStatus s = o.status;  // the ones that return before the child is reaped
     if (s == SolverStatus::TimedOut || s == SolverStatus::OutputTooLarge || s == SolverStatus::NotStarted) stop(pid);
   }
-  o.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  o.seconds = std::chrono::duration<double>(Clock::now() - started).count();
   ::close(out[0]);
   ::close(err[0]);
   std::error_code ec;

@@ -20,10 +20,13 @@ struct SolverLimits {
 
 /// How to run it.
 struct SolverCommand {
-  std::string command;  ///< a shell command line (/bin/sh -c), given the input file's name as its one argument
+  std::string command;  ///< a shell command line (/bin/sh -c), given the input file's path as its one argument and
+                        ///< on its standard input
   bool sandbox = true;  ///< in bubblewrap (kBubblewrap): refused, not run, when it is missing
   /// Folders the sandbox shows read-only at their own path (a submission's folder); the system folders always are.
   std::vector<std::string> readOnly;
+  /// Where it starts outside a sandbox ("": its own temporary folder, as in a sandbox always).
+  std::string workingDir = {};
 };
 
 /// The documented exit code of a solver that does not support a scene (docs/solver-protocol.md).

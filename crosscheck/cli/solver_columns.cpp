@@ -1,0 +1,136 @@
+// SPDX-License-Identifier: MIT
+// A program as a report column (see solver_columns.h).
+#include "crosscheck/cli/solver_columns.h"
+
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include "crosscheck/checks/scene_result.h"
+#include "crosscheck/cli/verify_checks.h"
+#include "crosscheck/cli/verify_json.h"
+#include "crosscheck/profiles/profile_registry.h"
+#include "crosscheck/scene/loader.h"
+#include "crosscheck/scene/scene_json.h"
+#include "crosscheck/scene/trajectory_csv.h"
+
+namespace pba::crosscheck {
+namespace {
+
+[[noreturn]] void bad(const std::string& option, const std::string& message) {
+  throw InputError({"(command line):1:1: " + option + ": " + message});
+}
+
+// NAME=CMD, checked: a name a file may carry (trajectories/<scene>/<name>.csv) and no profile's or model's.
+SolverColumn parseSolver(const std::string& spec, const std::string& as, const std::set<std::string>& taken) {
+  const std::size_t eq = spec.find('=');
+  if (eq == std::string::npos) bad("--solver", "expected NAME=COMMAND, found '" + spec + "'");
+  const std::string name = spec.substr(0, eq), command = spec.substr(eq + 1);
+  if (name.empty() || name.size() > 64 || name.front() == '.' ||
+      name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") != std::string::npos)
+    bad("--solver", "the name '" + name +
+                        "' must be 1 to 64 letters, digits, '.', '_' or '-', not starting with '.' (it names files)");
+  if (findProfile(name)) bad("--solver", "the name '" + name + "' is a profile's; choose another");
+  if (taken.count(name)) bad("--solver", "the name '" + name + "' is given twice");
+  if (command.find_first_not_of(" \t") == std::string::npos) bad("--solver", "the command of '" + name + "' is empty");
+  return {name, command, as};
+}
+
+// The solver's run of the scene as a trajectory: its CSV, or why there is none (n/a: unsupported; else an error).
+Trajectory solverRun(const SceneFile& file, const SolverColumn& s, const SolverOptions& o,
+                     std::vector<ShortColumn>& shortColumns) {
+  std::ostringstream json;
+  writeSceneJson(file.scene, json);
+  SolverCommand command{s.command, o.sandbox, {}, ""};
+  if (!o.sandbox) command.workingDir = std::filesystem::current_path().string();  // your own program, from here
+  const SolverOutcome out = runSolver(command, "scene.json", json.str(), o.limits);
+  Trajectory t;
+  if (out.status == SolverStatus::Ok) {
+    try {
+      t = parseTrajectoryCsv(out.out, s.name + "'s output on " + file.scene.name, file.scene, s.as, &shortColumns);
+      stopAtDivergence(file.scene, t);
+    } catch (const InputError& e) {
+      t.status = RunStatus::Error, t.message = "its output is not a trajectory: " + e.messages().front();
+    }
+  } else {
+    t.status = out.status == SolverStatus::Unsupported ? RunStatus::NotApplicable : RunStatus::Error;
+    t.message = out.reason();
+  }
+  t.profile = s.name, t.dt = file.scene.timeStep, t.bodyCount = file.scene.bodies.size();
+  t.settings = "command: " + s.command + "; judged as " + s.as + (o.sandbox ? "; in a sandbox" : "");
+  return t;
+}
+
+// verify's hint lines as one line of a row's note.
+std::string oneLine(const std::string& hint) {
+  std::string s;
+  std::istringstream lines(hint);
+  for (std::string line; std::getline(lines, line);) {
+    line.erase(0, line.find_first_not_of(' '));
+    if (!line.empty()) s += (s.empty() ? "" : "; ") + line;
+  }
+  return s;
+}
+
+// Rows of a run verify cannot grade (it did not run, or its digits cannot decide a check): one per check of `as`.
+std::vector<Row> ungradedRows(const SceneFile& file, const SolverColumn& s, const Trajectory& t) {
+  RunCache runs(file.scene);
+  runs.inject(s.as, t);
+  std::vector<Row> rows;
+  for (std::size_t i = 0; i < file.checks.size(); ++i)
+    for (Row r : evaluateCheck(file, i, runs, {s.as})) rows.push_back(r);
+  return rows;
+}
+
+// The rows of one solver's run, graded as verify grades a file, each failed row with verify's hint.
+std::vector<Row> solverRows(const SceneFile& file, const SolverColumn& s, Trajectory t,
+                            const std::vector<ShortColumn>& shortColumns, const std::string& scenesDir) {
+  if (!t.ok()) return ungradedRows(file, s, t);
+  const VerifyOptions vo{file.scene.name, s.name + "'s output", s.as, scenesDir};
+  try {
+    const VerifyReport v = gradeRun(file, t, vo, shortColumns);
+    std::vector<Row> rows;
+    for (std::size_t k = 0; k < v.graded.size(); ++k) {
+      if (!v.graded[k].cannot.empty()) continue;  // a check no file can pass: not this solver's row
+      for (Row r : v.graded[k].rows) {
+        if (isFailure(r.verdict) && !v.checks[k].hint.empty())
+          r.note += (r.note.empty() ? "" : "; ") + oneLine(v.checks[k].hint);
+        rows.push_back(r);
+      }
+    }
+    return rows;
+  } catch (const InputError& e) {  // its digits cannot decide a judged check
+    t.status = RunStatus::Error, t.message = e.messages().front();
+    return ungradedRows(file, s, t);
+  }
+}
+}  // namespace
+
+void configureSolverColumns(const SolverOptions& o, const std::string& scenesDir) {
+  if (o.solvers.empty()) return;
+  const ProfileInfo* as = findProfile(o.as);
+  if (!as || !(as->uses & kVerifyAs)) bad("--as", "expected core or core-symplectic, found '" + o.as + "'");
+  if (o.sandbox && !sandboxAvailable())
+    bad("--sandbox", std::string(kBubblewrap) +
+                         " is missing or cannot make a sandbox here (Debian's package "
+                         "bubblewrap; scripts/setup installs it)");
+  std::vector<SolverColumn> columns;
+  std::set<std::string> taken;
+  for (const std::string& spec : o.solvers) {
+    columns.push_back(parseSolver(spec, o.as, taken));
+    taken.insert(columns.back().name);
+  }
+  setSolverColumns(columns);
+  setSolverColumnRunner([o, scenesDir](const SceneFile& file, std::vector<std::string>& profiles,
+                                       std::vector<Trajectory>& runs, std::vector<Row>& rows) {
+    for (const SolverColumn& s : solverColumns()) {
+      std::vector<ShortColumn> shortColumns;
+      Trajectory t = solverRun(file, s, o, shortColumns);
+      for (Row r : solverRows(file, s, t, shortColumns, scenesDir)) rows.push_back((r.engine = s.name, r));
+      profiles.push_back(s.name);
+      runs.push_back(std::move(t));
+    }
+  });
+}
+
+}  // namespace pba::crosscheck

@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: MIT
+// `crosscheck run --solver NAME=CMD [--as P]` (docs/solver-protocol.md): a program as a column of the whole report,
+// run once per scene on the scene's JSON, its CSV judged by the checks of profile P as `crosscheck verify` judges a
+// file (the same rows, readings and hints). A crash, a hang, garbage or a scene it does not support costs its own
+// rows of that scene only.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "crosscheck/workers/solver_process.h"
+
+namespace pba::crosscheck {
+
+/// The command line's solver options.
+struct SolverOptions {
+  std::vector<std::string> solvers;  ///< NAME=CMD, each a column
+  std::string as = "core";           ///< the profile whose checks judge them
+  SolverLimits limits;
+  bool sandbox = false;  ///< run them in bubblewrap (a solver you did not write; `run` trusts yours by default)
+};
+
+/// Checks the options (InputError, exit 4, on a bad name, a duplicate, an empty command, a profile that is not one
+/// verify grades as, a sandbox asked for and missing), then sets the registry's solver columns and the runner that
+/// runs and grades them in every scene. `scenesDir` is the suite the hints name scenes of.
+void configureSolverColumns(const SolverOptions& options, const std::string& scenesDir);
+
+}  // namespace pba::crosscheck
