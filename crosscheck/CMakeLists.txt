@@ -83,7 +83,7 @@ pba_crosscheck_stage(checks
   STAGES_PRIVATE oracle metrics scene)
 # Workers: a suite's scenes in worker processes, their results sent back to the parent as CBOR.
 pba_crosscheck_stage(workers
-  SOURCES parallel.cpp result_message.cpp
+  SOURCES parallel.cpp result_message.cpp shard.cpp
   STAGES_PUBLIC checks
   STAGES_PRIVATE scene
   LIBS_PRIVATE nlohmann_json::nlohmann_json)
@@ -106,7 +106,7 @@ target_sources(pba_cc_report PRIVATE ${PBA_ASSETS_HEADER})
 target_include_directories(pba_cc_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # The commands: run (main.cpp), bench, verify; the executable is `crosscheck`.
 pba_crosscheck_stage(cli
-  SOURCES bench.cpp verify.cpp verify_checks.cpp verify_models.cpp verify_readings.cpp
+  SOURCES bench.cpp merge.cpp run_end.cpp verify.cpp verify_checks.cpp verify_models.cpp verify_readings.cpp
   STAGES_PUBLIC report workers checks run scene
   STAGES_PRIVATE metrics
   LIBS_PUBLIC pba_core)

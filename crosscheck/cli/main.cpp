@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The `crosscheck` command line (docs/cli.md): list, run. Exit codes 0 1 2 3 4.
+// The `crosscheck` command line (docs/cli.md): list, run, merge, bench, verify. Exit codes 0 1 2 3 4.
 // `run -j N` runs each scene in a worker process of its own, N at a time (parallel.h); --in-process runs them here.
 // `run` exits with the first that applies: 4 bad input (nothing run or written); 2 interrupted (SIGINT, SIGTERM or
 // SIGHUP; the report is not written); 3 internal error (an engine crashed: the rows of its run are verdict error;
@@ -9,6 +9,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include <unistd.h>
@@ -16,6 +17,8 @@
 #include <CLI/CLI.hpp>
 
 #include "crosscheck/cli/bench.h"
+#include "crosscheck/cli/merge.h"
+#include "crosscheck/cli/run_end.h"
 #include "crosscheck/cli/verify.h"
 #include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/report/report.h"
@@ -73,24 +76,18 @@ int listCommand(const std::string& scenesDir) {
   return 0;
 }
 
-void printFailures(const SceneResult& r) {
-  for (const Row& w : r.rows) {
-    if (!isFailure(w.verdict)) continue;
-    std::cout << verdictText(w.verdict) << ": " << w.scene << " " << w.engine << " " << w.check << " " << w.quantity
-              << " measured=" << formatNumber(w.measured) << " reference=" << formatNumber(w.reference)
-              << " tolerance=" << formatNumber(w.tolerance) << (w.note.empty() ? "" : " (" + w.note + ")") << "\n";
-  }
-}
-
 int runCommand(const std::vector<std::string>& targets, const std::vector<std::string>& engines, const std::string& out,
-               const std::string& scenesDir, RunOptions opt, int skipCode) {
+               const std::string& scenesDir, RunOptions opt, int skipCode,
+               const std::optional<std::string>& shardText) {
+  const std::optional<ShardSpec> shard = shardText ? std::optional<ShardSpec>(parseShard(*shardText)) : std::nullopt;
   checkOutputFolder(out);
   for (const std::string& e : engines) {
     const auto& names = profileNames();
     if (std::find(names.begin(), names.end(), e) == names.end())
       throw InputError({"(command line):1:1: --engine: unknown profile '" + e + "'; run `crosscheck list`"});
   }
-  const std::vector<SceneFile> files = loadSuite(targets, scenesDir);  // all input errors before any run
+  const std::vector<SceneFile> selection = loadSuite(targets, scenesDir);  // all input errors before any run
+  const std::vector<SceneFile> files = shard ? shardScenes(selection, *shard) : selection;
   removeLeftovers(out);
   Progress progress(stderr, ::isatty(2) != 0);
   opt.interrupted = &gInterrupted;
@@ -103,16 +100,10 @@ int runCommand(const std::vector<std::string>& targets, const std::vector<std::s
     std::cout << "crosscheck: interrupted; the previous report in " << out << " was left as it was\n";
     return 2;
   }
-  writeReport(results, out);
-  const Tally t = tally(results);
-  if (outcome.internalErrors) {
-    std::cerr << "crosscheck: internal error in " << outcome.internalErrors << " scene(s): an engine crashed or a"
-              << " worker failed; the rows it cost are verdict error, with the reason\n";
-  }
-  std::cout << "crosscheck: " << t.passed << " passed, " << t.failed << " failed, " << t.skipped << " skipped\n";
-  if (outcome.internalErrors) return 3;
-  if (t.failed) return 1;
-  return t.passed == 0 ? skipCode : 0;  // nothing judged: every row n/a or info (skipCode is 0 unless --skip-code)
+  writeReport(results, out,
+              shard ? shardFiles({*shard, selection, engines, skipCode}, results, outcome.internalErrors)
+                    : std::vector<ExtraFile>{});
+  return closeRun(results, outcome.internalErrors, skipCode);
 }
 
 /// The arguments of `run`: the scenes, the profiles, the report folder and how the cases run.
@@ -120,7 +111,8 @@ struct RunArgs {
   std::vector<std::string> targets, engines;
   std::string out = "reports";
   RunOptions options;
-  int skipCode = 0;  ///< the exit code of a run that judged no row (--skip-code; 0 by default)
+  int skipCode = 0;                  ///< the exit code of a run that judged no row (--skip-code; 0 by default)
+  std::optional<std::string> shard;  ///< --shard K/N, as given
 };
 
 /// --skip-code's value: outside crosscheck's own codes 0 to 4 and below the shell's 126 to 255.
@@ -157,6 +149,7 @@ CLI::App* addRunCommand(CLI::App& app, RunArgs& a) {
   run->add_option("--skip-code", a.skipCode,
                   "exit with this code instead of 0 when no row was judged (every row n/a or info; for ctest)")
       ->check(skipCodeValidator());
+  run->add_option("--shard", a.shard, "run only shard K of N of the scenes (K/N), for `crosscheck merge`");
   return run;
 }
 
@@ -185,12 +178,19 @@ CLI::App* addVerifyCommand(CLI::App& app, VerifyOptions& o) {
   return verify;
 }
 
+CLI::App* addMergeCommand(CLI::App& app, MergeArgs& a) {
+  CLI::App* merge = app.add_subcommand("merge", "combine the report folders of `run --shard K/N` into one report");
+  merge->add_option("shards", a.shards, "the shards' report folders, every shard once")->required();
+  merge->add_option("--out", a.out, "report folder")->capture_default_str();
+  return merge;
+}
+
 /// A command line CLI11 refused, as a bad input (exit 4): an unknown command by name, else CLI11's message.
 int badCommandLine(CLI::App& app, const CLI::ParseError& e) {
   const std::vector<std::string> rest = app.remaining();
   if (app.get_subcommands().empty() && !rest.empty() && rest.front().rfind("-", 0) != 0)
     std::cerr << "(command line):1:1: unknown command '" << rest.front()
-              << "'; the commands are list, run, bench and verify\n";
+              << "'; the commands are list, run, merge, bench and verify\n";
   else std::cerr << "(command line):1:1: " << e.what() << "\n";
   std::cerr << "crosscheck: bad input, nothing was run or written\n";
   return 4;
@@ -214,6 +214,8 @@ int main(int argc, char** argv) {
   CLI::App* bench = addBenchCommand(app, benchOptions);
   VerifyOptions verifyOptions;
   CLI::App* verify = addVerifyCommand(app, verifyOptions);
+  MergeArgs mergeArgs;
+  CLI::App* merge = addMergeCommand(app, mergeArgs);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
@@ -230,7 +232,9 @@ int main(int argc, char** argv) {
       verifyOptions.scenesDir = scenesDir;
       return runVerify(verifyOptions, std::cout);
     }
-    return runCommand(runArgs.targets, runArgs.engines, runArgs.out, scenesDir, runArgs.options, runArgs.skipCode);
+    if (*merge) return runMerge(mergeArgs);
+    return runCommand(runArgs.targets, runArgs.engines, runArgs.out, scenesDir, runArgs.options, runArgs.skipCode,
+                      runArgs.shard);
   } catch (const InputError& e) {
     for (const std::string& m : e.messages()) std::cerr << m << "\n";
     std::cerr << "crosscheck: bad input, nothing was run or written\n";

@@ -146,8 +146,10 @@ Tally tally(const std::vector<SceneResult>& results) {
   return t;
 }
 
-void writeReport(const std::vector<SceneResult>& results, const std::string& outDir) {
+void writeReport(const std::vector<SceneResult>& results, const std::string& outDir,
+                 const std::vector<ExtraFile>& extra) {
   StagedReport staged(outDir);
+  for (const ExtraFile& f : extra) staged.write(f.path, f.bytes);
   staged.write("checks.csv", checksCsv(results));
   staged.write("results.json", resultsJson(results).dump(1) + "\n");
   staged.write("summary.md", summaryMarkdown(results));

@@ -213,6 +213,12 @@ std::string reportMarkerText(const std::set<std::string>& files) {
   return s;
 }
 
+std::optional<std::set<std::string>> reportFolderFiles(const std::string& folder) {
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) return std::nullopt;
+  return readMarker(folder);
+}
+
 OutputFolder inspectOutputFolder(const std::string& out) {
   OutputFolder f;
   f.target = targetOf(out);

@@ -3,6 +3,7 @@
 // leftovers of dead runs. The design (the marker, what is replaced, what is never touched) is at the top of report.cpp.
 #pragma once
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -21,6 +22,11 @@ extern const char* const kMutantsFile;
 extern const char* const kReportMarker;
 /// The marker's text for these files (relative paths): a header line, then one path a line, sorted.
 std::string reportMarkerText(const std::set<std::string>& files);
+
+/// The files crosscheck wrote in `folder` as its marker lists them (the marker excepted), or nothing when `folder`
+/// is not a report folder crosscheck wrote: not a folder, no marker, or a marker it did not write (a link, too
+/// large, another text). For reading a report (merge's shards); nothing is checked for writing.
+std::optional<std::set<std::string>> reportFolderFiles(const std::string& folder);
 
 /// What `--out` names, as found (links are never followed).
 struct OutputFolder {

@@ -418,6 +418,13 @@ SceneFile parseScene(const std::string& text, const std::string& path, const std
   return out;
 }
 
+std::string joinLines(const std::vector<std::string>& lines) {
+  std::string out;
+  for (const std::string& l : lines) out += (out.empty() ? "" : "\n") + l;
+  return out;
+}
+}  // namespace
+
 // Bytes a scene file may have: the largest of the suite (500 spheres) is 60 kB; 16 MiB holds 10^5 bodies, whose
 // runs would already reach the run-size limit (checkRunSize) at a few hundred steps.
 constexpr std::uintmax_t kMaxSceneBytes = 16u << 20;
@@ -431,13 +438,6 @@ std::string readSceneText(const std::string& path) {
   if (!f.problem.empty()) throw InputError({path + ":1:1: (file): cannot read: " + f.problem});
   return std::move(f.text);
 }
-
-std::string joinLines(const std::vector<std::string>& lines) {
-  std::string out;
-  for (const std::string& l : lines) out += (out.empty() ? "" : "\n") + l;
-  return out;
-}
-}  // namespace
 
 InputError::InputError(std::vector<std::string> messages)
     : std::runtime_error(joinLines(messages)), messages_(std::move(messages)) {}

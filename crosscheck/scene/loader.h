@@ -19,6 +19,9 @@ class InputError : public std::runtime_error {
   std::vector<std::string> messages_;
 };
 
+/// The text of a scene file, read as loadSceneFile() reads it (a regular file of at most 16 MiB); throws InputError
+/// "<path>:1:1: (file): cannot read: ..." otherwise.
+std::string readSceneText(const std::string& path);
 /// Parses and validates a scene file; throws InputError listing every problem found.
 SceneFile loadSceneFile(const std::string& path);
 /// Same, from text (`path` only names it in messages).

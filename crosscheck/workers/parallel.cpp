@@ -206,10 +206,6 @@ Worker spawn(std::size_t index, const std::vector<SceneFile>& files, const std::
   return w;
 }
 
-// The most a worker's message may be: the states a scene may hold at the loader's limit, sampled at most once more
-// for the plots and the replay; more is a worker gone wrong, whose bytes are not kept.
-constexpr std::size_t kMaxMessageBytes = static_cast<std::size_t>(2 * detail::kMaxSceneRunBytes);
-
 /// Reads the pipe of a worker to its end and decodes its message; `why` says why there is no result.
 std::optional<SceneResult> readResult(const Worker& w, const SceneFile& file, const StopSignalsBlocked& blocked,
                                       const RunOptions& opt, std::string* why) {
@@ -223,7 +219,7 @@ std::optional<SceneResult> readResult(const Worker& w, const SceneFile& file, co
     }
   };
   try {
-    return decodeResult(readMessage(pipe, kMaxMessageBytes), file);
+    return decodeResult(readMessage(pipe, kMaxResultMessageBytes), file);
   } catch (const std::runtime_error& e) {
     *why = "sent a result that does not decode (" + std::string(e.what()) + ")";
   }

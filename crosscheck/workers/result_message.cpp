@@ -10,8 +10,12 @@
 #include <nlohmann/json.hpp>
 
 #include "crosscheck/checks/verdict.h"
+#include "crosscheck/scene/loader_fields.h"
 
 namespace pba::crosscheck {
+
+const std::size_t kMaxResultMessageBytes = static_cast<std::size_t>(2 * detail::kMaxSceneRunBytes);
+
 namespace {
 using Json = nlohmann::json;
 

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: MIT
+// The end of a run (run_end.h).
+#include "crosscheck/cli/run_end.h"
+
+#include <iostream>
+
+#include "crosscheck/report/report.h"
+#include "crosscheck/run/number_format.h"
+
+namespace pba::crosscheck {
+
+void printFailures(const SceneResult& r) {
+  for (const Row& w : r.rows) {
+    if (!isFailure(w.verdict)) continue;
+    std::cout << verdictText(w.verdict) << ": " << w.scene << " " << w.engine << " " << w.check << " " << w.quantity
+              << " measured=" << formatNumber(w.measured) << " reference=" << formatNumber(w.reference)
+              << " tolerance=" << formatNumber(w.tolerance) << (w.note.empty() ? "" : " (" + w.note + ")") << "\n";
+  }
+}
+
+int closeRun(const std::vector<SceneResult>& results, std::size_t internalErrors, int skipCode) {
+  const Tally t = tally(results);
+  if (internalErrors) {
+    std::cerr << "crosscheck: internal error in " << internalErrors << " scene(s): an engine crashed or a"
+              << " worker failed; the rows it cost are verdict error, with the reason\n";
+  }
+  std::cout << "crosscheck: " << t.passed << " passed, " << t.failed << " failed, " << t.skipped << " skipped\n";
+  if (internalErrors) return 3;
+  if (t.failed) return 1;
+  return t.passed == 0 ? skipCode : 0;  // nothing judged: every row n/a or info (skipCode is 0 unless --skip-code)
+}
+
+}  // namespace pba::crosscheck
