@@ -121,7 +121,7 @@ void checkShardsAgree(const std::vector<ReadShard>& shards, std::vector<std::str
 
 // The result of `scene` as shard `s` wrote it: its scene file (which must be the one the selection names) and its
 // result message.
-SceneResult shardResult(const ReadShard& s, const ShardScene& scene) {
+SceneResult shardResult(const ReadShard& s, const ShardScene& scene, const std::string& resultFingerprint) {
   const std::string sceneFile = sceneFileOf(scene.name), resultFile = resultFileOf(scene.name);
   for (const std::string& f : {sceneFile, resultFile})
     if (!s.files.count(f)) throw InputError({problemOf(s.folder, "lacks " + f + ", which its shard.json promises")});
@@ -133,6 +133,8 @@ SceneResult shardResult(const ReadShard& s, const ShardScene& scene) {
   const InputFile bytes = readInputFile(resultPath, kMaxResultMessageBytes);
   try {
     if (!bytes.problem.empty()) throw std::runtime_error(bytes.problem);
+    if (textFingerprint(bytes.text) != resultFingerprint)
+      throw std::runtime_error("it was changed since the shard ran");
     return decodeResult(bytes.text, file);
   } catch (const std::runtime_error& e) {
     throw InputError({resultPath + ":1:1: (file): is not a result crosscheck wrote: " + e.what()});
@@ -150,7 +152,12 @@ std::vector<SceneFile> shardScenes(const std::vector<SceneFile>& selection, Shar
 
 std::vector<ExtraFile> shardFiles(const ShardRun& run, const std::vector<SceneResult>& results,
                                   std::size_t internalErrors) {
-  ShardRecord record{run.spec, {}, run.engines, run.skipCode, builtProfiles(), {}, internalErrors};
+  ShardRecord record;
+  record.spec = run.spec;
+  record.engines = run.engines;
+  record.skipCode = run.skipCode;
+  record.built = builtProfiles();
+  record.internalErrors = internalErrors;
   std::set<std::string> mine;
   for (const SceneResult& r : results) mine.insert(r.file.scene.name);
   std::vector<ExtraFile> files;
@@ -162,6 +169,7 @@ std::vector<ExtraFile> shardFiles(const ShardRun& run, const std::vector<SceneRe
   for (const SceneResult& r : results) {
     files.push_back({resultFileOf(r.file.scene.name), encodeResult(r)});
     record.scenes.push_back(r.file.scene.name);
+    record.resultFingerprints.push_back(textFingerprint(files.back().bytes));
   }
   files.push_back({kRecordFile, shardRecordJson(record)});
   return files;
@@ -175,15 +183,19 @@ int runMerge(const MergeArgs& args) {
     if (std::optional<ReadShard> s = readShard(folder, fs::absolute(args.out), problems)) shards.push_back(*s);
   if (problems.empty()) checkShardsAgree(shards, problems);
   if (!problems.empty()) throw InputError(problems);
-  std::map<std::string, const ReadShard*> shardOf;
+  std::map<std::string, std::pair<const ReadShard*, std::string>>
+      shardOf;  // scene: its shard, its result's fingerprint
   std::size_t internalErrors = 0;
   for (const ReadShard& s : shards) {
-    for (const std::string& scene : s.record.scenes) shardOf[scene] = &s;
+    for (std::size_t i = 0; i < s.record.scenes.size(); ++i)
+      shardOf[s.record.scenes[i]] = {&s, s.record.resultFingerprints[i]};
     internalErrors += s.record.internalErrors;
   }
   std::vector<SceneResult> results;
-  for (const ShardScene& scene : shards.front().record.selection)
-    results.push_back(shardResult(*shardOf.at(scene.name), scene));
+  for (const ShardScene& scene : shards.front().record.selection) {
+    const auto& [shard, fingerprint] = shardOf.at(scene.name);
+    results.push_back(shardResult(*shard, scene, fingerprint));
+  }
   removeLeftovers(args.out);
   for (const SceneResult& r : results) printFailures(r);
   writeReport(results, args.out);

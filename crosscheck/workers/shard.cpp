@@ -83,11 +83,27 @@ std::string shardRecordJson(const ShardRecord& r) {
                               {"built", r.built},
                               {"selection", nlohmann::ordered_json::array()},
                               {"scenes", r.scenes},
+                              {"result_fingerprints", r.resultFingerprints},
                               {"internal_errors", r.internalErrors}};
   for (const ShardScene& s : r.selection)
     j["selection"].push_back({{"name", s.name}, {"fingerprint", s.fingerprint}, {"cost", s.cost}});
   return j.dump(1) + "\n";
 }
+
+namespace {
+// The names of a record as crosscheck writes them: the selection's distinct, the shard's among them, once each,
+// with one result fingerprint each.
+void checkRecordNames(const ShardRecord& r) {
+  std::set<std::string> selected, mine;
+  for (const ShardScene& s : r.selection)
+    if (!selected.insert(s.name).second) throw std::runtime_error("it names the scene '" + s.name + "' twice");
+  for (const std::string& s : r.scenes)
+    if (!selected.count(s) || !mine.insert(s).second)
+      throw std::runtime_error("its scene '" + s + "' is not once in the selection");
+  if (r.resultFingerprints.size() != r.scenes.size())
+    throw std::runtime_error("it has not one result fingerprint per scene");
+}
+}  // namespace
 
 ShardRecord parseShardRecord(const std::string& text) {
   try {
@@ -104,10 +120,12 @@ ShardRecord parseShardRecord(const std::string& text) {
       r.selection.push_back(
           {s.at("name").get<std::string>(), s.at("fingerprint").get<std::string>(), s.at("cost").get<std::uint64_t>()});
     r.scenes = j.at("scenes").get<std::vector<std::string>>();
+    r.resultFingerprints = j.at("result_fingerprints").get<std::vector<std::string>>();
     r.internalErrors = j.at("internal_errors").get<std::size_t>();
     if (r.spec.count < 1 || r.spec.count > kMaxShards || r.spec.index < 1 || r.spec.index > r.spec.count)
       throw std::runtime_error("its shard " + std::to_string(r.spec.index) + " of " + std::to_string(r.spec.count) +
                                " does not exist");
+    checkRecordNames(r);
     return r;
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(std::string("it is not a shard record crosscheck wrote (") + e.what() + ")");

@@ -60,18 +60,20 @@ struct ShardScene {
 /// the options that change the report or the exit code, the profiles built) and what it holds of it.
 struct ShardRecord {
   ShardSpec spec;
-  std::vector<ShardScene> selection;  ///< every scene of the whole run, in run order (the report's order)
-  std::vector<std::string> engines;   ///< --engine, as given (empty: every profile)
-  int skipCode = 0;                   ///< --skip-code
-  std::vector<std::string> built;     ///< the profiles this crosscheck has built, in report order
-  std::vector<std::string> scenes;    ///< this shard's scenes, in run order
-  std::size_t internalErrors = 0;     ///< the shard's scenes that were internal errors (run's exit code 3)
+  std::vector<ShardScene> selection;            ///< every scene of the whole run, in run order (the report's order)
+  std::vector<std::string> engines;             ///< --engine, as given (empty: every profile)
+  int skipCode = 0;                             ///< --skip-code
+  std::vector<std::string> built;               ///< the profiles this crosscheck has built, in report order
+  std::vector<std::string> scenes;              ///< this shard's scenes, in run order
+  std::vector<std::string> resultFingerprints;  ///< textFingerprint() of each scene's result file, as `scenes`
+  std::size_t internalErrors = 0;               ///< the shard's scenes that were internal errors (run's exit code 3)
 };
 
 /// The version of shard.json's fields: a record of another version is refused.
 constexpr int kShardRecordVersion = 1;
 std::string shardRecordJson(const ShardRecord& record);
-/// The record in `text`; throws std::runtime_error saying what is wrong when it is not one of this version.
+/// The record in `text`; throws std::runtime_error saying what is wrong when it is not one of this version, or
+/// not one crosscheck could have written (a scene twice, a scene of the shard outside the selection).
 ShardRecord parseShardRecord(const std::string& text);
 
 }  // namespace pba::crosscheck

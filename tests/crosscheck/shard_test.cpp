@@ -199,6 +199,10 @@ TEST(Shards, MergeRefusesWhatIsNotEveryShardOfOneRun) {
   std::ofstream(d / "changed_scene" / "shard" / (scene + ".toml"), std::ios::app) << "# changed\n";
   fs::copy(d / "s3", d / "cut_result", fs::copy_options::recursive);
   fs::resize_file(d / "cut_result" / "shard" / (scene + ".cbor"), 10);
+  fs::copy(d / "s3", d / "swapped_result", fs::copy_options::recursive);  // a valid result, of another scene
+  const std::string otherScene = parseShardRecord(slurp(d / "s1" / "shard.json")).scenes.front();
+  fs::copy_file(d / "s1" / "shard" / (otherScene + ".cbor"), d / "swapped_result" / "shard" / (scene + ".cbor"),
+                fs::copy_options::overwrite_existing);
   const std::vector<std::pair<std::string, std::string>> refused = {
       {"s1 s2 s2 s3", "'s2' and 's2' are both shard 2 of 3"},
       {"s1 s3", "shard 2 of 3 is missing"},
@@ -211,7 +215,10 @@ TEST(Shards, MergeRefusesWhatIsNotEveryShardOfOneRun) {
       {"s1 s2 s3 no_such_folder", "'no_such_folder' is not a report folder crosscheck wrote"},
       {"s1 s2 changed_scene",
        "changed_scene/shard/" + scene + ".toml:1:1: (file): is not the scene file the shard ran"},
-      {"s1 s2 cut_result", "cut_result/shard/" + scene + ".cbor:1:1: (file): is not a result crosscheck wrote"}};
+      {"s1 s2 cut_result", "cut_result/shard/" + scene + ".cbor:1:1: (file): is not a result crosscheck wrote"},
+      {"s1 s2 swapped_result", "swapped_result/shard/" + scene +
+                                   ".cbor:1:1: (file): is not a result crosscheck wrote: it "
+                                   "was changed since the shard ran"}};
   for (const auto& [folders, message] : refused) {
     const Result r = crosscheck(d, "merge " + folders + " --out merged");
     EXPECT_EQ(r.code, 4) << folders << "\n" << r.err;
@@ -227,6 +234,28 @@ TEST(Shards, MergeRefusesWhatIsNotEveryShardOfOneRun) {
   EXPECT_EQ(slurp(d / "user" / "notes.txt"), "mine\n");
   EXPECT_TRUE(fs::exists(d / "s1" / "shard.json"));
   EXPECT_EQ(crosscheck(d, "merge s1 s2 s3 --out merged").code, 0) << "the same shards, all of them, do merge";
+  fs::remove_all(d);
+}
+
+// A shard's internal error (its worker killed outside any engine run, the test hook of runner.h) makes the merge
+// exit 3 as the unsharded run does, with the same rows; a shard with no scene (3 shards of 2 scenes) merges too.
+TEST(Shards, AnInternalErrorAndAnEmptyShardMergeAsTheUnshardedRun) {
+  const fs::path d = freshDir("shards_internal");
+  const std::string crash = "CROSSCHECK_TEST_CRASH=free_fall:harness:abort ";
+  const std::string exe = "'" PBA_CROSSCHECK_EXE "' --scenes '" PBA_SCENES_DIR "' ";
+  const Result whole = pba::testing::shell(d, crash + exe + "run free_fall head_on --out whole -j 2");
+  ASSERT_EQ(whole.code, 3) << whole.out << whole.err;
+  for (const char* k : {"1", "2", "3"})
+    pba::testing::shell(d, crash + exe + "run free_fall head_on --shard " + k + "/3 --out s" + k + " -j 2");
+  const Result merged = crosscheck(d, "merge s1 s2 s3 --out merged");
+  EXPECT_EQ(merged.code, 3) << merged.out << merged.err;
+  EXPECT_EQ(merged.out, whole.out);
+  EXPECT_NE(merged.err.find("crosscheck: internal error in 1 scene(s)"), std::string::npos) << merged.err;
+  const int empty = parseShardRecord(slurp(d / "s1" / "shard.json")).scenes.empty() +
+                    parseShardRecord(slurp(d / "s2" / "shard.json")).scenes.empty() +
+                    parseShardRecord(slurp(d / "s3" / "shard.json")).scenes.empty();
+  EXPECT_EQ(empty, 1);
+  expectSameFolders(d / "whole", d / "merged");
   fs::remove_all(d);
 }
 }  // namespace
