@@ -87,6 +87,8 @@ int runCommand(const std::vector<std::string>& targets, const std::vector<std::s
       throw InputError({"(command line):1:1: --engine: unknown profile '" + e + "'; run `crosscheck list`"});
   }
   const std::vector<SceneFile> selection = loadSuite(targets, scenesDir);  // all input errors before any run
+  const std::optional<ShardRun> shardRun =
+      shard ? std::optional<ShardRun>(makeShardRun(*shard, selection, engines, skipCode)) : std::nullopt;
   const std::vector<SceneFile> files = shard ? shardScenes(selection, *shard) : selection;
   removeLeftovers(out);
   Progress progress(stderr, ::isatty(2) != 0);
@@ -101,8 +103,7 @@ int runCommand(const std::vector<std::string>& targets, const std::vector<std::s
     return 2;
   }
   writeReport(results, out,
-              shard ? shardFiles({*shard, selection, engines, skipCode}, results, outcome.internalErrors)
-                    : std::vector<ExtraFile>{});
+              shardRun ? shardFiles(*shardRun, results, outcome.internalErrors) : std::vector<ExtraFile>{});
   return closeRun(results, outcome.internalErrors, skipCode);
 }
 

@@ -150,6 +150,13 @@ std::vector<SceneFile> shardScenes(const std::vector<SceneFile>& selection, Shar
   return mine;
 }
 
+ShardRun makeShardRun(ShardSpec spec, const std::vector<SceneFile>& selection, const std::vector<std::string>& engines,
+                      int skipCode) {
+  ShardRun run{spec, selection, {}, engines, skipCode};
+  for (const SceneFile& f : selection) run.sceneTexts.push_back(readSceneText(f.path));
+  return run;
+}
+
 std::vector<ExtraFile> shardFiles(const ShardRun& run, const std::vector<SceneResult>& results,
                                   std::size_t internalErrors) {
   ShardRecord record;
@@ -161,10 +168,10 @@ std::vector<ExtraFile> shardFiles(const ShardRun& run, const std::vector<SceneRe
   std::set<std::string> mine;
   for (const SceneResult& r : results) mine.insert(r.file.scene.name);
   std::vector<ExtraFile> files;
-  for (const SceneFile& f : run.selection) {
-    const std::string text = readSceneText(f.path);
-    record.selection.push_back({f.scene.name, textFingerprint(text), sceneCost(f.scene)});
-    if (mine.count(f.scene.name)) files.push_back({sceneFileOf(f.scene.name), text});
+  for (std::size_t i = 0; i < run.selection.size(); ++i) {
+    const SceneFile& f = run.selection[i];
+    record.selection.push_back({f.scene.name, textFingerprint(run.sceneTexts[i]), sceneCost(f.scene)});
+    if (mine.count(f.scene.name)) files.push_back({sceneFileOf(f.scene.name), run.sceneTexts[i]});
   }
   for (const SceneResult& r : results) {
     files.push_back({resultFileOf(r.file.scene.name), encodeResult(r)});

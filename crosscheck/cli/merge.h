@@ -15,10 +15,15 @@ namespace pba::crosscheck {
 /// A shard of a run: the whole selection and the options that change the report or the exit code.
 struct ShardRun {
   ShardSpec spec;
-  std::vector<SceneFile> selection;  ///< every scene of the run, in run order
-  std::vector<std::string> engines;  ///< --engine
-  int skipCode = 0;                  ///< --skip-code
+  std::vector<SceneFile> selection;     ///< every scene of the run, in run order
+  std::vector<std::string> sceneTexts;  ///< the text of each scene file, as `selection`
+  std::vector<std::string> engines;     ///< --engine
+  int skipCode = 0;                     ///< --skip-code
 };
+
+/// The shard, its scene files read again for their text before anything runs (InputError if one cannot be).
+ShardRun makeShardRun(ShardSpec spec, const std::vector<SceneFile>& selection, const std::vector<std::string>& engines,
+                      int skipCode);
 
 /// The scenes of shard `spec` of `selection` (casesOfShard() over the scene names, costs sceneCost()), in run order.
 std::vector<SceneFile> shardScenes(const std::vector<SceneFile>& selection, ShardSpec spec);
