@@ -49,12 +49,15 @@ struct ReadShard {
   std::set<std::string> files;  ///< as its marker lists them
 };
 
-// The shard in `folder`, or a problem naming it: not a report crosscheck wrote, a report without shard.json, the
+// The shard in `folder`, or a problem naming it: no such folder, not a report crosscheck wrote, a report without
+// shard.json, the
 // --out folder itself, or a record that does not read.
 std::optional<ReadShard> readShard(const std::string& folder, const fs::path& out, std::vector<std::string>& problems) {
   const std::optional<std::set<std::string>> files = reportFolderFiles(folder);
   std::error_code ec;
-  if (!files) {
+  if (!fs::exists(folder, ec)) {
+    problems.push_back(problemOf(folder, "does not exist"));
+  } else if (!files) {
     problems.push_back(problemOf(
         folder, std::string("is not a report folder crosscheck wrote (no ") + kReportMarker + " of its own in it)"));
   } else if (!files->count(kRecordFile)) {

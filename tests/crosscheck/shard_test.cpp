@@ -212,7 +212,7 @@ TEST(Shards, MergeRefusesWhatIsNotEveryShardOfOneRun) {
       {"s1 s2 s3 other_count", "'other_count' is a shard of 2, not of 3"},
       {"s1 s2 s3 unsharded", "'unsharded' is a report, not a shard's: it holds no shard.json"},
       {"s1 s2 s3 user", "'user' is not a report folder crosscheck wrote"},
-      {"s1 s2 s3 no_such_folder", "'no_such_folder' is not a report folder crosscheck wrote"},
+      {"s1 s2 s3 no_such_folder", "'no_such_folder' does not exist"},
       {"s1 s2 changed_scene",
        "changed_scene/shard/" + scene + ".toml:1:1: (file): is not the scene file the shard ran"},
       {"s1 s2 cut_result", "cut_result/shard/" + scene + ".cbor:1:1: (file): is not a result crosscheck wrote"},
