@@ -1,0 +1,114 @@
+// SPDX-License-Identifier: MIT
+// `crosscheck run --solver NAME=CMD` (docs/solver-protocol.md, "run --solver"): a program as a column of the report,
+// graded as verify grades a file; whatever it does costs its own rows only.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "crosscheck/run/runner.h"
+#include "crosscheck/scene/loader.h"
+#include "shell.h"
+#include "student_csv.h"
+
+namespace {
+namespace fs = std::filesystem;
+using namespace pba::crosscheck;
+
+// The lines of a checks.csv whose engine (second field) is `engine`, or every other line with `others`.
+std::vector<std::string> rowsOf(const std::string& csv, const std::string& engine, bool others = false) {
+  std::vector<std::string> out;
+  std::istringstream lines(csv);
+  for (std::string line; std::getline(lines, line);) {
+    const std::size_t a = line.find(','), b = line.find(',', a + 1);
+    const bool mine = a != std::string::npos && line.substr(a + 1, b - a - 1) == engine;
+    if (mine != others) out.push_back(line);
+  }
+  return out;
+}
+
+// `model`'s run of `scene` written where a solver can replay it (`cat FILE #`: the appended scene path ignored).
+std::string replaying(const fs::path& d, const std::string& scene, const std::string& model) {
+  const pba::Scene s = loadSceneFile(std::string(PBA_SCENES_DIR) + "/" + scene + ".toml").scene;
+  const fs::path csv = d / (model + ".csv");
+  pba::testing::writeStudentCsv(runProfile(s, model), s, csv);
+  return "cat '" + csv.string() + "' #";
+}
+
+pba::testing::Result run(const fs::path& d, const std::string& args) {
+  return pba::testing::shell(d, std::string(PBA_CROSSCHECK_EXE) + " run " + args + " -j 2");
+}
+
+TEST(SolverColumns, ACorrectSolverPassesAndTheOtherColumnsAreUnchanged) {
+  const fs::path d = pba::testing::freshDir("solver_columns");
+  ASSERT_EQ(run(d, "bounce_e08 --out plain").code, 0);
+  const auto r = run(d, "bounce_e08 --out with --solver \"mine=" + replaying(d, "bounce_e08", "core") + "\"");
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  const std::string plain = pba::testing::slurp(d / "plain" / "checks.csv"),
+                    with = pba::testing::slurp(d / "with" / "checks.csv");
+  EXPECT_EQ(rowsOf(with, "mine", true), rowsOf(plain, "mine", true));  // every other row as without it
+  const std::vector<std::string> mine = rowsOf(with, "mine");
+  ASSERT_FALSE(mine.empty());
+  for (const std::string& row : mine) EXPECT_EQ(row.find(",fail,"), std::string::npos) << row;
+  EXPECT_NE(pba::testing::slurp(d / "with" / "summary.md").find("| mine |"), std::string::npos);
+  EXPECT_TRUE(fs::exists(d / "with" / "trajectories" / "bounce_e08" / "mine.csv"));
+  fs::remove_all(d);
+}
+
+TEST(SolverColumns, AMistakeFailsWithVerifysHint) {
+  const fs::path d = pba::testing::freshDir("solver_columns_mistake");
+  const auto r =
+      run(d, "bounce_e08 --out rep --solver \"mine=" + replaying(d, "bounce_e08", "core+no-correction") + "\"");
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
+  std::size_t failed = 0;
+  for (const std::string& row : rowsOf(pba::testing::slurp(d / "rep" / "checks.csv"), "mine"))
+    failed += row.find(",fail,") != std::string::npos;
+  EXPECT_GT(failed, 0u);
+  // The hint is in the failed rows' notes, which summary.md lists under the check ("mine: ... hint: ...").
+  const std::string summary = pba::testing::slurp(d / "rep" / "summary.md");
+  EXPECT_NE(summary.find("hint: no position correction"), std::string::npos) << summary;
+  fs::remove_all(d);
+}
+
+// Oracle: each misbehaviour gives its own rows the verdict the doc's table gives; the engines' rows are as without.
+TEST(SolverColumns, ACrashAHangGarbageOrAnUnsupportedSceneCostsItsOwnRowsOnly) {
+  const fs::path d = pba::testing::freshDir("solver_columns_bad");
+  ASSERT_EQ(run(d, "bounce_e08 --out plain").code, 0);
+  const auto r = run(d,
+                     "bounce_e08 --out rep --solver-seconds 2 --solver 'crash=kill -SEGV $$ #' --solver 'hang=sleep "
+                     "60 #' --solver 'garbage=echo hello' --solver 'nope=echo no spheres here >&2; exit 3'");
+  EXPECT_EQ(r.code, 1) << r.out << r.err;  // error rows are failures of the columns, not of the run
+  const std::string csv = pba::testing::slurp(d / "rep" / "checks.csv");
+  for (const char* bad : {"crash", "hang", "garbage"})
+    for (const std::string& row : rowsOf(csv, bad)) EXPECT_NE(row.find(",error,"), std::string::npos) << row;
+  for (const std::string& row : rowsOf(csv, "nope")) EXPECT_NE(row.find(",n/a,"), std::string::npos) << row;
+  EXPECT_FALSE(rowsOf(csv, "hang").empty());
+  std::vector<std::string> others;  // the engines' rows: every line whose engine is none of the solvers
+  for (const std::string& row : rowsOf(csv, "", true)) {
+    bool solver = false;
+    for (const char* name : {"crash", "hang", "garbage", "nope"}) solver = solver || !rowsOf(row, name).empty();
+    if (!solver) others.push_back(row);
+  }
+  EXPECT_EQ(others, rowsOf(pba::testing::slurp(d / "plain" / "checks.csv"), "", true));
+  const std::string summary = pba::testing::slurp(d / "rep" / "summary.md");
+  EXPECT_NE(summary.find("its time limit"), std::string::npos);
+  EXPECT_NE(summary.find("no spheres here"), std::string::npos);
+  fs::remove_all(d);
+}
+
+TEST(SolverColumns, ASandboxedSolverCannotDeleteTheTeachersFile) {
+  const fs::path d = pba::testing::freshDir("solver_columns_sandbox");
+  std::ofstream(d / "teacher.txt") << "grades\n";
+  const std::string target = (d / "teacher.txt").string();
+  const auto probe = pba::testing::shell(d, "test -x /usr/bin/bwrap && /usr/bin/bwrap --ro-bind / / true");
+  if (probe.code != 0) GTEST_SKIP() << "bubblewrap is not installed (scripts/setup installs it)";
+  const auto r = run(d, "bounce_e08 --out rep --sandbox --solver 'evil=rm -f " + target + "; exit 3 #'");
+  EXPECT_EQ(r.code, 0) << r.out << r.err;  // its rows n/a; the engines pass
+  EXPECT_EQ(pba::testing::slurp(d / "teacher.txt"), "grades\n");
+  fs::remove_all(d);
+}
+
+}  // namespace
