@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The `crosscheck` command line (docs/cli.md): list, run, merge, scene, bench, verify. Exit codes 0 1 2 3 4.
+// The `crosscheck` command line (docs/cli.md): list, run, merge, grade, scene, bench, verify. Exit codes 0 1 2 3 4.
 // `run -j N` runs each scene in a worker process of its own, N at a time (parallel.h); --in-process runs them here.
 // `run` exits with the first that applies: 4 bad input (nothing run or written); 2 interrupted (SIGINT, SIGTERM or
 // SIGHUP; the report is not written); 3 internal error (an engine crashed: the rows of its run are verdict error;
@@ -19,6 +19,7 @@
 #include <CLI/CLI.hpp>
 
 #include "crosscheck/cli/bench.h"
+#include "crosscheck/cli/grade.h"
 #include "crosscheck/cli/merge.h"
 #include "crosscheck/cli/run_end.h"
 #include "crosscheck/cli/solver_columns.h"
@@ -242,6 +243,25 @@ std::string commandNames(CLI::App& app) {
   return names;
 }
 
+CLI::App* addGradeCommand(CLI::App& app, GradeArgs& a) {
+  CLI::App* grade = app.add_subcommand("grade", "grade many solvers at once: a report each and one gradebook");
+  grade
+      ->add_option("submissions", a.submissions,
+                   "folders with an executable `solve`, or NAME=COMMAND (docs/solver-protocol.md)")
+      ->required();
+  grade->add_option("--scene", a.scenes, "only these scenes (repeatable; default: the whole suite)");
+  grade->add_option("--out", a.out, "the grade folder: a report folder per submission and the gradebook")
+      ->capture_default_str();
+  grade->add_option("--as", a.as, "the profile whose checks judge them: core or core-symplectic")
+      ->capture_default_str();
+  grade->add_option("--solver-seconds", a.seconds, "each solver run's time limit, s")
+      ->check(CLI::Range(0.1, 86400.0))
+      ->capture_default_str();
+  grade->add_option("-j,--jobs", a.jobs, "scenes run at once")->check(CLI::Range(1, 1024))->capture_default_str();
+  grade->add_flag("--no-sandbox", a.noSandbox, "run the submissions without bubblewrap (only code you trust)");
+  return grade;
+}
+
 CLI::App* addMergeCommand(CLI::App& app, MergeArgs& a) {
   CLI::App* merge = app.add_subcommand("merge", "combine the report folders of `run --shard K/N` into one report");
   merge->add_option("shards", a.shards, "the shards' report folders, every shard once")->required();
@@ -280,6 +300,8 @@ int main(int argc, char** argv) {
   CLI::App* verify = addVerifyCommand(app, verifyOptions);
   MergeArgs mergeArgs;
   CLI::App* merge = addMergeCommand(app, mergeArgs);
+  GradeArgs gradeArgs;
+  CLI::App* grade = addGradeCommand(app, gradeArgs);
   SceneArgs sceneArgs;
   CLI::App* scene = addSceneCommand(app, sceneArgs);
   try {
@@ -300,6 +322,7 @@ int main(int argc, char** argv) {
       return runVerify(verifyOptions, std::cout);
     }
     if (*merge) return runMerge(mergeArgs);
+    if (*grade) return runGrade(gradeArgs, scenesDir, &gInterrupted);
     configureSolverColumns(runArgs.solver, scenesDir);
     return runCommand(runArgs.targets, runArgs.engines, runArgs.out, scenesDir, runArgs.options, runArgs.skipCode,
                       runArgs.shard);

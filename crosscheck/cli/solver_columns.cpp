@@ -41,7 +41,7 @@ Trajectory solverRun(const SceneFile& file, const SolverColumn& s, const SolverO
                      std::vector<ShortColumn>& shortColumns) {
   std::ostringstream json;
   writeSceneJson(file.scene, json);
-  SolverCommand command{s.command, o.sandbox, {}, ""};
+  SolverCommand command{s.command, o.sandbox, o.readOnly, ""};
   if (!o.sandbox) command.workingDir = std::filesystem::current_path().string();  // your own program, from here
   const SolverOutcome out = runSolver(command, "scene.json", json.str(), o.limits);
   Trajectory t;

@@ -7,16 +7,18 @@
 #include <string>
 #include <vector>
 
+#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/workers/solver_process.h"
 
 namespace pba::crosscheck {
 
 /// The command line's solver options.
 struct SolverOptions {
-  std::vector<std::string> solvers;  ///< NAME=CMD, each a column
-  std::string as = "core";           ///< the profile whose checks judge them
+  std::vector<std::string> solvers;                 ///< NAME=CMD, each a column
+  std::string as = profilesFor(kVerifyAs).front();  ///< the profile whose checks judge them (core)
   SolverLimits limits;
   bool sandbox = false;  ///< run them in bubblewrap (a solver you did not write; `run` trusts yours by default)
+  std::vector<std::string> readOnly = {};  ///< folders the sandbox shows read-only (a submission's own)
 };
 
 /// Checks the options (InputError, exit 4, on a bad name, a duplicate, an empty command, a profile that is not one

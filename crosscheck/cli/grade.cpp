@@ -1,0 +1,181 @@
+// SPDX-License-Identifier: MIT
+// `crosscheck grade` (see grade.h).
+#include "crosscheck/cli/grade.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
+
+#include "crosscheck/checks/verdict.h"
+#include "crosscheck/profiles/profile_registry.h"
+#include "crosscheck/report/report.h"
+#include "crosscheck/report/report_folder.h"
+#include "crosscheck/scene/loader.h"
+#include "crosscheck/scene/suite.h"
+
+namespace pba::crosscheck {
+namespace {
+namespace fs = std::filesystem;
+
+[[noreturn]] void bad(const std::string& option, const std::string& message) {
+  throw InputError({"(command line):1:1: " + option + ": " + message});
+}
+
+struct Submission {
+  std::string name, command;
+  std::vector<std::string> readOnly;  ///< its folder, shown read-only in the sandbox
+};
+
+// A folder with an executable `solve` (named after the folder), or NAME=COMMAND.
+Submission submissionOf(const std::string& spec) {
+  std::error_code ec;
+  if (fs::is_directory(spec, ec)) {
+    const fs::path folder = fs::absolute(spec).lexically_normal();
+    const fs::path entry = folder / kSubmissionEntryPoint;
+    if (::access(entry.c_str(), X_OK) != 0)
+      bad("submission", "'" + spec + "' has no executable '" + kSubmissionEntryPoint + "' (its entry point)");
+    std::string name = folder.filename().string();
+    if (name.empty()) name = folder.parent_path().filename().string();
+    return {name, "'" + entry.string() + "'", {folder.string()}};
+  }
+  const std::size_t eq = spec.find('=');
+  if (eq == std::string::npos) bad("submission", "'" + spec + "' is neither a folder nor NAME=COMMAND");
+  return {spec.substr(0, eq), spec.substr(eq + 1), {}};
+}
+
+// The grade folder: absent, empty, or only what an earlier grade wrote (the gradebook, report folders).
+void checkGradeFolder(const std::string& out) {
+  std::error_code ec;
+  if (!fs::exists(out, ec)) return;
+  if (!fs::is_directory(out, ec) || fs::is_symlink(out, ec)) bad("--out", "'" + out + "' is not a folder");
+  for (const fs::directory_entry& e : fs::directory_iterator(out, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name == "gradebook.csv" || name == "gradebook.json") continue;
+    if (e.is_directory() && !e.is_symlink() && outputFolderProblem(e.path().string()).empty()) continue;
+    bad("--out", "'" + out + "' holds '" + name + "', which grade did not write; give a new or empty folder");
+  }
+}
+
+// What the gradebook says of one submission.
+struct Grade {
+  std::string name;
+  int scenes = 0, passed = 0, failed = 0, errors = 0, notApplicable = 0, exitCode = 0;
+  std::set<std::string> mistakes = {};  ///< the hint models its failed rows name (core+..., core-symplectic+...)
+};
+
+Grade gradeOf(const std::string& name, const std::vector<SceneResult>& results) {
+  Grade g{name};
+  static const std::regex model("core(-symplectic)?\\+[a-z-]+");
+  for (const SceneResult& r : results) {
+    bool ran = false;
+    for (const Row& w : r.rows) {
+      if (w.engine != name) continue;
+      if (w.verdict == Verdict::Pass) ++g.passed, ran = true;
+      if (w.verdict == Verdict::Fail) ++g.failed, ran = true;
+      if (w.verdict == Verdict::Error || w.verdict == Verdict::Diverged) ++g.errors;
+      if (w.verdict == Verdict::NotApplicable) ++g.notApplicable;
+      if (!isFailure(w.verdict)) continue;
+      for (std::sregex_iterator m(w.note.begin(), w.note.end(), model), end; m != end; ++m) g.mistakes.insert(m->str());
+    }
+    g.scenes += ran;
+  }
+  return g;
+}
+
+// Writes `text` to `path` through a temporary file in the same folder (never half-written).
+void writeAtomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    f << text;
+    if (!f.flush()) throw std::runtime_error("writing " + tmp.string());
+  }
+  fs::rename(tmp, path);
+}
+
+void writeGradebook(const std::string& out, const std::vector<Grade>& grades) {
+  std::string csv = "solver,scenes,passed,failed,errors,n/a,mistakes\n";
+  nlohmann::ordered_json j = nlohmann::ordered_json::array();
+  for (const Grade& g : grades) {
+    std::string mistakes;
+    for (const std::string& m : g.mistakes) mistakes += (mistakes.empty() ? "" : " ") + m;
+    csv += g.name + "," + std::to_string(g.scenes) + "," + std::to_string(g.passed) + "," + std::to_string(g.failed) +
+           "," + std::to_string(g.errors) + "," + std::to_string(g.notApplicable) + "," + mistakes + "\n";
+    j.push_back({{"solver", g.name},
+                 {"scenes", g.scenes},
+                 {"passed", g.passed},
+                 {"failed", g.failed},
+                 {"errors", g.errors},
+                 {"not_applicable", g.notApplicable},
+                 {"mistakes", g.mistakes},
+                 {"report", g.name + "/summary.md"},
+                 {"exit_code", g.exitCode}});
+  }
+  fs::create_directories(out);
+  writeAtomically(fs::path(out) / "gradebook.csv", csv);
+  writeAtomically(fs::path(out) / "gradebook.json", j.dump(2) + "\n");
+}
+}  // namespace
+
+int runGrade(const GradeArgs& a, const std::string& scenesDir, const volatile std::sig_atomic_t* interrupted) {
+  if (a.submissions.empty()) bad("submission", "give at least one submission folder or NAME=COMMAND");
+  std::vector<Submission> subs;
+  std::set<std::string> names;
+  for (const std::string& s : a.submissions) {
+    subs.push_back(submissionOf(s));
+    if (!names.insert(subs.back().name).second)
+      bad("submission", "two submissions are named '" + subs.back().name + "'");
+  }
+  if (!a.noSandbox && !sandboxAvailable())
+    bad("--no-sandbox", std::string("a submission is untrusted code and grade runs it in a sandbox, but ") +
+                            kBubblewrap +
+                            " is missing (Debian's package bubblewrap); install it, or give --no-sandbox");
+  checkGradeFolder(a.out);
+  const std::vector<SceneFile> files = loadSuite(a.scenes, scenesDir);  // all input errors before any run
+  for (const Submission& s : subs) {  // each name and command checked as run --solver checks them
+    SolverOptions check;
+    check.solvers = {s.name + "=" + s.command};
+    check.as = a.as;
+    configureSolverColumns(check, scenesDir);
+  }
+  std::cout << "grade: " << subs.size() << " submission(s) on " << files.size() << " scene(s), judged as " << a.as
+            << (a.noSandbox ? ", NOT sandboxed (--no-sandbox)"
+                            : ", each in a bubblewrap sandbox (no network, no file "
+                              "but its own folder and the system, read-only)")
+            << "\n";
+  std::vector<Grade> grades;
+  int worst = 0;
+  for (const Submission& s : subs) {
+    SolverOptions o;
+    o.solvers = {s.name + "=" + s.command};
+    o.as = a.as, o.sandbox = !a.noSandbox, o.limits.wallSeconds = a.seconds, o.readOnly = s.readOnly;
+    configureSolverColumns(o, scenesDir);
+    RunOptions run;
+    run.jobs = a.jobs, run.interrupted = interrupted;
+    RunOutcome outcome;
+    const std::vector<SceneResult> results = runCases(files, {a.as}, run, &outcome);
+    if (outcome.interrupted || (interrupted && *interrupted)) return 2;
+    const std::string folder = (fs::path(a.out) / s.name).string();
+    fs::create_directories(a.out);
+    writeReport(results, folder);
+    Grade g = gradeOf(s.name, results);
+    g.exitCode = outcome.internalErrors ? 3 : g.failed || g.errors ? 1 : 0;
+    worst = std::max(worst, g.exitCode);
+    std::cout << "grade: " << s.name << ": " << g.scenes << " scene(s), " << g.passed << " passed, " << g.failed
+              << " failed, " << g.errors << " error(s)" << (g.mistakes.empty() ? "" : "; named:");
+    for (const std::string& m : g.mistakes) std::cout << " " << m;
+    std::cout << "\n";
+    grades.push_back(std::move(g));
+  }
+  writeGradebook(a.out, grades);
+  std::cout << "grade: gradebook in " << (fs::path(a.out) / "gradebook.csv").string() << "\n";
+  return worst;
+}
+
+}  // namespace pba::crosscheck

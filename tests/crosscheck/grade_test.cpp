@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: MIT
+// `crosscheck grade` (docs/solver-protocol.md, "grade"): submissions as folders with an executable `solve`, a report
+// folder each and one gradebook; here the submissions replay trajectories written beforehand (core's, and core with
+// a classic mistake), so the gradebook's verdicts are known.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "crosscheck/run/runner.h"
+#include "crosscheck/scene/loader.h"
+#include "shell.h"
+#include "student_csv.h"
+
+namespace {
+namespace fs = std::filesystem;
+using namespace pba::crosscheck;
+
+// A submission that prints, for the scene whose JSON it is given, the run of `model` written beforehand; exit 3
+// (not supported) for any other scene.
+void replayingSubmission(const fs::path& folder, const std::string& model, const std::vector<std::string>& scenes) {
+  fs::create_directories(folder);
+  std::ofstream(folder / "solve") << "#!/bin/sh\n"
+                                     "d=$(dirname \"$0\")\n"
+                                     "name=$(sed -n 's/^  \"name\": \"\\([^\"]*\\)\",$/\\1/p' \"$1\" | head -n 1)\n"
+                                     "[ -f \"$d/$name.csv\" ] || { echo \"no trajectory for $name\" >&2; exit 3; }\n"
+                                     "cat \"$d/$name.csv\"\n";
+  fs::permissions(folder / "solve", fs::perms::owner_all);
+  for (const std::string& scene : scenes) {
+    const pba::Scene s = loadSceneFile(std::string(PBA_SCENES_DIR) + "/" + scene + ".toml").scene;
+    pba::testing::writeStudentCsv(runProfile(s, model), s, folder / (scene + ".csv"));
+  }
+}
+
+std::string sandboxFlag(const fs::path& d) {
+  const bool bwrap = pba::testing::shell(d, "test -x /usr/bin/bwrap && /usr/bin/bwrap --ro-bind / / true").code == 0;
+  return bwrap ? "" : " --no-sandbox";  // where bubblewrap is missing, grade would refuse: run them unsandboxed
+}
+
+pba::testing::Result grade(const fs::path& d, const std::string& args) {
+  return pba::testing::shell(d, std::string(PBA_CROSSCHECK_EXE) + " grade " + args + sandboxFlag(d));
+}
+
+// Oracle: the submissions' own models: core passes every check it is judged by, core+angular-sign fails
+// box_drop_tilted and is named.
+TEST(Grade, AGradebookOfACorrectAndAMistakenSubmission) {
+  const fs::path d = pba::testing::freshDir("grade");
+  replayingSubmission(d / "alice", "core", {"box_drop_tilted", "bounce_e08"});
+  replayingSubmission(d / "bob", "core+angular-sign", {"box_drop_tilted"});
+  const auto r = grade(d, "alice bob --scene box_drop_tilted --scene bounce_e08 --scene head_on --out grades -j 2");
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
+  const std::string book = pba::testing::slurp(d / "grades" / "gradebook.csv");
+  const std::size_t alice = book.find("\nalice,2,");
+  ASSERT_NE(alice, std::string::npos) << book;
+  const std::string aliceLine = book.substr(alice + 1, book.find('\n', alice + 1) - alice - 1);
+  EXPECT_NE(aliceLine.find(",0,0,"), std::string::npos) << aliceLine;  // scenes, passed, then no failure, no error
+  EXPECT_NE(book.find("\nbob,1,"), std::string::npos) << book;
+  EXPECT_NE(book.find("core+angular-sign"), std::string::npos) << book;
+  EXPECT_TRUE(fs::exists(d / "grades" / "alice" / "summary.md"));
+  EXPECT_TRUE(fs::exists(d / "grades" / "bob" / "checks.csv"));
+  EXPECT_TRUE(fs::exists(d / "grades" / "gradebook.json"));
+  // Again into the same folder: what grade wrote may be replaced.
+  EXPECT_EQ(grade(d, "alice --scene bounce_e08 --out grades").code, 0);
+  fs::remove_all(d);
+}
+
+TEST(Grade, BadInputRunsNothingAndKeepsTheTeachersFiles) {
+  const fs::path d = pba::testing::freshDir("grade_bad");
+  replayingSubmission(d / "alice", "core", {"bounce_e08"});
+  fs::create_directories(d / "mine");
+  std::ofstream(d / "mine" / "notes.txt") << "mine\n";
+  const auto foreign = grade(d, "alice --scene bounce_e08 --out mine");
+  EXPECT_EQ(foreign.code, 4);
+  EXPECT_NE(foreign.err.find("'mine' holds 'notes.txt', which grade did not write"), std::string::npos) << foreign.err;
+  EXPECT_EQ(pba::testing::slurp(d / "mine" / "notes.txt"), "mine\n");
+  fs::create_directories(d / "empty");
+  const auto noEntry = grade(d, "empty --scene bounce_e08 --out g");
+  EXPECT_EQ(noEntry.code, 4);
+  EXPECT_NE(noEntry.err.find("has no executable 'solve'"), std::string::npos) << noEntry.err;
+  EXPECT_EQ(grade(d, "alice alice --scene bounce_e08 --out g").code, 4);
+  EXPECT_FALSE(fs::exists(d / "g"));
+  fs::remove_all(d);
+}
+
+}  // namespace
