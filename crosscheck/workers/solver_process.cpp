@@ -72,23 +72,21 @@ std::vector<std::string> commandLine(const SolverCommand& c, const std::string& 
   return a;
 }
 
-// In the child, after fork(): limits, pipes, folder, exec. Never returns.
-[[noreturn]] void execSolver(const std::vector<std::string>& argv, const std::string& dir, const std::string& input,
-                             int out, int err, const SolverLimits& limits) {
+// In the child, after fork(): limits, pipes, folder, exec. Never returns. Only system calls here (no allocation:
+// the parent may have other threads, and the memory limit is already set): `argv` was built before the fork.
+[[noreturn]] void execSolver(char* const* argv, const char* start, const char* input, int out, int err,
+                             const SolverLimits& limits) {
   ::setpgid(0, 0);  // its own process group: killed together
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   const rlimit memory{limits.memoryBytes, limits.memoryBytes}, noCore{0, 0};
-  ::setrlimit(RLIMIT_AS, &memory);
   ::setrlimit(RLIMIT_CORE, &noCore);
   ::dup2(out, STDOUT_FILENO);
   ::dup2(err, STDERR_FILENO);
-  const int in = ::open(input.c_str(), O_RDONLY);  // the input on stdin too
+  const int in = ::open(input, O_RDONLY);  // the input on stdin too
   if (in >= 0) ::dup2(in, STDIN_FILENO);
-  if (::chdir(dir.c_str()) != 0) ::_exit(127);
-  std::vector<char*> args;
-  for (const std::string& s : argv) args.push_back(const_cast<char*>(s.c_str()));
-  args.push_back(nullptr);
-  ::execv(args[0], args.data());
+  if (::chdir(start) != 0) ::_exit(127);
+  ::setrlimit(RLIMIT_AS, &memory);
+  ::execv(argv[0], argv);
   ::_exit(127);
 }
 
@@ -195,12 +193,15 @@ SolverOutcome runSolver(const SolverCommand& command, const std::string& inputNa
   int out[2], err[2];
   if (::pipe2(out, O_CLOEXEC) != 0) return fs::remove_all(dir), o;
   if (::pipe2(err, O_CLOEXEC) != 0) return ::close(out[0]), ::close(out[1]), fs::remove_all(dir), o;
-  const std::vector<std::string> argv = commandLine(command, dir, (fs::path(dir) / inputName).string());
-  const Clock::time_point started = Clock::now();
-  const pid_t pid = ::fork();
   const std::string inputPath = (fs::path(dir) / inputName).string();
   const std::string start = command.sandbox || command.workingDir.empty() ? dir : command.workingDir;
-  if (pid == 0) execSolver(argv, start, inputPath, out[1], err[1], limits);
+  const std::vector<std::string> argv = commandLine(command, dir, inputPath);
+  std::vector<char*> args;  // built before the fork: the child allocates nothing
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const Clock::time_point started = Clock::now();
+  const pid_t pid = ::fork();
+  if (pid == 0) execSolver(args.data(), start.c_str(), inputPath.c_str(), out[1], err[1], limits);
   ::close(out[1]);
   ::close(err[1]);
   if (pid > 0) {

@@ -10,6 +10,7 @@
 
 #include "crosscheck/run/runner.h"
 #include "crosscheck/scene/loader.h"
+#include "crosscheck/workers/solver_process.h"
 #include "shell.h"
 #include "student_csv.h"
 
@@ -33,13 +34,10 @@ void replayingSubmission(const fs::path& folder, const std::string& model, const
   }
 }
 
-std::string sandboxFlag(const fs::path& d) {
-  const bool bwrap = pba::testing::shell(d, "test -x /usr/bin/bwrap && /usr/bin/bwrap --ro-bind / / true").code == 0;
-  return bwrap ? "" : " --no-sandbox";  // where bubblewrap is missing, grade would refuse: run them unsandboxed
-}
-
+// Where bubblewrap cannot make a sandbox, grade would refuse: the tests then run the submissions unsandboxed.
 pba::testing::Result grade(const fs::path& d, const std::string& args) {
-  return pba::testing::shell(d, std::string(PBA_CROSSCHECK_EXE) + " grade " + args + sandboxFlag(d));
+  return pba::testing::shell(
+      d, std::string(PBA_CROSSCHECK_EXE) + " grade " + args + (sandboxAvailable() ? "" : " --no-sandbox"));
 }
 
 // Oracle: the submissions' own models: core passes every check it is judged by, core+angular-sign fails

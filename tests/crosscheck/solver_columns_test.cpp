@@ -11,6 +11,7 @@
 
 #include "crosscheck/run/runner.h"
 #include "crosscheck/scene/loader.h"
+#include "crosscheck/workers/solver_process.h"
 #include "shell.h"
 #include "student_csv.h"
 
@@ -103,8 +104,7 @@ TEST(SolverColumns, ASandboxedSolverCannotDeleteTheTeachersFile) {
   const fs::path d = pba::testing::freshDir("solver_columns_sandbox");
   std::ofstream(d / "teacher.txt") << "grades\n";
   const std::string target = (d / "teacher.txt").string();
-  const auto probe = pba::testing::shell(d, "test -x /usr/bin/bwrap && /usr/bin/bwrap --ro-bind / / true");
-  if (probe.code != 0) GTEST_SKIP() << "bubblewrap is not installed (scripts/setup installs it)";
+  if (!sandboxAvailable()) GTEST_SKIP() << "bubblewrap is not installed (scripts/setup installs it)";
   const auto r = run(d, "bounce_e08 --out rep --sandbox --solver 'evil=rm -f " + target + "; exit 3 #'");
   EXPECT_EQ(r.code, 0) << r.out << r.err;  // its rows n/a; the engines pass
   EXPECT_EQ(pba::testing::slurp(d / "teacher.txt"), "grades\n");
