@@ -4,12 +4,12 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <set>
 
 #include "crosscheck/checks/verdict.h"
@@ -69,9 +69,24 @@ struct Grade {
   std::set<std::string> mistakes = {};  ///< the hint models its failed rows name (core+..., core-symplectic+...)
 };
 
+// The hint models a note names: each "core+..." or "core-symplectic+..." word (a name of the registry's models).
+std::set<std::string> modelsNamedIn(const std::string& note) {
+  std::set<std::string> named;
+  for (std::size_t at = note.find("core"); at != std::string::npos; at = note.find("core", at + 1)) {
+    if (at > 0 && (std::isalnum(static_cast<unsigned char>(note[at - 1])) || note[at - 1] == '-')) continue;
+    std::size_t end = at;
+    while (end < note.size() &&
+           (std::islower(static_cast<unsigned char>(note[end])) || note[end] == '-' || note[end] == '+'))
+      ++end;
+    const std::string word = note.substr(at, end - at);
+    const ProfileInfo* p = findProfile(word);
+    if (p && p->kind == ProfileKind::HintModel) named.insert(word);
+  }
+  return named;
+}
+
 Grade gradeOf(const std::string& name, const std::vector<SceneResult>& results) {
   Grade g{name};
-  static const std::regex model("core(-symplectic)?\\+[a-z-]+");
   for (const SceneResult& r : results) {
     bool ran = false;
     for (const Row& w : r.rows) {
@@ -81,7 +96,7 @@ Grade gradeOf(const std::string& name, const std::vector<SceneResult>& results) 
       if (w.verdict == Verdict::Error || w.verdict == Verdict::Diverged) ++g.errors;
       if (w.verdict == Verdict::NotApplicable) ++g.notApplicable;
       if (!isFailure(w.verdict)) continue;
-      for (std::sregex_iterator m(w.note.begin(), w.note.end(), model), end; m != end; ++m) g.mistakes.insert(m->str());
+      for (const std::string& m : modelsNamedIn(w.note)) g.mistakes.insert(m);
     }
     g.scenes += ran;
   }
