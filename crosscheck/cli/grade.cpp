@@ -69,18 +69,17 @@ struct Grade {
   std::set<std::string> mistakes = {};  ///< the hint models its failed rows name (core+..., core-symplectic+...)
 };
 
-// The hint models a note names: each "core+..." or "core-symplectic+..." word (a name of the registry's models).
+// The hint models a note names: each name of the registry's hint models that stands in it as a word of its own.
 std::set<std::string> modelsNamedIn(const std::string& note) {
+  const auto partOfAName = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '+'; };
   std::set<std::string> named;
-  for (std::size_t at = note.find("core"); at != std::string::npos; at = note.find("core", at + 1)) {
-    if (at > 0 && (std::isalnum(static_cast<unsigned char>(note[at - 1])) || note[at - 1] == '-')) continue;
-    std::size_t end = at;
-    while (end < note.size() &&
-           (std::islower(static_cast<unsigned char>(note[end])) || note[end] == '-' || note[end] == '+'))
-      ++end;
-    const std::string word = note.substr(at, end - at);
-    const ProfileInfo* p = findProfile(word);
-    if (p && p->kind == ProfileKind::HintModel) named.insert(word);
+  for (const ProfileInfo& p : profileTable()) {
+    if (p.kind != ProfileKind::HintModel) continue;
+    for (std::size_t at = note.find(p.name); at != std::string::npos; at = note.find(p.name, at + 1)) {
+      const std::size_t end = at + p.name.size();
+      if ((at == 0 || !partOfAName(note[at - 1])) && (end == note.size() || !partOfAName(note[end])))
+        named.insert(p.name);
+    }
   }
   return named;
 }
