@@ -21,6 +21,11 @@ struct Row {
   CheckMode mode = CheckMode::Agree;  ///< of its check: agree passes at use <= 1, differ at use > 1
 };
 
+/// The checkIndex of a solver column's scheme row (`run --solver`, `grade`): verify's scheme line as a row, of no check
+/// of the scene file. It passes when the run is the scheme the column claims, within half the distance between the
+/// two schemes on the scene, and fails when it is the other one (crosscheck/cli/verify_checks.h SchemeVerdict).
+constexpr std::size_t kSchemeCheck = static_cast<std::size_t>(-1);
+
 /// A row's use of its tolerance, |deviation| / tolerance: 0.5 is half of what the check allows, 1 its edge. An agree
 /// row passes at use <= 1, a differ row at use > 1 (the use is then how many tolerances apart the two are); on an
 /// informational row it is the departure in tolerances, not judged. A tolerance of 0 gives 0 for a deviation of 0

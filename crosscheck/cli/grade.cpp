@@ -13,6 +13,7 @@
 #include <set>
 
 #include "crosscheck/checks/verdict.h"
+#include "crosscheck/cli/verify_models.h"
 #include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/report/report.h"
 #include "crosscheck/report/report_folder.h"
@@ -66,7 +67,8 @@ void checkGradeFolder(const std::string& out) {
 struct Grade {
   std::string name;
   int scenes = 0, passed = 0, failed = 0, errors = 0, notApplicable = 0, exitCode = 0;
-  std::set<std::string> mistakes = {};  ///< the hint models its failed rows name (core+..., core-symplectic+...)
+  std::set<std::string> mistakes =
+      {};  ///< the hint models its failed rows name (core+...), and the other scheme when its scheme row fails
 };
 
 // The hint models a note names: each name of the registry's hint models that stands in it as a word of its own.
@@ -84,7 +86,7 @@ std::set<std::string> modelsNamedIn(const std::string& note) {
   return named;
 }
 
-Grade gradeOf(const std::string& name, const std::vector<SceneResult>& results) {
+Grade gradeOf(const std::string& name, const std::vector<SceneResult>& results, const std::string& as) {
   Grade g{name};
   for (const SceneResult& r : results) {
     bool ran = false;
@@ -95,6 +97,7 @@ Grade gradeOf(const std::string& name, const std::vector<SceneResult>& results) 
       if (w.verdict == Verdict::Error || w.verdict == Verdict::Diverged) ++g.errors;
       if (w.verdict == Verdict::NotApplicable) ++g.notApplicable;
       if (!isFailure(w.verdict)) continue;
+      if (w.checkIndex == kSchemeCheck) g.mistakes.insert(otherScheme(as));  // x += v_new dt, claiming F4's v_old
       for (const std::string& m : modelsNamedIn(w.note)) g.mistakes.insert(m);
     }
     g.scenes += ran;
@@ -178,7 +181,7 @@ int runGrade(const GradeArgs& a, const std::string& scenesDir, const volatile st
     const std::string folder = (fs::path(a.out) / s.name).string();
     fs::create_directories(a.out);
     writeReport(results, folder);
-    Grade g = gradeOf(s.name, results);
+    Grade g = gradeOf(s.name, results, a.as);
     g.exitCode = outcome.internalErrors ? 3 : g.failed || g.errors ? 1 : 0;
     worst = std::max(worst, g.exitCode);
     std::cout << "grade: " << s.name << ": " << g.scenes << " scene(s), " << g.passed << " passed, " << g.failed

@@ -82,6 +82,20 @@ std::vector<Row> ungradedRows(const SceneFile& file, const SolverColumn& s, cons
   return rows;
 }
 
+// verify's scheme line as a row (kSchemeCheck): the run's distance to the claimed scheme within half the distance
+// between the two schemes, failed when it is the other one, informational when it is neither (the checks judge it).
+Row schemeRow(const SceneFile& file, const VerifyReport& v) {
+  using Kind = SchemeVerdict::Kind;
+  Row r;
+  r.scene = file.scene.name, r.check = "integration scheme vs " + v.options.as, r.quantity = "rms_distance";
+  r.measured = r.deviation = v.scheme.toClaimed, r.reference = 0.0, r.tolerance = v.scheme.half, r.unit = "m";
+  r.verdict = v.scheme.kind == Kind::Claimed ? Verdict::Pass
+              : v.scheme.kind == Kind::Other ? Verdict::Fail
+                                             : Verdict::Info;
+  r.note = oneLine(v.schemeLine), r.checkIndex = kSchemeCheck;
+  return r;
+}
+
 // The rows of one solver's run, graded as verify grades a file, each failed row with verify's hint.
 std::vector<Row> solverRows(const SceneFile& file, const SolverColumn& s, Trajectory t,
                             const std::vector<ShortColumn>& shortColumns, const std::string& scenesDir) {
@@ -98,6 +112,7 @@ std::vector<Row> solverRows(const SceneFile& file, const SolverColumn& s, Trajec
         rows.push_back(r);
       }
     }
+    if (v.scheme.kind != SchemeVerdict::Kind::NotJudged) rows.push_back(schemeRow(file, v));
     return rows;
   } catch (const InputError& e) {  // its digits cannot decide a judged check
     t.status = RunStatus::Error, t.message = e.messages().front();

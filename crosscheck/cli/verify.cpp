@@ -113,8 +113,9 @@ VerifyReport gradeRun(const SceneFile& file, const Trajectory& mine, const Verif
   judgeUnderReading(v.graded, file, v.reading, o.as);
   v.counts = printChecks(file, v.graded, v.nearest, o, v.checks);
   printNearestModels(tail, scene, mine, v.nearest.distances, v.reading.alternative ? v.reading.engine : "");
-  v.counts.otherScheme =
+  v.scheme =
       printScheme(scheme, scene, mine, o.as, shortColumns, v.nearest.distances, v.reading.engine, v.reading.other);
+  v.counts.otherScheme = v.scheme.fails();
   v.head = head.str(), v.nearestLine = tail.str(), v.schemeLine = scheme.str();
   const VerifyCounts& n = v.counts;
   v.closing = "verify: " + std::to_string(n.judged - n.failed) + " passed, " + std::to_string(n.failed) + " failed, " +

@@ -149,16 +149,19 @@ void printNearestModels(std::ostream& out, const Scene& scene, const Trajectory&
   out << "\n";
 }
 
-bool printScheme(std::ostream& out, const Scene& scene, const Trajectory& mine, const std::string& as,
-                 const std::vector<ShortColumn>& shortColumns,
-                 const std::vector<std::pair<std::string, double>>& modelDistances, const std::string& claimedEngine,
-                 const std::string& otherEngine) {
+SchemeVerdict printScheme(std::ostream& out, const Scene& scene, const Trajectory& mine, const std::string& as,
+                          const std::vector<ShortColumn>& shortColumns,
+                          const std::vector<std::pair<std::string, double>>& modelDistances,
+                          const std::string& claimedEngine, const std::string& otherEngine) {
+  using Kind = SchemeVerdict::Kind;
   const std::string other = otherScheme(as);
   out << "scheme: ";
-  if (!mine.ok()) return out << "not compared: your run " << shortReason(mine) << " (the checks judge it)\n", false;
+  if (!mine.ok())
+    return out << "not compared: your run " << shortReason(mine) << " (the checks judge it)\n", SchemeVerdict{};
   const Trajectory claimedRun = runProfile(scene, claimedEngine), otherRun = runProfile(scene, otherEngine);
   for (const Trajectory* t : {&claimedRun, &otherRun})
-    if (!t->ok()) return out << "not compared: " << t->profile << "'s own run " << shortReason(*t) << "\n", false;
+    if (!t->ok())
+      return out << "not compared: " << t->profile << "'s own run " << shortReason(*t) << "\n", SchemeVerdict{};
   const double apart = rmsDistance(claimedRun, otherRun), toAs = rmsDistance(mine, claimedRun),
                toOther = rmsDistance(mine, otherRun), half = apart / 2.0;
   double rounding = 0.0;  // the most the CSV's digits move a position, m (the norm of its columns' roundings)
@@ -169,18 +172,19 @@ bool printScheme(std::ostream& out, const Scene& scene, const Trajectory& mine, 
   if (!(half > rounding))
     return out << (apart == 0.0 ? ": it cannot tell them apart" : ", no more than twice the CSV's rounding")
                << " (not judged)\n",
-           false;
+           SchemeVerdict{};
   // A run within d of one scheme is at least (apart - d) from the other: half the distance splits them.
   out << ", and a run within half that (" << g3(half) << " m) of one is not the other: ";
-  if (toAs < half) return out << "it is " << as << "\n", false;
+  if (toAs < half) return out << "it is " << as << "\n", SchemeVerdict{Kind::Claimed, toAs, half};
   // The other scheme, unless a hint model (the claimed scheme with a mistake) is nearer still: then it is that one.
   const bool nearestIsOther = std::none_of(modelDistances.begin(), modelDistances.end(),
                                            [&](const auto& m) { return m.first != other && m.second < toOther; });
   if (toOther < half && nearestIsOther)
-    return out << "FAIL: it is " << other << ", not " << as << " (or grade it with --as " << other << ")\n", true;
-  return out << "it is neither (not judged: the checks judge it" << (toOther < half ? "; a hint model is nearer" : "")
-             << ")\n",
-         false;
+    return out << "FAIL: it is " << other << ", not " << as << " (or grade it with --as " << other << ")\n",
+           SchemeVerdict{Kind::Other, toAs, half};
+  out << "it is neither (not judged: the checks judge it" << (toOther < half ? "; a hint model is nearer" : "")
+      << ")\n";
+  return {Kind::Neither, toAs, half};
 }
 
 std::string compareStepByStep(const VerifyOptions& o, const std::string& sceneName) {

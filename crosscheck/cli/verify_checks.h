@@ -44,14 +44,24 @@ void printShortColumns(std::ostream& out, const std::string& csv, const std::vec
 void printNearestModels(std::ostream& out, const Scene& scene, const Trajectory& mine,
                         const std::vector<std::pair<std::string, double>>& distances, const std::string& reading = "");
 
+/// What the scheme line found: the run is the claimed scheme, the other one (a failure), neither, or it was not judged
+/// (the two schemes are not apart by more than twice the CSV's rounding here, or a run is missing).
+struct SchemeVerdict {
+  enum class Kind { NotJudged, Claimed, Other, Neither };
+  Kind kind = Kind::NotJudged;
+  double toClaimed = 0.0;  ///< the run's RMS distance to the claimed scheme's run, m
+  double half = 0.0;       ///< half the distance between the two schemes' runs, m: the bound that splits them
+  bool fails() const { return kind == Kind::Other; }
+};
+
 /// The scheme line: whether `mine` is the scheme `as` claims (within half the distance between the two schemes of
 /// kVerifyAs on this scene), the other one (also nearer it than any of `modelDistances`, the hint models), or
-/// neither; returns true when it is the other one (a failure). `claimedRun` and `otherRun` are the two schemes under
-/// the reading the run follows (verify_readings.h): `as` and its other scheme under core's.
-bool printScheme(std::ostream& out, const Scene& scene, const Trajectory& mine, const std::string& as,
-                 const std::vector<ShortColumn>& shortColumns,
-                 const std::vector<std::pair<std::string, double>>& modelDistances, const std::string& claimedRun,
-                 const std::string& otherRun);
+/// neither. `claimedRun` and `otherRun` are the two schemes under the reading the run follows (verify_readings.h):
+/// `as` and its other scheme under core's.
+SchemeVerdict printScheme(std::ostream& out, const Scene& scene, const Trajectory& mine, const std::string& as,
+                          const std::vector<ShortColumn>& shortColumns,
+                          const std::vector<std::pair<std::string, double>>& modelDistances,
+                          const std::string& claimedRun, const std::string& otherRun);
 
 /// The fallback hint's step-by-step comparison, with the real scene and a command that writes the claimed
 /// profile's trajectory.

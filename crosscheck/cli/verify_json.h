@@ -31,6 +31,7 @@ struct VerifyReport {
   std::vector<GradedCheck> graded;
   NearestModel nearest = {};
   FollowedReading reading = {};
+  SchemeVerdict scheme = {};
   VerifyCounts counts = {};
   std::vector<CheckText> checks = {};  ///< one per graded check
   std::string head = {}, nearestLine = {}, schemeLine = {}, closing = {};

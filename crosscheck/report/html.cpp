@@ -315,26 +315,12 @@ std::string replayHtml(const SceneResult& r, const Replay& rp) {
   return s + "</div>\n";
 }
 
-std::string checkHtml(const SceneResult& r, std::size_t i) {
-  const CheckSpec& c = r.file.checks[i];
-  std::string head =
-      "Check " + std::to_string(i + 1) + ": <code>" + esc(c.metric) + "</code> of " +
-      (c.body.empty() ? std::string("all bodies") : "<code>" + esc(c.body) + "</code>") + " " +
-      (c.mode == CheckMode::Differ ? "must <strong>differ</strong> from " : "against ") +
-      (c.reference.empty() ? "<code>" + esc(c.expected) + "</code>"
-                           : "<code>" + esc(c.reference) + "</code>" +
-                                 (c.expected.empty() ? "" : " (expected <code>" + esc(c.expected) + "</code>)")) +
-      (c.offset.empty() ? ""
-                        : ", expected offset <code>" + esc(c.offset) + "</code> " + metricDef(c.metric).offsetUnit) +
-      (c.until > 0.0 ? ", on the runs up to t = " + formatNumber(c.until) + " s" : "") + ", tolerance <code>" +
-      esc(c.tolerance) + "</code>";
+// The rows of check `i` (or kSchemeCheck) as a table, then their notes.
+std::string rowsTableHtml(const SceneResult& r, std::size_t i) {
   std::string s =
-      "<div class=\"check\"><h3>" + head + "</h3>\n<p class=\"why\">Why this tolerance: " + esc(c.why) + "</p>\n";
-  const std::string use = checkUseSentence(r, i);
-  if (!use.empty()) s += "<p class=\"use\">" + esc(use) + "</p>\n";
-  s += "<div class=\"scroll\"><table "
-       "class=\"checks\"><thead><tr><th>profile</th><th>quantity</th><th>measured</th><th>reference"
-       "</th><th>deviation</th><th>tolerance</th><th>use</th><th>unit</th><th>verdict</th></tr></thead><tbody>\n";
+      "<div class=\"scroll\"><table "
+      "class=\"checks\"><thead><tr><th>profile</th><th>quantity</th><th>measured</th><th>reference"
+      "</th><th>deviation</th><th>tolerance</th><th>use</th><th>unit</th><th>verdict</th></tr></thead><tbody>\n";
   std::set<std::string> notes;
   for (const Row& w : r.rows) {
     if (w.checkIndex != i) continue;
@@ -353,7 +339,36 @@ std::string checkHtml(const SceneResult& r, std::size_t i) {
     for (const std::string& n : notes) s += "<li>" + esc(n) + "</li>";
     s += "</ul>\n";
   }
-  return s + "</div>\n";
+  return s;
+}
+
+std::string checkHtml(const SceneResult& r, std::size_t i) {
+  const CheckSpec& c = r.file.checks[i];
+  std::string head =
+      "Check " + std::to_string(i + 1) + ": <code>" + esc(c.metric) + "</code> of " +
+      (c.body.empty() ? std::string("all bodies") : "<code>" + esc(c.body) + "</code>") + " " +
+      (c.mode == CheckMode::Differ ? "must <strong>differ</strong> from " : "against ") +
+      (c.reference.empty() ? "<code>" + esc(c.expected) + "</code>"
+                           : "<code>" + esc(c.reference) + "</code>" +
+                                 (c.expected.empty() ? "" : " (expected <code>" + esc(c.expected) + "</code>)")) +
+      (c.offset.empty() ? ""
+                        : ", expected offset <code>" + esc(c.offset) + "</code> " + metricDef(c.metric).offsetUnit) +
+      (c.until > 0.0 ? ", on the runs up to t = " + formatNumber(c.until) + " s" : "") + ", tolerance <code>" +
+      esc(c.tolerance) + "</code>";
+  std::string s =
+      "<div class=\"check\"><h3>" + head + "</h3>\n<p class=\"why\">Why this tolerance: " + esc(c.why) + "</p>\n";
+  const std::string use = checkUseSentence(r, i);
+  if (!use.empty()) s += "<p class=\"use\">" + esc(use) + "</p>\n";
+  return s + rowsTableHtml(r, i) + "</div>\n";
+}
+
+// A solver column's scheme rows (kSchemeCheck): verify's test of the integrator, beside the scene's checks.
+std::string schemeHtml(const SceneResult& r) {
+  if (std::none_of(r.rows.begin(), r.rows.end(), [](const Row& w) { return w.checkIndex == kSchemeCheck; })) return "";
+  return "<div class=\"check\"><h3>Scheme of each solver column</h3>\n<p class=\"why\">Its run's RMS distance to the "
+         "claimed scheme's, against half the distance between the two schemes on this scene; it fails when the run is "
+         "the other scheme (verify's scheme line).</p>\n" +
+         rowsTableHtml(r, kSchemeCheck) + "</div>\n";
 }
 
 std::string figure(const std::string& svg, const std::string& caption) {
@@ -379,7 +394,7 @@ std::string sceneHtml(const SceneResult& r, const Replay& rp) {
   }
   s += "</div>\n";
   for (std::size_t i = 0; i < r.file.checks.size(); ++i) s += checkHtml(r, i);
-  return s + "</section>\n";
+  return s + schemeHtml(r) + "</section>\n";
 }
 
 // JSON inside <script>: "<" never appears outside strings in JSON, and inside them \u003c means the same, so no

@@ -175,21 +175,11 @@ std::string largestDeparture(const SceneResult& r, std::size_t check, const std:
   return s + ".";
 }
 
-std::string checkSection(const SceneResult& r, std::size_t i) {
-  const CheckSpec& c = r.file.checks[i];
+// The rows of check `i` (or kSchemeCheck) as a table, then their notes and what the informational ones are.
+std::string rowsTable(const SceneResult& r, std::size_t i) {
   std::string s =
-      "\n**Check " + std::to_string(i + 1) + ": `" + c.metric + "` of " +
-      (c.body.empty() ? std::string("all bodies") : "`" + c.body + "`") + " " +
-      (c.mode == CheckMode::Differ ? "must DIFFER from " : "against ") +
-      (c.reference.empty() ? "`" + c.expected + "`"
-                           : "`" + c.reference + "`" + (c.expected.empty() ? "" : " (expected `" + c.expected + "`)")) +
-      (c.offset.empty() ? "" : ", expected offset `" + c.offset + "` " + metricDef(c.metric).offsetUnit) +
-      (c.until > 0.0 ? ", on the runs up to t = " + formatNumber(c.until) + " s" : "") + "**, tolerance `" +
-      c.tolerance + "`. Why: " + md(c.why) + "\n\n";
-  const std::string use = checkUseSentence(r, i);
-  if (!use.empty()) s += md(use) + "\n\n";
-  s += "| profile | quantity | measured | reference | deviation | tolerance | use | unit | verdict "
-       "|\n|---|---|---|---|---|---|---|---|---|\n";
+      "| profile | quantity | measured | reference | deviation | tolerance | use | unit | verdict "
+      "|\n|---|---|---|---|---|---|---|---|---|\n";
   std::set<std::string> notes, infos;
   for (const Row& w : r.rows) {
     if (w.checkIndex != i) continue;
@@ -205,7 +195,33 @@ std::string checkSection(const SceneResult& r, std::size_t i) {
     s += "\n- `" + p + "` is informational, not judged." + largestDeparture(r, i, p) +
          " Why it differs: " + md(columnDescription(p)) + ".";
   }
-  return s + "\n";
+  return s;
+}
+
+std::string checkSection(const SceneResult& r, std::size_t i) {
+  const CheckSpec& c = r.file.checks[i];
+  std::string s =
+      "\n**Check " + std::to_string(i + 1) + ": `" + c.metric + "` of " +
+      (c.body.empty() ? std::string("all bodies") : "`" + c.body + "`") + " " +
+      (c.mode == CheckMode::Differ ? "must DIFFER from " : "against ") +
+      (c.reference.empty() ? "`" + c.expected + "`"
+                           : "`" + c.reference + "`" + (c.expected.empty() ? "" : " (expected `" + c.expected + "`)")) +
+      (c.offset.empty() ? "" : ", expected offset `" + c.offset + "` " + metricDef(c.metric).offsetUnit) +
+      (c.until > 0.0 ? ", on the runs up to t = " + formatNumber(c.until) + " s" : "") + "**, tolerance `" +
+      c.tolerance + "`. Why: " + md(c.why) + "\n\n";
+  const std::string use = checkUseSentence(r, i);
+  if (!use.empty()) s += md(use) + "\n\n";
+  return s + rowsTable(r, i) + "\n";
+}
+
+// A solver column's scheme rows (kSchemeCheck): verify's test of the integrator, beside the scene's checks.
+std::string schemeSection(const SceneResult& r) {
+  if (std::none_of(r.rows.begin(), r.rows.end(), [](const Row& w) { return w.checkIndex == kSchemeCheck; })) return "";
+  return "\n**Scheme of each solver column**: its run's RMS distance to the claimed scheme's, against half the "
+         "distance "
+         "between the two schemes on this scene; it fails when the run is the other scheme (verify's scheme "
+         "line).\n\n" +
+         rowsTable(r, kSchemeCheck) + "\n";
 }
 
 std::string sceneSection(const SceneResult& r) {
@@ -228,7 +244,7 @@ std::string sceneSection(const SceneResult& r) {
   }
   s += "\n";
   for (std::size_t i = 0; i < r.file.checks.size(); ++i) s += checkSection(r, i);
-  return s;
+  return s + schemeSection(r);
 }
 }  // namespace
 

@@ -63,6 +63,19 @@ TEST(Grade, AGradebookOfACorrectAndAMistakenSubmission) {
   fs::remove_all(d);
 }
 
+// Oracle: a run of the other scheme (x += v_new dt) claimed as core fails the scheme row, and the gradebook names the
+// scheme it is, as verify's scheme line does.
+TEST(Grade, TheOtherSchemeIsNamed) {
+  const fs::path d = pba::testing::freshDir("grade_scheme");
+  replayingSubmission(d / "carol", "core-symplectic", {"bounce_e08"});
+  const auto r = grade(d, "carol --scene bounce_e08 --out grades");
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
+  const std::string book = pba::testing::slurp(d / "grades" / "gradebook.csv");
+  EXPECT_NE(book.find("\ncarol,1,"), std::string::npos) << book;
+  EXPECT_NE(book.find(",core-symplectic\n"), std::string::npos) << book;
+  fs::remove_all(d);
+}
+
 TEST(Grade, BadInputRunsNothingAndKeepsTheTeachersFiles) {
   const fs::path d = pba::testing::freshDir("grade_bad");
   replayingSubmission(d / "alice", "core", {"bounce_e08"});

@@ -74,6 +74,27 @@ TEST(SolverColumns, AMistakeFailsWithVerifysHint) {
   fs::remove_all(d);
 }
 
+// Oracle: core-symplectic's run is the other scheme of core's (x += v_new dt), so the column's scheme row fails when it
+// claims core and passes when it claims core-symplectic, as verify's scheme line judges a file.
+TEST(SolverColumns, TheOtherSchemeFailsTheSchemeRow) {
+  const fs::path d = pba::testing::freshDir("solver_columns_scheme");
+  const std::string solver = " --solver \"mine=" + replaying(d, "bounce_e08", "core-symplectic") + "\"";
+  const auto asCore = run(d, "bounce_e08 --out core" + solver);
+  EXPECT_EQ(asCore.code, 1) << asCore.out << asCore.err;
+  const auto asSymplectic = run(d, "bounce_e08 --out symplectic --as core-symplectic" + solver);
+  EXPECT_EQ(asSymplectic.code, 0) << asSymplectic.out << asSymplectic.err;
+  const auto schemeRow = [&](const std::string& folder) {
+    for (const std::string& row : rowsOf(pba::testing::slurp(d / folder / "checks.csv"), "mine"))
+      if (row.find(",integration scheme vs ") != std::string::npos) return row;
+    return std::string();
+  };
+  EXPECT_NE(schemeRow("core").find(",fail,"), std::string::npos) << schemeRow("core");
+  EXPECT_NE(schemeRow("symplectic").find(",pass,"), std::string::npos) << schemeRow("symplectic");
+  const std::string summary = pba::testing::slurp(d / "core" / "summary.md");
+  EXPECT_NE(summary.find("FAIL: it is core-symplectic, not core"), std::string::npos) << summary;
+  fs::remove_all(d);
+}
+
 // Oracle: each misbehaviour gives its own rows the verdict the doc's table gives; the engines' rows are as without.
 TEST(SolverColumns, ACrashAHangGarbageOrAnUnsupportedSceneCostsItsOwnRowsOnly) {
   const fs::path d = pba::testing::freshDir("solver_columns_bad");
