@@ -107,7 +107,7 @@ target_sources(pba_cc_report PRIVATE ${PBA_ASSETS_HEADER})
 target_include_directories(pba_cc_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # The commands: run (main.cpp), bench, verify; the executable is `crosscheck`.
 pba_crosscheck_stage(cli
-  SOURCES bench.cpp grade.cpp merge.cpp run_end.cpp solver_columns.cpp verify.cpp verify_checks.cpp verify_json.cpp
+  SOURCES bench.cpp grade.cpp grade_merge.cpp merge.cpp run_end.cpp solver_columns.cpp verify.cpp verify_checks.cpp verify_json.cpp
           verify_models.cpp verify_readings.cpp
   STAGES_PUBLIC report workers checks run scene
   STAGES_PRIVATE metrics

@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include <set>
 
 #include "crosscheck/checks/verdict.h"
+#include "crosscheck/cli/grade_merge.h"
 #include "crosscheck/cli/verify_models.h"
 #include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/report/report.h"
@@ -50,27 +52,22 @@ Submission submissionOf(const std::string& spec) {
   return {spec.substr(0, eq), spec.substr(eq + 1), {}};
 }
 
-// The grade folder: absent, empty, or only what an earlier grade wrote (the gradebook, report folders).
-void checkGradeFolder(const std::string& out) {
+}  // namespace
+
+std::string gradeFolderProblem(const std::string& out) {
   std::error_code ec;
-  if (!fs::exists(out, ec)) return;
-  if (!fs::is_directory(out, ec) || fs::is_symlink(out, ec)) bad("--out", "'" + out + "' is not a folder");
+  if (!fs::exists(out, ec)) return "";
+  if (!fs::is_directory(out, ec) || fs::is_symlink(out, ec)) return "'" + out + "' is not a folder";
   for (const fs::directory_entry& e : fs::directory_iterator(out, ec)) {
     const std::string name = e.path().filename().string();
-    if (name == "gradebook.csv" || name == "gradebook.json") continue;
+    if (name == "gradebook.csv" || name == "gradebook.json" || name == kGradeShardRecord) continue;
     if (e.is_directory() && !e.is_symlink() && outputFolderProblem(e.path().string()).empty()) continue;
-    bad("--out", "'" + out + "' holds '" + name + "', which grade did not write; give a new or empty folder");
+    return "'" + out + "' holds '" + name + "', which grade did not write; give a new or empty folder";
   }
+  return "";
 }
 
-// What the gradebook says of one submission.
-struct Grade {
-  std::string name;
-  int scenes = 0, passed = 0, failed = 0, errors = 0, notApplicable = 0, exitCode = 0;
-  std::set<std::string> mistakes =
-      {};  ///< the hint models its failed rows name (core+...), and the other scheme when its scheme row fails
-};
-
+namespace {
 // The hint models a note names: each name of the registry's hint models that stands in it as a word of its own.
 std::set<std::string> modelsNamedIn(const std::string& note) {
   const auto partOfAName = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '+'; };
@@ -84,6 +81,17 @@ std::set<std::string> modelsNamedIn(const std::string& note) {
     }
   }
   return named;
+}
+
+// Writes `text` to `path` through a temporary file in the same folder (never half-written).
+void writeAtomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    f << text;
+    if (!f.flush()) throw std::runtime_error("writing " + tmp.string());
+  }
+  fs::rename(tmp, path);
 }
 
 Grade gradeOf(const std::string& name, const std::vector<SceneResult>& results, const std::string& as) {
@@ -105,15 +113,13 @@ Grade gradeOf(const std::string& name, const std::vector<SceneResult>& results, 
   return g;
 }
 
-// Writes `text` to `path` through a temporary file in the same folder (never half-written).
-void writeAtomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text;
-    if (!f.flush()) throw std::runtime_error("writing " + tmp.string());
-  }
-  fs::rename(tmp, path);
+}  // namespace
+
+void printGradeLine(std::ostream& out, const Grade& g) {
+  out << "grade: " << g.name << ": " << g.scenes << " scene(s), " << g.passed << " passed, " << g.failed << " failed, "
+      << g.errors << " error(s)" << (g.mistakes.empty() ? "" : "; named:");
+  for (const std::string& m : g.mistakes) out << " " << m;
+  out << "\n";
 }
 
 void writeGradebook(const std::string& out, const std::vector<Grade>& grades) {
@@ -138,30 +144,36 @@ void writeGradebook(const std::string& out, const std::vector<Grade>& grades) {
   writeAtomically(fs::path(out) / "gradebook.csv", csv);
   writeAtomically(fs::path(out) / "gradebook.json", j.dump(2) + "\n");
 }
-}  // namespace
 
 int runGrade(const GradeArgs& a, const std::string& scenesDir, const volatile std::sig_atomic_t* interrupted) {
   if (a.submissions.empty()) bad("submission", "give at least one submission folder or NAME=COMMAND");
   std::vector<Submission> subs;
-  std::set<std::string> names;
+  std::vector<std::string> names;
   for (const std::string& s : a.submissions) {
     subs.push_back(submissionOf(s));
-    if (!names.insert(subs.back().name).second)
+    if (std::find(names.begin(), names.end(), subs.back().name) != names.end())
       bad("submission", "two submissions are named '" + subs.back().name + "'");
+    names.push_back(subs.back().name);
   }
   if (!a.noSandbox && !sandboxAvailable())
     bad("--no-sandbox", std::string("a submission is untrusted code and grade runs it in a sandbox, but ") +
                             kBubblewrap +
                             " is missing (Debian's package bubblewrap); install it, or give --no-sandbox");
-  checkGradeFolder(a.out);
+  if (const std::string problem = gradeFolderProblem(a.out); !problem.empty()) bad("--out", problem);
   const std::vector<SceneFile> files = loadSuite(a.scenes, scenesDir);  // all input errors before any run
+  std::optional<GradeShardRecord> record;
+  if (a.shard) record = gradeShardRecord(parseShard(*a.shard), files, a.as, names);
   for (const Submission& s : subs) {  // each name and command checked as run --solver checks them
     SolverOptions check;
     check.solvers = {s.name + "=" + s.command};
     check.as = a.as;
     configureSolverColumns(check, scenesDir);
   }
-  std::cout << "grade: " << subs.size() << " submission(s) on " << files.size() << " scene(s), judged as " << a.as
+  if (record)
+    std::cout << "grade: shard " << record->spec.index << "/" << record->spec.count << ": " << record->graded.size()
+              << " of the " << subs.size() << " submissions (merge the shards' folders with `crosscheck merge`)\n";
+  std::cout << "grade: " << (record ? record->graded.size() : subs.size()) << " submission(s) on " << files.size()
+            << " scene(s), judged as " << a.as
             << (a.noSandbox ? ", NOT sandboxed (--no-sandbox)"
                             : ", each in a bubblewrap sandbox (no network, no file "
                               "but its own folder and the system, read-only)")
@@ -169,6 +181,7 @@ int runGrade(const GradeArgs& a, const std::string& scenesDir, const volatile st
   std::vector<Grade> grades;
   int worst = 0;
   for (const Submission& s : subs) {
+    if (record && !record->graded.count(s.name)) continue;  // another shard's
     SolverOptions o;
     o.solvers = {s.name + "=" + s.command};
     o.as = a.as, o.sandbox = !a.noSandbox, o.limits.wallSeconds = a.seconds, o.readOnly = s.readOnly;
@@ -184,13 +197,11 @@ int runGrade(const GradeArgs& a, const std::string& scenesDir, const volatile st
     Grade g = gradeOf(s.name, results, a.as);
     g.exitCode = outcome.internalErrors ? 3 : g.failed || g.errors ? 1 : 0;
     worst = std::max(worst, g.exitCode);
-    std::cout << "grade: " << s.name << ": " << g.scenes << " scene(s), " << g.passed << " passed, " << g.failed
-              << " failed, " << g.errors << " error(s)" << (g.mistakes.empty() ? "" : "; named:");
-    for (const std::string& m : g.mistakes) std::cout << " " << m;
-    std::cout << "\n";
+    printGradeLine(std::cout, g);
     grades.push_back(std::move(g));
   }
   writeGradebook(a.out, grades);
+  writeGradeShardRecord(a.out, record);  // or remove an earlier grade's, which would no longer be true
   std::cout << "grade: gradebook in " << (fs::path(a.out) / "gradebook.csv").string() << "\n";
   return worst;
 }

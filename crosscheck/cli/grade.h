@@ -4,6 +4,9 @@
 // untrusted code: each runs in the bubblewrap sandbox unless told --no-sandbox.
 #pragma once
 #include <csignal>
+#include <optional>
+#include <ostream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -23,7 +26,27 @@ struct GradeArgs {
   bool noSandbox = false;
   double seconds = 60.0;
   int jobs = 1;
+  std::optional<std::string> shard;  ///< --shard K/N: only shard K of the submissions
 };
+
+/// The file a grade shard leaves in its grade folder beside the gradebook, for `crosscheck merge`: the shard, the
+/// profile judged as, the scenes and every submission's name of the whole grade (grade_merge.h).
+inline constexpr const char* kGradeShardRecord = "grade-shard.json";
+
+/// What the gradebook says of one submission.
+struct Grade {
+  std::string name;
+  int scenes = 0, passed = 0, failed = 0, errors = 0, notApplicable = 0, exitCode = 0;
+  std::set<std::string> mistakes = {};  ///< the hint models its failed rows name (core+...), and the other scheme
+                                        ///< when its scheme row fails
+};
+
+/// grade's line for one submission: "grade: NAME: S scene(s), P passed, F failed, E error(s); named: ...".
+void printGradeLine(std::ostream& out, const Grade& g);
+/// gradebook.csv and gradebook.json in `out`, each written through a temporary file (never half-written).
+void writeGradebook(const std::string& out, const std::vector<Grade>& grades);
+/// The grade folder's problem ("" if none): it must be absent, empty, or hold only what grade or merge wrote there.
+std::string gradeFolderProblem(const std::string& out);
 
 /// Runs `grade`; returns the exit code (0 every submission passes every check it was judged by, 1 one failed, 2
 /// interrupted, 3 internal error); throws InputError (exit 4) for bad input, before anything runs or is written.

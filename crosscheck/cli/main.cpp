@@ -20,6 +20,7 @@
 
 #include "crosscheck/cli/bench.h"
 #include "crosscheck/cli/grade.h"
+#include "crosscheck/cli/grade_merge.h"
 #include "crosscheck/cli/merge.h"
 #include "crosscheck/cli/run_end.h"
 #include "crosscheck/cli/solver_columns.h"
@@ -259,13 +260,17 @@ CLI::App* addGradeCommand(CLI::App& app, GradeArgs& a) {
       ->capture_default_str();
   grade->add_option("-j,--jobs", a.jobs, "scenes run at once")->check(CLI::Range(1, 1024))->capture_default_str();
   grade->add_flag("--no-sandbox", a.noSandbox, "run the submissions without bubblewrap (only code you trust)");
+  grade->add_option("--shard", a.shard, "grade only shard K of N of the submissions (K/N), for `crosscheck merge`");
   return grade;
 }
 
 CLI::App* addMergeCommand(CLI::App& app, MergeArgs& a) {
-  CLI::App* merge = app.add_subcommand("merge", "combine the report folders of `run --shard K/N` into one report");
+  CLI::App* merge = app.add_subcommand(
+      "merge",
+      "combine the report folders of `run --shard K/N` into one report, or the grade folders of `grade --shard`");
   merge->add_option("shards", a.shards, "the shards' report folders, every shard once")->required();
-  merge->add_option("--out", a.out, "report folder")->capture_default_str();
+  merge->add_option("--out", a.out, "report folder (of grade shards: the grade folder, default grades)")
+      ->capture_default_str();
   return merge;
 }
 
@@ -321,6 +326,8 @@ int main(int argc, char** argv) {
       verifyOptions.scenesDir = scenesDir;
       return runVerify(verifyOptions, std::cout);
     }
+    if (*merge && std::any_of(mergeArgs.shards.begin(), mergeArgs.shards.end(), isGradeShard))
+      return mergeGradeShards(mergeArgs.shards, merge->count("--out") ? mergeArgs.out : GradeArgs{}.out);
     if (*merge) return runMerge(mergeArgs);
     if (*grade) return runGrade(gradeArgs, scenesDir, &gInterrupted);
     configureSolverColumns(runArgs.solver, scenesDir);

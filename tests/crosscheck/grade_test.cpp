@@ -76,6 +76,28 @@ TEST(Grade, TheOtherSchemeIsNamed) {
   fs::remove_all(d);
 }
 
+// Oracle: the unsharded grade of the same submissions; merge must give its folder byte for byte, whatever order the
+// shards are given in, and refuse a missing shard.
+TEST(Grade, ShardsMergeIntoTheUnshardedGrade) {
+  const fs::path d = pba::testing::freshDir("grade_shards");
+  replayingSubmission(d / "alice", "core", {"bounce_e08"});
+  replayingSubmission(d / "bob", "core+no-correction", {"bounce_e08"});
+  replayingSubmission(d / "carol", "core-symplectic", {"bounce_e08"});
+  const std::string subs = "alice bob carol dave='exit 3' --scene bounce_e08";
+  EXPECT_EQ(grade(d, subs + " --out whole").code, 1);
+  for (int k = 1; k <= 3; ++k) grade(d, subs + " --shard " + std::to_string(k) + "/3 --out part" + std::to_string(k));
+  const std::string merge = std::string(PBA_CROSSCHECK_EXE) + " merge ";
+  const auto missing = pba::testing::shell(d, merge + "part1 part3 --out merged");
+  EXPECT_EQ(missing.code, 4) << missing.out << missing.err;
+  EXPECT_NE(missing.err.find("shard 2/3 is missing"), std::string::npos) << missing.err;
+  EXPECT_FALSE(fs::exists(d / "merged"));
+  const auto merged = pba::testing::shell(d, merge + "part3 part1 part2 --out merged");
+  EXPECT_EQ(merged.code, 1) << merged.out << merged.err;
+  const auto diff = pba::testing::shell(d, "diff -r whole merged");
+  EXPECT_EQ(diff.code, 0) << diff.out << diff.err;
+  fs::remove_all(d);
+}
+
 TEST(Grade, BadInputRunsNothingAndKeepsTheTeachersFiles) {
   const fs::path d = pba::testing::freshDir("grade_bad");
   replayingSubmission(d / "alice", "core", {"bounce_e08"});
