@@ -120,3 +120,5 @@ target_compile_definitions(crosscheck PRIVATE PBA_SCENES_DIR="${PBA_SCENES_DIR}"
 
 # The example solvers of docs/verify.md (a student's particle code, with classic bugs).
 add_executable(bounce_solver cli/examples/bounce_solver.cpp)
+# The C++ solver a student can start from (cli/examples/cpp_solver/README.md): the standard library only.
+add_executable(cpp_solver cli/examples/cpp_solver/solve.cpp cli/examples/cpp_solver/json_reader.cpp)
