@@ -105,9 +105,9 @@ add_custom_command(OUTPUT ${PBA_ASSETS_HEADER}
   COMMENT "Embedding index.html's style and script")
 target_sources(pba_cc_report PRIVATE ${PBA_ASSETS_HEADER})
 target_include_directories(pba_cc_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-# The commands: run (main.cpp), bench, verify; the executable is `crosscheck`.
+# The commands: run (main.cpp), bench, verify, grade, merge, scene; the executable is `crosscheck`.
 pba_crosscheck_stage(cli
-  SOURCES bench.cpp grade.cpp grade_merge.cpp merge.cpp run_end.cpp solver_columns.cpp verify.cpp verify_checks.cpp verify_json.cpp
+  SOURCES bench.cpp bench_grading.cpp grade.cpp grade_merge.cpp merge.cpp run_end.cpp solver_columns.cpp verify.cpp verify_checks.cpp verify_json.cpp
           verify_models.cpp verify_readings.cpp
   STAGES_PUBLIC report workers checks run scene
   STAGES_PRIVATE metrics
@@ -122,3 +122,7 @@ target_compile_definitions(crosscheck PRIVATE PBA_SCENES_DIR="${PBA_SCENES_DIR}"
 add_executable(bounce_solver cli/examples/bounce_solver.cpp)
 # The C++ solver a student can start from (cli/examples/cpp_solver/README.md): the standard library only.
 add_executable(cpp_solver cli/examples/cpp_solver/solve.cpp cli/examples/cpp_solver/json_reader.cpp)
+# bench --scenario grading times the example solvers by default (cli/bench_grading.h).
+set_property(SOURCE cli/bench_grading.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             PBA_CPP_SOLVER_EXE="$<TARGET_FILE:cpp_solver>" PBA_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/cli/examples")
+add_dependencies(crosscheck cpp_solver)

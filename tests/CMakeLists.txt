@@ -30,6 +30,11 @@ target_compile_definitions(crosscheck_tests PRIVATE PBA_SCENES_DIR="${PBA_SCENES
                                                      PBA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                      PBA_BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs"
                                                      PBA_FUZZ_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions")
+# GradeExamples.*, BenchGrading.*: the example solvers a student starts from, graded on the whole suite, and timed.
+set_property(SOURCE crosscheck/grade_examples_test.cpp crosscheck/bench_grading_test.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             PBA_CPP_SOLVER_EXE="$<TARGET_FILE:cpp_solver>"
+             PBA_PYTHON_SOLVER_DIR="${PROJECT_SOURCE_DIR}/crosscheck/cli/examples/python_solver")
+add_dependencies(crosscheck_tests cpp_solver)
 # Layout.*: the stages of crosscheck/ in their order (crosscheck/CMakeLists.txt) as "oracle,metrics,...", and the
 # sources whose includes it checks.
 get_property(PBA_STAGE_LIST GLOBAL PROPERTY PBA_CROSSCHECK_STAGES)

@@ -15,6 +15,7 @@
 #include <memory>
 #include <random>
 
+#include "crosscheck/cli/bench_grading.h"
 #include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/report/report_folder.h"
 #include "crosscheck/scene/loader.h"
@@ -32,7 +33,7 @@ std::vector<std::string> benchNames(ProfileUse use) {
   return names;
 }
 const std::vector<std::string> kBenchEngines = benchNames(kBenchCompared);
-const std::vector<std::string> kScenarios = {"spheres", "boxes"};
+const std::vector<std::string> kScenarios = {"spheres", "boxes", "grading"};
 // Bounds of the command line: far above the runs of docs/bench.md (100000 bodies, 200 steps), below a run of days or of
 // more memory than a machine has (about 1 kB per body).
 constexpr long kMaxBodies = 1000000, kMaxSteps = 100000;
@@ -280,6 +281,7 @@ void writeTables(const BenchOptions& o, FiguresByRun& fig, std::string& md, std:
 
 int runBench(const BenchOptions& o) {
   checkBenchOptions(o);
+  if (o.scenario == "grading") return runGradingBench(o.solvers, o.scenes, o.out, o.scenesDir);
   removeLeftovers(o.out);
   FiguresByRun fig = measureAll(o);
   std::string md, csv;

@@ -20,7 +20,10 @@ struct BenchOptions {
   int steps = 20;        ///< measured steps per phase
   int bruteMax = 10000;  ///< brute force is O(N²): not run above this N
   std::string out = "reports";
-  std::string scenario = "spheres";  ///< "spheres" (3D, vs Bullet) or "boxes" (2D rigid boxes, vs Box2D)
+  std::string scenario = "spheres";  ///< "spheres" (3D, vs Bullet), "boxes" (2D rigid boxes, vs Box2D) or "grading"
+  std::vector<std::string> solvers = {};  ///< grading: NAME=COMMAND (none: the example solvers)
+  std::vector<std::string> scenes = {};   ///< grading: these scenes (none: the whole suite)
+  std::string scenesDir = {};             ///< grading: the suite
 };
 
 /// The 2D benchmark scene: N boxes 0.2 × 0.2 m (m = 0.1 kg) in a container (a floor and two walls), either

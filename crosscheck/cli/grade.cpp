@@ -32,7 +32,7 @@ namespace fs = std::filesystem;
 
 struct Submission {
   std::string name, command;
-  std::vector<std::string> readOnly;  ///< its folder, shown read-only in the sandbox
+  std::vector<std::string> readOnly;  ///< its folder (or its command's, foldersNamedBy), read-only in the sandbox
 };
 
 // A folder with an executable `solve` (named after the folder), or NAME=COMMAND.
@@ -49,7 +49,8 @@ Submission submissionOf(const std::string& spec) {
   }
   const std::size_t eq = spec.find('=');
   if (eq == std::string::npos) bad("submission", "'" + spec + "' is neither a folder nor NAME=COMMAND");
-  return {spec.substr(0, eq), spec.substr(eq + 1), {}};
+  const std::string command = spec.substr(eq + 1);
+  return {spec.substr(0, eq), command, foldersNamedBy(command)};  // in the sandbox, the folders of its files
 }
 
 }  // namespace

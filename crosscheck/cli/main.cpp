@@ -179,8 +179,13 @@ CLI::App* addBenchCommand(CLI::App& app, BenchOptions& o) {
   bench->add_option("--steps", o.steps, "measured steps per phase, 1 to 100000")->capture_default_str();
   bench->add_option("--out", o.out, "folder for bench.md and bench.csv (bench_boxes.* for boxes)")
       ->capture_default_str();
-  bench->add_option("--scenario", o.scenario, "spheres (3D, against Bullet) or boxes (2D, against Box2D)")
+  bench
+      ->add_option("--scenario", o.scenario,
+                   "spheres (3D, against Bullet), boxes (2D, against Box2D) or grading (the cost of grading solvers)")
       ->capture_default_str();
+  bench->add_option("--solver", o.solvers,
+                    "grading: NAME=COMMAND, a solver to time (repeatable; default: the examples)");
+  bench->add_option("--scene", o.scenes, "grading: only these scenes (repeatable; default: the whole suite)");
   return bench;
 }
 
@@ -320,7 +325,7 @@ int main(int argc, char** argv) {
   std::signal(SIGXFSZ, SIG_IGN);  // a file size limit (ulimit -f) is then EFBIG from write(), reported, not a kill
   try {
     if (*list) return profilesOnly ? listProfiles() : casesOnly ? listCases(scenesDir) : listCommand(scenesDir);
-    if (*bench) return runBench(benchOptions);
+    if (*bench) return runBench((benchOptions.scenesDir = scenesDir, benchOptions));
     if (*scene) return sceneCommand(sceneArgs, scenesDir);
     if (*verify) {
       verifyOptions.scenesDir = scenesDir;

@@ -2,6 +2,7 @@
 // A program as a report column (see solver_columns.h).
 #include "crosscheck/cli/solver_columns.h"
 
+#include <chrono>
 #include <filesystem>
 #include <set>
 #include <sstream>
@@ -38,12 +39,13 @@ SolverColumn parseSolver(const std::string& spec, const std::string& as, const s
 
 // The solver's run of the scene as a trajectory: its CSV, or why there is none (n/a: unsupported; else an error).
 Trajectory solverRun(const SceneFile& file, const SolverColumn& s, const SolverOptions& o,
-                     std::vector<ShortColumn>& shortColumns) {
+                     std::vector<ShortColumn>& shortColumns, double& processSeconds) {
   std::ostringstream json;
   writeSceneJson(file.scene, json);
   SolverCommand command{s.command, o.sandbox, o.readOnly, ""};
   if (!o.sandbox) command.workingDir = std::filesystem::current_path().string();  // your own program, from here
   const SolverOutcome out = runSolver(command, "scene.json", json.str(), o.limits);
+  processSeconds = out.seconds;
   Trajectory t;
   if (out.status == SolverStatus::Ok) {
     try {
@@ -121,6 +123,22 @@ std::vector<Row> solverRows(const SceneFile& file, const SolverColumn& s, Trajec
 }
 }  // namespace
 
+SolverSceneRun runAndGradeSolver(const SceneFile& file, const SolverColumn& s, const SolverOptions& o,
+                                 const std::string& scenesDir) {
+  using Clock = std::chrono::steady_clock;
+  const auto seconds = [](Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+  };
+  SolverSceneRun r;
+  std::vector<ShortColumn> shortColumns;
+  const Clock::time_point start = Clock::now();
+  r.run = solverRun(file, s, o, shortColumns, r.processSeconds);
+  const Clock::time_point ran = Clock::now();
+  r.rows = solverRows(file, s, r.run, shortColumns, scenesDir);
+  r.runSeconds = seconds(start, ran), r.judgeSeconds = seconds(ran, Clock::now());
+  return r;
+}
+
 void configureSolverColumns(const SolverOptions& o, const std::string& scenesDir) {
   if (o.solvers.empty()) return;
   const ProfileInfo* as = findProfile(o.as);
@@ -139,11 +157,10 @@ void configureSolverColumns(const SolverOptions& o, const std::string& scenesDir
   setSolverColumnRunner([o, scenesDir](const SceneFile& file, std::vector<std::string>& profiles,
                                        std::vector<Trajectory>& runs, std::vector<Row>& rows) {
     for (const SolverColumn& s : solverColumns()) {
-      std::vector<ShortColumn> shortColumns;
-      Trajectory t = solverRun(file, s, o, shortColumns);
-      for (Row r : solverRows(file, s, t, shortColumns, scenesDir)) rows.push_back((r.engine = s.name, r));
+      SolverSceneRun graded = runAndGradeSolver(file, s, o, scenesDir);
+      for (Row& r : graded.rows) rows.push_back((r.engine = s.name, r));
       profiles.push_back(s.name);
-      runs.push_back(std::move(t));
+      runs.push_back(std::move(graded.run));
     }
   });
 }

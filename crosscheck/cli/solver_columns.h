@@ -5,7 +5,9 @@
 // rows of that scene only.
 #pragma once
 #include <string>
+
 #include <vector>
+#include "crosscheck/checks/checks.h"
 
 #include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/workers/solver_process.h"
@@ -20,6 +22,18 @@ struct SolverOptions {
   bool sandbox = false;  ///< run them in bubblewrap (a solver you did not write; `run` trusts yours by default)
   std::vector<std::string> readOnly = {};  ///< folders the sandbox shows read-only (a submission's own)
 };
+
+/// One solver's run of one scene and its rows, graded as verify grades a file, with how long each half took.
+struct SolverSceneRun {
+  Trajectory run;
+  std::vector<Row> rows;
+  double processSeconds = 0.0;  ///< wall time of the solver's process (in its sandbox, if any)
+  double runSeconds = 0.0;      ///< the same with the scene's JSON written and its CSV read
+  double judgeSeconds = 0.0;    ///< wall time of grading it: the checks, the hint models, the readings, the scheme
+};
+/// Runs `column`'s command on `file` under `options` (its limits, sandbox and read-only folders) and grades it.
+SolverSceneRun runAndGradeSolver(const SceneFile& file, const SolverColumn& column, const SolverOptions& options,
+                                 const std::string& scenesDir);
 
 /// Checks the options (InputError, exit 4, on a bad name, a duplicate, an empty command, a profile that is not one
 /// verify grades as, a sandbox asked for and missing), then sets the registry's solver columns and the runner that

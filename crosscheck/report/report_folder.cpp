@@ -24,7 +24,8 @@ namespace fs = std::filesystem;
 namespace pba::crosscheck {
 
 const std::vector<std::string>& benchFiles() {
-  static const std::vector<std::string> files = {"bench.md", "bench.csv", "bench_boxes.md", "bench_boxes.csv"};
+  static const std::vector<std::string> files = {"bench.md",        "bench.csv",        "bench_boxes.md",
+                                                 "bench_boxes.csv", "bench_grading.md", "bench_grading.csv"};
   return files;
 }
 

@@ -10,8 +10,8 @@
 
 namespace pba::crosscheck {
 
-/// The files `crosscheck bench` writes in a report folder (bench.md, bench.csv, bench_boxes.md, bench_boxes.csv): a
-/// suite run carries them over.
+/// The files `crosscheck bench` writes in a report folder (bench.md, bench.csv, bench_boxes.md, bench_boxes.csv,
+/// bench_grading.md, bench_grading.csv): a suite run carries them over.
 const std::vector<std::string>& benchFiles();
 /// The mutation score `scripts/mutants` writes in the project's report folder (mutants.md). crosscheck never writes
 /// it: a run carries it over as it is, and a report folder may hold it although its marker does not list it (the

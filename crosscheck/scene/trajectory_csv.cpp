@@ -131,6 +131,7 @@ struct ColumnDigits {
   std::vector<double> inexact;
 
   void add(const Field& f, int lineNo) {
+    if (digits >= kFullDigits) return;  // written in full: never a short column, so nothing more to survey
     const std::optional<double> v = number(f);
     if (!v || *v == 0.0) return;
     const auto [n, exact] = digitsOf(f.text, *v);

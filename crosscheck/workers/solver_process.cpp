@@ -11,12 +11,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <system_error>
 
 namespace pba::crosscheck {
@@ -215,6 +217,20 @@ SolverOutcome runSolver(const SolverCommand& command, const std::string& inputNa
   std::error_code ec;
   fs::remove_all(dir, ec);
   return o;
+}
+
+std::vector<std::string> foldersNamedBy(const std::string& command) {
+  std::vector<std::string> folders;
+  std::istringstream words(command);
+  for (std::string word; words >> word;) {
+    if (word.size() >= 2 && (word.front() == '\'' || word.front() == '"') && word.back() == word.front())
+      word = word.substr(1, word.size() - 2);  // a quoted path without spaces
+    std::error_code ec;
+    if (word.empty() || word.front() != '/' || !std::filesystem::is_regular_file(word, ec)) continue;
+    const std::string folder = std::filesystem::path(word).lexically_normal().parent_path().string();
+    if (std::find(folders.begin(), folders.end(), folder) == folders.end()) folders.push_back(folder);
+  }
+  return folders;
 }
 
 }  // namespace pba::crosscheck

@@ -58,6 +58,11 @@ struct SolverOutcome {
 /// Whether kBubblewrap is there and can make a sandbox on this machine (runs it once).
 bool sandboxAvailable();
 
+/// The folders a sandboxed `command` needs to see: the folder of each of its words that is an absolute path to an
+/// existing file (`/home/t/alice/solve`, `python3 /home/t/bob/solve.py`), in the command's order, once each. A
+/// relative path cannot be shown: the sandbox starts in its own temporary folder.
+std::vector<std::string> foldersNamedBy(const std::string& command);
+
 /// Writes `input` to a file of a fresh temporary folder (removed afterwards, with whatever the solver wrote there),
 /// runs the command there with that file's name as its argument, and collects the outcome.
 SolverOutcome runSolver(const SolverCommand& command, const std::string& inputName, const std::string& input,

@@ -253,7 +253,7 @@ TEST(ReportFolder, BenchBadArgumentsExitFourWithoutRunning) {
        "--steps: must be from 1 to 100000 measured steps, found 0"},
       {"--engines core:grid --sizes 8 --steps 100001 --out rep",
        "--steps: must be from 1 to 100000 measured steps, found 100001"},
-      {fine + " --scenario nope", "--scenario: expected one of spheres, boxes, found 'nope'"},
+      {fine + " --scenario nope", "--scenario: expected one of spheres, boxes, grading, found 'nope'"},
       {"--engines core:grid --sizes 8 --steps 1 --out file",
        "--out: cannot write the report in 'file': it is a file, not a folder"}};
   for (const auto& [args, message] : cases) {
