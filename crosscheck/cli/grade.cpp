@@ -158,7 +158,7 @@ int runGrade(const GradeArgs& a, const std::string& scenesDir, const volatile st
   }
   if (!a.noSandbox && !sandboxAvailable())
     bad("--no-sandbox", std::string("a submission is untrusted code and grade runs it in a sandbox, but ") +
-                            kBubblewrap +
+                            bubblewrapProgram() +
                             " is missing (Debian's package bubblewrap); install it, or give --no-sandbox");
   if (const std::string problem = gradeFolderProblem(a.out); !problem.empty()) bad("--out", problem);
   const std::vector<SceneFile> files = loadSuite(a.scenes, scenesDir);  // all input errors before any run

@@ -144,7 +144,7 @@ void configureSolverColumns(const SolverOptions& o, const std::string& scenesDir
   const ProfileInfo* as = findProfile(o.as);
   if (!as || !(as->uses & kVerifyAs)) bad("--as", "expected core or core-symplectic, found '" + o.as + "'");
   if (o.sandbox && !sandboxAvailable())
-    bad("--sandbox", std::string(kBubblewrap) +
+    bad("--sandbox", bubblewrapProgram() +
                          " is missing or cannot make a sandbox here (Debian's package "
                          "bubblewrap; scripts/setup installs it)");
   std::vector<SolverColumn> columns;

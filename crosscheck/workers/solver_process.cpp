@@ -18,6 +18,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <system_error>
 
@@ -47,7 +48,7 @@ std::vector<std::string> commandLine(const SolverCommand& c, const std::string& 
   if (c.sandbox) {
     // No network, no other process, no host IPC; no capability; only the system read-only, the submission's
     // folders read-only, and its own folder writable; a fresh /tmp; killed with its parent (us).
-    a = {kBubblewrap,
+    a = {bubblewrapProgram(),
          "--unshare-all",
          "--die-with-parent",
          "--new-session",
@@ -169,26 +170,34 @@ std::string SolverOutcome::reason() const {
     case SolverStatus::TimedOut: return "the solver was still running at its time limit, and was killed" + said;
     case SolverStatus::OutputTooLarge: return "the solver wrote more than its output limit, and was killed" + said;
     case SolverStatus::NoSandbox:
-      return std::string("no sandbox: ") + kBubblewrap + " is missing (Debian's package bubblewrap), nothing was run";
+      return "no sandbox: " + bubblewrapProgram() + " is missing (Debian's package bubblewrap), nothing was run";
     case SolverStatus::NotStarted: return "the solver could not be started" + said;
   }
   return "";
 }
 
+std::string bubblewrapProgram() {
+  const char* other = std::getenv(kBubblewrapVariable);
+  return other && *other ? other : kBubblewrap;
+}
+
 bool sandboxAvailable() {
-  static const bool available = [] {
-    if (::access(kBubblewrap, X_OK) != 0) return false;
+  static std::map<std::string, bool> availableByProgram;  // asked from the main thread only (grade, run, tests)
+  const std::string program = bubblewrapProgram();
+  if (const auto known = availableByProgram.find(program); known != availableByProgram.end()) return known->second;
+  bool available = ::access(program.c_str(), X_OK) == 0;
+  if (available) {
     SolverLimits limits;
     limits.wallSeconds = 20.0;
-    return runSolver({"true", true, {}}, "input", "", limits).status == SolverStatus::Ok;
-  }();
-  return available;
+    available = runSolver({"true", true, {}}, "input", "", limits).status == SolverStatus::Ok;
+  }
+  return availableByProgram[program] = available;
 }
 
 SolverOutcome runSolver(const SolverCommand& command, const std::string& inputName, const std::string& input,
                         const SolverLimits& limits) {
   SolverOutcome o;
-  if (command.sandbox && ::access(kBubblewrap, X_OK) != 0) return o.status = SolverStatus::NoSandbox, o;
+  if (command.sandbox && ::access(bubblewrapProgram().c_str(), X_OK) != 0) return o.status = SolverStatus::NoSandbox, o;
   const std::string dir = freshFolder();
   if (dir.empty()) return o.err = "no temporary folder", o;
   std::ofstream(fs::path(dir) / inputName, std::ios::binary) << input;

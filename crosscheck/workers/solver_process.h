@@ -22,7 +22,7 @@ struct SolverLimits {
 struct SolverCommand {
   std::string command;  ///< a shell command line (/bin/sh -c), given the input file's path as its one argument and
                         ///< on its standard input
-  bool sandbox = true;  ///< in bubblewrap (kBubblewrap): refused, not run, when it is missing
+  bool sandbox = true;  ///< in bubblewrap (bubblewrapProgram()): refused, not run, when it is missing
   /// Folders the sandbox shows read-only at their own path (a submission's folder); the system folders always are.
   std::vector<std::string> readOnly;
   /// Where it starts outside a sandbox ("": its own temporary folder, as in a sandbox always).
@@ -33,6 +33,11 @@ struct SolverCommand {
 constexpr int kSolverUnsupported = 3;
 /// Where the sandbox is expected (Debian's bubblewrap package).
 inline constexpr const char* kBubblewrap = "/usr/bin/bwrap";
+/// The variable that names another bubblewrap program instead of kBubblewrap: a test sets it to a path with nothing
+/// there to see what a machine without bubblewrap does (the refusals of grade and run --sandbox).
+inline constexpr const char* kBubblewrapVariable = "PBA_BUBBLEWRAP";
+/// The bubblewrap program: $PBA_BUBBLEWRAP when set and not empty, else kBubblewrap.
+std::string bubblewrapProgram();
 
 enum class SolverStatus {
   Ok,              ///< exit 0: `out` holds its stdout
@@ -41,7 +46,7 @@ enum class SolverStatus {
   Crashed,         ///< killed by a signal it did not get from us (its memory limit may be the cause)
   TimedOut,        ///< still running after wallSeconds: killed
   OutputTooLarge,  ///< more than outputBytes on stdout: killed
-  NoSandbox,       ///< a sandbox was asked for and kBubblewrap is missing: nothing was run
+  NoSandbox,       ///< a sandbox was asked for and bubblewrap is missing: nothing was run
   NotStarted,      ///< the temporary folder, the input file or the process could not be made
 };
 
@@ -55,7 +60,7 @@ struct SolverOutcome {
   std::string reason() const;
 };
 
-/// Whether kBubblewrap is there and can make a sandbox on this machine (runs it once).
+/// Whether bubblewrapProgram() is there and can make a sandbox on this machine (runs it once per program).
 bool sandboxAvailable();
 
 /// The folders a sandboxed `command` needs to see: the folder of each of its words that is an absolute path to an

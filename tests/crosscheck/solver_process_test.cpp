@@ -95,15 +95,27 @@ TEST(SolverSandbox, ASubmissionCanNeitherHarmNorReadOutsideItsFolderNorOpenASock
   fs::remove_all(d);
 }
 
+// Oracle: a bubblewrap program that is not there (PBA_BUBBLEWRAP, as on a machine without the package): nothing runs,
+// and grade and run --sandbox refuse, exit 4, naming it, whether or not this machine has bubblewrap.
 TEST(SolverSandbox, WithoutBubblewrapNothingRuns) {
-  // The outcome when the sandbox is asked for and missing is decided before anything runs; simulate it only where
-  // bubblewrap is absent, and otherwise check the words of the reason.
-  SolverOutcome o;
-  o.status = SolverStatus::NoSandbox;
-  EXPECT_NE(o.reason().find("bubblewrap"), std::string::npos);
-  if (!sandboxAvailable()) {
-    EXPECT_EQ(run("true", true).status, SolverStatus::NoSandbox);
-  }
+  const fs::path d = pba::testing::freshDir("no_bwrap");
+  const std::string missing = (d / "no-bwrap-here").string();
+  ::setenv(kBubblewrapVariable, missing.c_str(), 1);
+  EXPECT_FALSE(sandboxAvailable());
+  const SolverOutcome o = run("touch " + (d / "ran").string(), true);
+  EXPECT_EQ(o.status, SolverStatus::NoSandbox);
+  EXPECT_NE(o.reason().find(missing + " is missing"), std::string::npos) << o.reason();
+  EXPECT_FALSE(fs::exists(d / "ran"));
+  const std::string exe = kBubblewrapVariable + std::string("='") + missing + "' " + PBA_CROSSCHECK_EXE;
+  const auto graded = pba::testing::shell(d, exe + " grade a='touch ran' --scene bounce_e08 --out grades");
+  EXPECT_EQ(graded.code, 4) << graded.out << graded.err;
+  EXPECT_NE(graded.err.find("--no-sandbox: a submission is untrusted code"), std::string::npos) << graded.err;
+  const auto sandboxed = pba::testing::shell(d, exe + " run bounce_e08 --solver a='touch ran' --sandbox --out rep");
+  EXPECT_EQ(sandboxed.code, 4) << sandboxed.out << sandboxed.err;
+  EXPECT_NE(sandboxed.err.find(missing + " is missing"), std::string::npos) << sandboxed.err;
+  EXPECT_FALSE(fs::exists(d / "ran") || fs::exists(d / "grades") || fs::exists(d / "rep"));
+  ::unsetenv(kBubblewrapVariable);
+  fs::remove_all(d);
 }
 
 }  // namespace
