@@ -105,9 +105,7 @@ std::vector<HintModel> hintModels(const std::string& as) {
 std::vector<std::string> readingsFor(const Scene& scene, const std::string& as) {
   std::vector<std::string> readings = {as};
   if (!scene.hasRigid2D() || scene.planes.empty()) return readings;  // elsewhere every reading is the same run
-  for (const ProfileInfo& p : profileTable())
-    if (p.kind == ProfileKind::ReadingModel && p.core->integrator == profileInfo(as).core->integrator)
-      readings.push_back(p.name);
+  for (const std::string& model : readingModelsOf(as)) readings.push_back(model);
   return readings;
 }
 

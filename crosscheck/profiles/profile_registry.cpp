@@ -229,6 +229,14 @@ std::vector<std::string> profilesFor(ProfileUse use) {
   return out;
 }
 
+std::vector<std::string> readingModelsOf(const std::string& profile) {
+  const Integrator scheme = profileInfo(profile).core->integrator;
+  std::vector<std::string> out;
+  for (const ProfileInfo& p : profileTable())
+    if (p.kind == ProfileKind::ReadingModel && p.core->integrator == scheme) out.push_back(p.name);
+  return out;
+}
+
 namespace {
 std::vector<SolverColumn>& solverTable() {
   static std::vector<SolverColumn> solvers;

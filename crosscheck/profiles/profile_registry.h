@@ -63,6 +63,8 @@ bool isCoreProfile(const std::string& name);
 const std::string& coreProfileName(const CoreVariant& variant);
 /// The names with `use` among their ProfileUse flags, in table order.
 std::vector<std::string> profilesFor(ProfileUse use);
+/// The reading models (ProfileKind::ReadingModel) of the scheme of `profile` (a core profile), in the table's order.
+std::vector<std::string> readingModelsOf(const std::string& profile);
 /// Whether the profile's engine was built (its Debian package was found at configure time).
 bool profileBuilt(const std::string& name);
 /// A fresh engine for the profile (any of profileTable()), or nullptr if unknown or not built.

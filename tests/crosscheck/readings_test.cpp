@@ -53,9 +53,7 @@ pba::testing::Result verify(const fs::path& dir, const std::string& scene, const
 // The reading models of the registry under `as`'s scheme, and `as` itself (core's reading).
 std::vector<std::string> readingsOf(const std::string& as) {
   std::vector<std::string> names = {as};
-  for (const ProfileInfo& p : profileTable())
-    if (p.kind == ProfileKind::ReadingModel && p.core->integrator == profileInfo(as).core->integrator)
-      names.push_back(p.name);
+  for (const std::string& model : readingModelsOf(as)) names.push_back(model);
   return names;
 }
 
