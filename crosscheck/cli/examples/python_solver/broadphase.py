@@ -38,9 +38,10 @@ def find_pairs(xs, ys, zs, rs):
         reach = (ri + largest_radius) * (1.0 + CULL_WIDEN)
         for q in range(p + 1, n):
             j = order[q]
-            xj = xs[j]
-            if xj - xi > reach:
+            if xs[j] - xi > reach:
                 break
+            if abs(ys[j] - yi) > reach or abs(zs[j] - zi) > reach:  # |dy|, |dz| <= |d| too: cheap culls
+                continue
             # Always i - j with i < j, as core's brute force does (the squares make the sign irrelevant anyway).
             if i < j:
                 a, b = i, j
