@@ -45,10 +45,14 @@ Submission submissionOf(const std::string& spec) {
       bad("submission", "'" + spec + "' has no executable '" + kSubmissionEntryPoint + "' (its entry point)");
     std::string name = folder.filename().string();
     if (name.empty()) name = folder.parent_path().filename().string();
+    if (const std::string problem = solverNameProblem(name); !problem.empty())
+      bad("submission", "folder '" + spec + "': its name names the submission, and " + problem +
+                            " (rename the folder, or give NAME=COMMAND)");
     return {name, "'" + entry.string() + "'", {folder.string()}};
   }
   const std::size_t eq = spec.find('=');
   if (eq == std::string::npos) bad("submission", "'" + spec + "' is neither a folder nor NAME=COMMAND");
+  if (const std::string problem = solverNameProblem(spec.substr(0, eq)); !problem.empty()) bad("submission", problem);
   const std::string command = spec.substr(eq + 1);
   return {spec.substr(0, eq), command, foldersNamedBy(command)};  // in the sandbox, the folders of its files
 }

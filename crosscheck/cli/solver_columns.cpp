@@ -27,11 +27,7 @@ SolverColumn parseSolver(const std::string& spec, const std::string& as, const s
   const std::size_t eq = spec.find('=');
   if (eq == std::string::npos) bad("--solver", "expected NAME=COMMAND, found '" + spec + "'");
   const std::string name = spec.substr(0, eq), command = spec.substr(eq + 1);
-  if (name.empty() || name.size() > 64 || name.front() == '.' ||
-      name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") != std::string::npos)
-    bad("--solver", "the name '" + name +
-                        "' must be 1 to 64 letters, digits, '.', '_' or '-', not starting with '.' (it names files)");
-  if (findProfile(name)) bad("--solver", "the name '" + name + "' is a profile's; choose another");
+  if (const std::string problem = solverNameProblem(name); !problem.empty()) bad("--solver", problem);
   if (taken.count(name)) bad("--solver", "the name '" + name + "' is given twice");
   if (command.find_first_not_of(" \t") == std::string::npos) bad("--solver", "the command of '" + name + "' is empty");
   return {name, command, as};
@@ -122,6 +118,15 @@ std::vector<Row> solverRows(const SceneFile& file, const SolverColumn& s, Trajec
   }
 }
 }  // namespace
+
+std::string solverNameProblem(const std::string& name) {
+  if (name.empty() || name.size() > 64 || name.front() == '.' ||
+      name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") != std::string::npos)
+    return "the name '" + name +
+           "' must be 1 to 64 letters, digits, '.', '_' or '-', not starting with '.' (it names files)";
+  if (findProfile(name)) return "the name '" + name + "' is a profile's; choose another";
+  return "";
+}
 
 SolverSceneRun runAndGradeSolver(const SceneFile& file, const SolverColumn& s, const SolverOptions& o,
                                  const std::string& scenesDir) {

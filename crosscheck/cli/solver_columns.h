@@ -23,6 +23,10 @@ struct SolverOptions {
   std::vector<std::string> readOnly = {};  ///< folders the sandbox shows read-only (a submission's own)
 };
 
+/// Why `name` cannot name a solver column ("" if it can): it names the column and its files, so 1 to 64 letters,
+/// digits, '.', '_' or '-', not starting with '.', and no profile's or hint model's.
+std::string solverNameProblem(const std::string& name);
+
 /// One solver's run of one scene and its rows, graded as verify grades a file, with how long each half took.
 struct SolverSceneRun {
   Trajectory run;
