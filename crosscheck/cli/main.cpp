@@ -158,15 +158,20 @@ CLI::App* addRunCommand(CLI::App& app, RunArgs& a) {
                   "exit with this code instead of 0 when no row was judged (every row n/a or info; for ctest)")
       ->check(skipCodeValidator());
   run->add_option("--shard", a.shard, "run only shard K of N of the scenes (K/N), for `crosscheck merge`");
-  run->add_option("--solver", a.solver.solvers,
-                  "NAME=COMMAND: your solver as a column of the report, run on each scene's JSON (repeatable; "
-                  "docs/solver-protocol.md)");
+  CLI::Option* solver =
+      run->add_option("--solver", a.solver.solvers,
+                      "NAME=COMMAND: your solver as a column of the report, run on each scene's JSON (repeatable; "
+                      "docs/solver-protocol.md)");
+  // What only a solver column uses, refused without one rather than silently ignored.
   run->add_option("--as", a.solver.as, "the profile whose checks judge the solvers: core or core-symplectic")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->needs(solver);
   run->add_option("--solver-seconds", a.solver.limits.wallSeconds, "each solver run's time limit, s")
       ->check(CLI::Range(0.1, 86400.0))
-      ->capture_default_str();
-  run->add_flag("--sandbox", a.solver.sandbox, "run the solvers in a bubblewrap sandbox (no network, no other file)");
+      ->capture_default_str()
+      ->needs(solver);
+  run->add_flag("--sandbox", a.solver.sandbox, "run the solvers in a bubblewrap sandbox (no network, no other file)")
+      ->needs(solver);
   return run;
 }
 
