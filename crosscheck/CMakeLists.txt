@@ -122,6 +122,14 @@ target_compile_definitions(crosscheck PRIVATE PBA_SCENES_DIR="${PBA_SCENES_DIR}"
 add_executable(bounce_solver cli/examples/bounce_solver.cpp)
 # The C++ solver a student can start from (cli/examples/cpp_solver/README.md): the standard library only.
 add_executable(cpp_solver cli/examples/cpp_solver/solve.cpp cli/examples/cpp_solver/json_reader.cpp)
+# The judge runs a solver under a 4 GiB RLIMIT_AS (workers/solver_process.h), and AddressSanitizer reserves terabytes
+# of shadow address space at start: under the sanitizers the example gets the undefined-behaviour one only.
+if(PBA_SANITIZE)
+  set_target_properties(cpp_solver PROPERTIES COMPILE_OPTIONS "" LINK_OPTIONS "")
+  target_compile_options(cpp_solver PRIVATE -Wall -Wextra $<$<BOOL:${PBA_WERROR}>:-Werror> -fsanitize=undefined
+                                            -fno-sanitize-recover=undefined)
+  target_link_options(cpp_solver PRIVATE -fsanitize=undefined)
+endif()
 # bench --scenario grading times the example solvers by default (cli/bench_grading.h).
 set_property(SOURCE cli/bench_grading.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              PBA_CPP_SOLVER_EXE="$<TARGET_FILE:cpp_solver>" PBA_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/cli/examples")

@@ -162,18 +162,22 @@ bool ofApexCheck(const SceneResult& r, const Row& row) {
   return m && m->apexPanel;
 }
 
+// A row the apex plots can show: an apex (quantity apex_<k>) with a reference, of a check that does not differ.
+bool plottableApex(const SceneResult& r, const Row& row) {
+  return ofApexCheck(r, row) && row.check.find("differs") == std::string::npos && !std::isnan(row.reference) &&
+         row.quantity.rfind("apex_", 0) == 0;
+}
+
 // Rows of the scene's first apex check, in row order.
 std::vector<const Row*> apexRows(const SceneResult& r) {
   std::vector<const Row*> rows;
   for (const Row& row : r.rows) {
-    if (ofApexCheck(r, row) && row.check.find("differs") == std::string::npos && !std::isnan(row.reference) &&
-        row.checkIndex == r.rows.front().checkIndex)
-      rows.push_back(&row);
+    if (plottableApex(r, row) && row.checkIndex == r.rows.front().checkIndex) rows.push_back(&row);
   }
   for (const Row& row : r.rows) {  // the first apex check may not be the first check
-    if (rows.empty() && ofApexCheck(r, row) && !std::isnan(row.reference)) {
+    if (rows.empty() && plottableApex(r, row)) {
       for (const Row& w : r.rows)
-        if (w.checkIndex == row.checkIndex) rows.push_back(&w);
+        if (w.checkIndex == row.checkIndex && plottableApex(r, w)) rows.push_back(&w);
     }
   }
   return rows;

@@ -121,6 +121,18 @@ TEST(SolverColumns, ACrashAHangGarbageOrAnUnsupportedSceneCostsItsOwnRowsOnly) {
   fs::remove_all(d);
 }
 
+// Oracle: error rows have no apex to plot. projectile's apex check is not its first, and the plots took every row of
+// it, the solver's error rows too (no apex_<k> quantity): an internal error (exit 3) instead of the column's errors.
+TEST(SolverColumns, ErrorRowsOfAnApexCheckThatIsNotTheFirstAreNotPlotted) {
+  const fs::path d = pba::testing::freshDir("solver_columns_apex");
+  const auto r = run(d, "projectile --out rep --solver 'garbage=echo hello'");
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
+  const std::vector<std::string> rows = rowsOf(pba::testing::slurp(d / "rep" / "checks.csv"), "garbage");
+  ASSERT_FALSE(rows.empty());
+  for (const std::string& row : rows) EXPECT_NE(row.find(",error,"), std::string::npos) << row;
+  fs::remove_all(d);
+}
+
 TEST(SolverColumns, ASandboxedSolverCannotDeleteTheTeachersFile) {
   const fs::path d = pba::testing::freshDir("solver_columns_sandbox");
   std::ofstream(d / "teacher.txt") << "grades\n";

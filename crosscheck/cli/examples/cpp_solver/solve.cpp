@@ -521,7 +521,7 @@ class PointWorld {
     const std::size_t statics = scene_.statics();
     for (std::size_t i = 0; i < points_.size(); ++i) {
       Point& p = points_[i];
-      const double* e = &scene_.staticRestitution[i * statics];
+      const double* e = scene_.staticRestitution.data() + i * statics;  // no element when there is no static
       const double r = o_.noRadius ? 0.0 : p.radius;  // the mistake: the centre tested, not the surface
       for (const Plane& pl : scene_.planes) {         // F10: behind the plane at t + dt
         const double s = dot(p.position - pl.point, pl.normal) - r;
