@@ -163,7 +163,10 @@ std::vector<Item> select(const CheckSpec& c, std::vector<Item> items) {
   return out;
 }
 
-Row baseRow(const SceneFile& file, const CheckSpec& c, std::size_t index, const std::string& profile) {
+}  // namespace
+
+Row emptyRow(const SceneFile& file, std::size_t index, const std::string& profile) {
+  const CheckSpec& c = file.checks[index];
   Row row;
   row.scene = file.scene.name;
   row.engine = profile;
@@ -175,6 +178,8 @@ Row baseRow(const SceneFile& file, const CheckSpec& c, std::size_t index, const 
   row.measured = row.reference = row.deviation = row.tolerance = kNaN;
   return row;
 }
+
+namespace {
 
 void judge(Row& row, const CheckSpec& c, bool informational) {
   const bool inside = std::fabs(row.deviation) <= row.tolerance;
@@ -229,7 +234,7 @@ std::vector<Row> rowsAt(const SceneFile& file, std::size_t index, RunCache& runs
   const CheckSpec& c = file.checks[index];
   const Scene& s = file.scene;
   const std::size_t body = bodyIndex(s, c.body);
-  Row base = baseRow(file, c, index, profile);
+  Row base = emptyRow(file, index, profile);
   const Trajectory& tr = runs.get(profile);
   const bool divergenceExpected = metricDef(c.metric).judgesDivergence && tr.status == RunStatus::Diverged;
   if (!tr.ok() && !divergenceExpected)

@@ -42,6 +42,9 @@ constexpr double kLowUse = 0.01;
 /// The phrase a check's `why` carries when its judged use is below kLowUse, followed by the reason (docs/scenes.md).
 inline constexpr const char* kLowUseMarker = "use below 1 %:";
 
+/// A row of check `index` of the scene for `profile`, nothing measured yet (NaN numbers, verdict pass).
+Row emptyRow(const SceneFile& file, std::size_t index, const std::string& profile);
+
 /// Evaluates one check of the scene for each of its profiles in `selected`.
 std::vector<Row> evaluateCheck(const SceneFile& file, std::size_t index, RunCache& runs,
                                const std::vector<std::string>& selected);

@@ -88,17 +88,6 @@ std::set<std::string> modelsNamedIn(const std::string& note) {
   return named;
 }
 
-// Writes `text` to `path` through a temporary file in the same folder (never half-written).
-void writeAtomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text;
-    if (!f.flush()) throw std::runtime_error("writing " + tmp.string());
-  }
-  fs::rename(tmp, path);
-}
-
 Grade gradeOf(const std::string& name, const std::vector<SceneResult>& results, const std::string& as) {
   Grade g{name};
   for (const SceneResult& r : results) {
@@ -119,6 +108,16 @@ Grade gradeOf(const std::string& name, const std::vector<SceneResult>& results, 
 }
 
 }  // namespace
+
+void writeAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    f << text;
+    if (!f.flush()) throw std::runtime_error("writing " + tmp);
+  }
+  fs::rename(tmp, path);
+}
 
 void printGradeLine(std::ostream& out, const Grade& g) {
   out << "grade: " << g.name << ": " << g.scenes << " scene(s), " << g.passed << " passed, " << g.failed << " failed, "
@@ -146,8 +145,8 @@ void writeGradebook(const std::string& out, const std::vector<Grade>& grades) {
                  {"exit_code", g.exitCode}});
   }
   fs::create_directories(out);
-  writeAtomically(fs::path(out) / "gradebook.csv", csv);
-  writeAtomically(fs::path(out) / "gradebook.json", j.dump(2) + "\n");
+  writeAtomically((fs::path(out) / "gradebook.csv").string(), csv);
+  writeAtomically((fs::path(out) / "gradebook.json").string(), j.dump(2) + "\n");
 }
 
 int runGrade(const GradeArgs& a, const std::string& scenesDir, const volatile std::sig_atomic_t* interrupted) {

@@ -41,6 +41,8 @@ struct Grade {
                                         ///< when its scheme row fails
 };
 
+/// Writes `text` to `path` through a temporary file in the same folder, renamed over it (never half-written).
+void writeAtomically(const std::string& path, const std::string& text);
 /// grade's line for one submission: "grade: NAME: S scene(s), P passed, F failed, E error(s); named: ...".
 void printGradeLine(std::ostream& out, const Grade& g);
 /// gradebook.csv and gradebook.json in `out`, each written through a temporary file (never half-written).

@@ -2,11 +2,8 @@
 // Grade shards and their merge (grade_merge.h).
 #include "crosscheck/cli/grade_merge.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -134,13 +131,7 @@ void writeGradeShardRecord(const std::string& out, const std::optional<GradeShar
       {"scenes", record->scenes},
       {"submissions", record->submissions},
       {"graded", record->graded}};
-  const fs::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << j.dump(2) << "\n";
-    if (!f.flush()) throw std::runtime_error("writing " + tmp.string());
-  }
-  fs::rename(tmp, path);
+  writeAtomically(path.string(), j.dump(2) + "\n");
 }
 
 bool isGradeShard(const std::string& folder) {

@@ -80,6 +80,14 @@ std::vector<Row> ungradedRows(const SceneFile& file, const SolverColumn& s, cons
   return rows;
 }
 
+// The row of a check that no run read from a file or a solver's output can pass (a dt sweep, ...): n/a, with why.
+Row notGradedRow(const SceneFile& file, const GradedCheck& g, const std::string& as) {
+  Row r = emptyRow(file, g.index, as);
+  r.verdict = Verdict::NotApplicable;
+  r.note = "not graded from a solver's output: " + g.cannot;
+  return r;
+}
+
 // verify's scheme line as a row (kSchemeCheck): the run's distance to the claimed scheme within half the distance
 // between the two schemes, failed when it is the other one, informational when it is neither (the checks judge it).
 Row schemeRow(const SceneFile& file, const VerifyReport& v) {
@@ -103,7 +111,10 @@ std::vector<Row> solverRows(const SceneFile& file, const SolverColumn& s, Trajec
     const VerifyReport v = gradeRun(file, t, vo, shortColumns);
     std::vector<Row> rows;
     for (std::size_t k = 0; k < v.graded.size(); ++k) {
-      if (!v.graded[k].cannot.empty()) continue;  // a check no file can pass: not this solver's row
+      if (!v.graded[k].cannot.empty()) {  // a check no file can pass: an n/a row that says why
+        if (v.graded[k].judges) rows.push_back(notGradedRow(file, v.graded[k], s.as));
+        continue;
+      }
       for (Row r : v.graded[k].rows) {
         if (isFailure(r.verdict) && !v.checks[k].hint.empty())
           r.note += (r.note.empty() ? "" : "; ") + oneLine(v.checks[k].hint);

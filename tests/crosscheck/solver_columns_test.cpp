@@ -133,6 +133,23 @@ TEST(SolverColumns, ErrorRowsOfAnApexCheckThatIsNotTheFirstAreNotPlotted) {
   fs::remove_all(d);
 }
 
+// Oracle: dt_sweep's checks run the scene at other time steps, which no solver's one run can give: the column has an
+// n/a row for each, saying why, rather than no row.
+TEST(SolverColumns, ACheckNoOutputCanPassIsAnNaRowThatSaysWhy) {
+  const fs::path d = pba::testing::freshDir("solver_columns_na");
+  const auto r = run(d, "dt_sweep --out rep --solver \"mine=" + replaying(d, "dt_sweep", "core") + "\"");
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  std::size_t notApplicable = 0;
+  for (const std::string& row : rowsOf(pba::testing::slurp(d / "rep" / "checks.csv"), "mine"))
+    notApplicable += row.find(",n/a,") != std::string::npos;
+  EXPECT_GT(notApplicable, 0u);
+  const std::string summary = pba::testing::slurp(d / "rep" / "summary.md");
+  EXPECT_NE(summary.find("mine: not graded from a solver's output: it runs the scene at other time steps"),
+            std::string::npos)
+      << summary;
+  fs::remove_all(d);
+}
+
 TEST(SolverColumns, ASandboxedSolverCannotDeleteTheTeachersFile) {
   const fs::path d = pba::testing::freshDir("solver_columns_sandbox");
   std::ofstream(d / "teacher.txt") << "grades\n";
