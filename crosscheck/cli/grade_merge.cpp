@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "crosscheck/cli/grade.h"
+#include "crosscheck/cli/solver_columns.h"
 #include "crosscheck/scene/input_file.h"
 #include "crosscheck/scene/loader.h"
 
@@ -44,6 +45,9 @@ GradeShardRecord parseRecord(const nlohmann::json& j) {
   GradeShardRecord r{parseShard(j.at("shard").get<std::string>()), j.at("as").get<std::string>(),
                      j.at("scenes").get<std::vector<std::string>>(),
                      j.at("submissions").get<std::vector<std::string>>(), j.at("graded").get<std::set<std::string>>()};
+  for (const std::string& name : r.submissions)  // merge writes OUT/<name>: a name grade would refuse names nothing
+    if (const std::string problem = solverNameProblem(name); !problem.empty())
+      throw std::runtime_error("a submission of it is not one grade takes: " + problem);
   if (r.graded != gradedBy(r.spec, r.submissions))
     throw std::runtime_error("its submissions are not those of its shard");
   return r;
