@@ -313,6 +313,27 @@ double checkUse(const std::vector<Row>& rows, std::size_t checkIndex, bool infor
   return worst;
 }
 
+std::vector<RunKey> plannedCheckRuns(const SceneFile& file, std::size_t index, RunCache runs,
+                                     const std::vector<std::string>& selected) {
+  const CheckSpec& c = file.checks[index];
+  const double dt = file.scene.timeStep;
+  std::vector<RunKey> keys;
+  runs.setWindow(c.until);  // as evaluateCheck() and rowsFor() set them
+  for (const auto* list : {&c.profiles, &c.info}) {
+    for (const std::string& p : *list) {
+      if (std::find(selected.begin(), selected.end(), p) == selected.end()) continue;
+      const bool sweep = !c.passes.empty() && isCoreProfile(p);
+      for (int n : sweep ? c.passes : std::vector<int>{0}) {
+        runs.setCorePasses(n);
+        keys.push_back(runs.keyOf(p, dt));
+        if (!c.reference.empty()) keys.push_back(runs.keyOf(c.reference, dt));
+      }
+      runs.setCorePasses(0);
+    }
+  }
+  return keys;
+}
+
 std::vector<Row> evaluateCheck(const SceneFile& file, std::size_t index, RunCache& runs,
                                const std::vector<std::string>& selected) {
   const CheckSpec& c = file.checks[index];

@@ -45,6 +45,12 @@ inline constexpr const char* kLowUseMarker = "use below 1 %:";
 /// A row of check `index` of the scene for `profile`, nothing measured yet (NaN numbers, verdict pass).
 Row emptyRow(const SceneFile& file, std::size_t index, const std::string& profile);
 
+/// The engine runs evaluateCheck() will ask `runs` for at its check's window and F16 passes, as far as they can be
+/// told without running: each of its profiles in `selected` and its reference. Not those of a dt sweep. A run it
+/// names that the check does not use costs time, never a result: the keys are RunCache's own (keyOf).
+std::vector<RunKey> plannedCheckRuns(const SceneFile& file, std::size_t index, RunCache runs,
+                                     const std::vector<std::string>& selected);
+
 /// Evaluates one check of the scene for each of its profiles in `selected`.
 std::vector<Row> evaluateCheck(const SceneFile& file, std::size_t index, RunCache& runs,
                                const std::vector<std::string>& selected);

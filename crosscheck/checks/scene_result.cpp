@@ -120,13 +120,36 @@ SolverColumnRunner& solverColumnRunner() {
 
 void setSolverColumnRunner(SolverColumnRunner runner) { solverColumnRunner() = std::move(runner); }
 
-SceneResult runScene(const SceneFile& file, const std::vector<std::string>& engines, const RunWatch* watch) {
+std::vector<std::string> shownProfiles(const std::vector<std::string>& engines) {
+  std::vector<std::string> shown;
+  for (const std::string& p : profileNames()) {
+    if (engines.empty() || std::find(engines.begin(), engines.end(), p) != engines.end()) shown.push_back(p);
+  }
+  return shown;
+}
+
+std::vector<RunKey> plannedRuns(const SceneFile& file, const std::vector<std::string>& engines) {
+  const std::vector<std::string> shown = shownProfiles(engines);
+  const RunCache cache(file.scene);
+  std::vector<RunKey> keys;
+  for (const std::string& p : shown) keys.push_back(cache.keyOf(p, file.scene.timeStep));
+  for (std::size_t i = 0; i < file.checks.size(); ++i) {
+    for (RunKey& key : plannedCheckRuns(file, i, cache, shown)) {
+      if (std::find_if(keys.begin(), keys.end(), [&](const RunKey& k) { return !(k < key) && !(key < k); }) ==
+          keys.end())
+        keys.push_back(std::move(key));
+    }
+  }
+  return keys;
+}
+
+SceneResult runScene(const SceneFile& file, const std::vector<std::string>& engines, const RunWatch* watch,
+                     PreloadedRuns preloaded) {
   SceneResult r;
   r.file = file;
-  for (const std::string& p : profileNames()) {
-    if (engines.empty() || std::find(engines.begin(), engines.end(), p) != engines.end()) r.profiles.push_back(p);
-  }
+  r.profiles = shownProfiles(engines);
   RunCache cache(file.scene, watch);
+  for (auto& [key, run] : preloaded) cache.preload(key, std::move(run));
   std::vector<Trajectory> runs;
   for (const std::string& p : r.profiles) runs.push_back(cache.get(p));
   testCrashHook(file.scene, "harness");

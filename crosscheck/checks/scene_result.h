@@ -69,9 +69,20 @@ using SolverColumnRunner = std::function<void(const SceneFile& file, std::vector
                                               std::vector<Trajectory>& runs, std::vector<Row>& rows)>;
 void setSolverColumnRunner(SolverColumnRunner runner);
 
+/// The profiles a scene shows for `engines` (empty: every profile), in report order.
+std::vector<std::string> shownProfiles(const std::vector<std::string>& engines);
+
+/// The engine runs runScene() will ask for, as far as they can be told without running (each listed once): every
+/// shown profile's run, then those of the checks (plannedCheckRuns()).
+std::vector<RunKey> plannedRuns(const SceneFile& file, const std::vector<std::string>& engines);
+
+/// Runs made ahead of runScene(), elsewhere (RunCache::preload()).
+using PreloadedRuns = std::vector<std::pair<RunKey, Trajectory>>;
+
 /// Runs the scene in `engines` (empty: every profile) plus the references its checks need; its engine runs under
-/// `watch` if given (RunWatch). The runs come back as reportedRuns() of them.
-SceneResult runScene(const SceneFile& file, const std::vector<std::string>& engines, const RunWatch* watch = nullptr);
+/// `watch` if given (RunWatch), except the `preloaded` ones. The runs come back as reportedRuns() of them.
+SceneResult runScene(const SceneFile& file, const std::vector<std::string>& engines, const RunWatch* watch = nullptr,
+                     PreloadedRuns preloaded = {});
 
 /// The scene's runs as the report uses them: outcome, settings and the three samplings. The replay's frames depend
 /// on every run of the scene (how many are in it, the shortest of them), hence one call for all of them.

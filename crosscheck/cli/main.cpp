@@ -7,6 +7,7 @@
 // exception, and no report); 1 a check failed; 0, or --skip-code's N when no row was judged (every row n/a or info).
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -82,9 +83,14 @@ int listCommand(const std::string& scenesDir) {
   return 0;
 }
 
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 int runCommand(const std::vector<std::string>& targets, const std::vector<std::string>& engines, const std::string& out,
                const std::string& scenesDir, RunOptions opt, int skipCode,
                const std::optional<std::string>& shardText) {
+  const auto started = std::chrono::steady_clock::now();
   const std::optional<ShardSpec> shard = shardText ? std::optional<ShardSpec>(parseShard(*shardText)) : std::nullopt;
   checkOutputFolder(out);
   for (const std::string& e : engines) {
@@ -99,10 +105,16 @@ int runCommand(const std::vector<std::string>& targets, const std::vector<std::s
   removeLeftovers(out);
   Progress progress(stderr, ::isatty(2) != 0);
   opt.interrupted = &gInterrupted;
-  opt.onFinished = [&](const CaseDone& d) { progress.update(d, files[d.index].scene.name); };
+  RunTimes times;
+  opt.onFinished = [&](const CaseDone& d) {
+    progress.update(d, files[d.index].scene.name);
+    times.finished(d, files[d.index].scene.name);
+  };
   opt.onInOrder = [](std::size_t, const SceneResult& r) { printFailures(r); };  // stdout the same for any -j
   RunOutcome outcome;
+  times.loaded = secondsSince(started);
   const std::vector<SceneResult> results = runCases(files, engines, opt, &outcome);
+  times.ran = secondsSince(started);
   progress.finish();
   if (outcome.interrupted || gInterrupted) {
     std::cout << "crosscheck: interrupted; the previous report in " << out << " was left as it was\n";
@@ -110,6 +122,7 @@ int runCommand(const std::vector<std::string>& targets, const std::vector<std::s
   }
   writeReport(results, out,
               shardRun ? shardFiles(*shardRun, results, outcome.internalErrors) : std::vector<ExtraFile>{});
+  times.print(std::cerr, files.size(), opt, secondsSince(started));
   return closeRun(results, outcome.internalErrors, skipCode);
 }
 

@@ -2,12 +2,29 @@
 // The end of a run (run_end.h).
 #include "crosscheck/cli/run_end.h"
 
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include "crosscheck/report/report.h"
 #include "crosscheck/run/number_format.h"
 
 namespace pba::crosscheck {
+
+void RunTimes::finished(const CaseDone& d, const std::string& scene) {
+  if (d.seconds <= longest) return;
+  longest = d.seconds;
+  longestScene = scene;
+}
+
+void RunTimes::print(std::ostream& out, std::size_t scenes, const RunOptions& opt, double total) const {
+  std::ostringstream line;
+  line << std::fixed << std::setprecision(2) << "crosscheck: " << scenes << " scene(s) in " << total
+       << " s of wall time (" << (opt.inProcess ? std::string("in process") : "-j " + std::to_string(opt.jobs))
+       << "): loading " << loaded << " s, running " << ran - loaded << " s, the report " << total - ran << " s";
+  if (!longestScene.empty()) line << "; the longest case " << longestScene << " " << longest << " s";
+  out << line.str() << "\n";
+}
 
 void printFailures(const SceneResult& r) {
   for (const Row& w : r.rows) {

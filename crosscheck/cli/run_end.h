@@ -3,11 +3,26 @@
 // line and the exit code.
 #pragma once
 #include <cstddef>
+#include <ostream>
+#include <string>
 #include <vector>
 
 #include "crosscheck/checks/scene_result.h"
+#include "crosscheck/workers/parallel.h"
 
 namespace pba::crosscheck {
+
+/// Where the wall time of a run went, printed at its end (the suite's speed is read from it, docs/tests.md).
+struct RunTimes {
+  double loaded = 0.0;   ///< s from the start: the scenes loaded and checked
+  double ran = 0.0;      ///< s from the start: every case run
+  double longest = 0.0;  ///< s: the longest case, from its first worker's start to its result
+  std::string longestScene;
+  void finished(const CaseDone& d, const std::string& scene);
+  /// "crosscheck: 43 scenes in 6.12 s of wall time (-j 2): loading 0.05 s, running 5.80 s, the report 0.27 s; the
+  /// longest case box_settle 3.95 s"
+  void print(std::ostream& out, std::size_t scenes, const RunOptions& opt, double total) const;
+};
 
 /// The failed rows of a scene's result on stdout, one line each ("fail: <scene> <engine> <check> ...").
 void printFailures(const SceneResult& r);

@@ -126,6 +126,25 @@ Scene RunCache::windowed(double dt) const {
   return s;
 }
 
+RunKey RunCache::keyOf(const std::string& profile, double dt) const {
+  const bool injected = injected_.count(profile) > 0;
+  int passes = isCoreProfile(profile) && !injected ? passes_ : 0;
+  if (passes == scene_.core.collisionPasses) passes = 0;  // F16: the scene's own count is the run without a sweep
+  return {profile, dt, passes, windowed(dt).stepCount};
+}
+
+Scene RunCache::sceneOf(const RunKey& key) const {
+  Scene s = scene_;
+  s.timeStep = key.dt;
+  s.stepCount = key.steps;
+  if (key.passes > 0) s.core.collisionPasses = key.passes;
+  return s;
+}
+
+void RunCache::preload(const RunKey& key, Trajectory tr) {
+  runs_[std::make_tuple(key.profile, key.dt, key.passes, key.steps)] = std::move(tr);
+}
+
 void RunCache::inject(const std::string& profile, Trajectory tr) {
   stopAtDivergence(scene_, tr);  // judged by the rule of an engine's run
   injected_[profile] = std::move(tr);
@@ -134,32 +153,29 @@ void RunCache::inject(const std::string& profile, Trajectory tr) {
 }
 
 const Trajectory& RunCache::get(const std::string& profile, double dt) {
+  const RunKey key = keyOf(profile, dt);
+  const auto found = runs_.find(std::make_tuple(key.profile, key.dt, key.passes, key.steps));
+  if (found != runs_.end()) return found->second;
   const auto injected = injected_.find(profile);
-  const int passes = isCoreProfile(profile) && injected == injected_.end() ? passes_ : 0;
-  Scene s = windowed(dt);
-  if (injected != injected_.end()) {
-    const auto key = std::make_tuple(profile, dt, 0, s.stepCount);
-    auto it = runs_.find(key);
-    if (it != runs_.end()) return it->second;
-    Trajectory tr = injected->second;
-    if (dt != scene_.timeStep) {
-      tr.states.clear();
-      tr.status = RunStatus::NotApplicable;
-      tr.message = "a trajectory read from a file has one time step; this check runs the scene at other time steps";
-    } else {
-      tr.states.resize(std::min(tr.states.size(), (static_cast<std::size_t>(s.stepCount) + 1) * tr.bodyCount));
-      // A run that diverged after the window's end is, in the window, a run that did not (as an engine's would be).
-      if (tr.status == RunStatus::Diverged && static_cast<std::size_t>(s.stepCount) < injected->second.sampleCount())
-        tr.status = RunStatus::Ok, tr.message.clear();
-      markBrokenReference(s, tr);
-    }
-    return runs_.emplace(key, std::move(tr)).first->second;
+  Trajectory tr = injected != injected_.end() ? injectedRun(injected->second, key) : run(sceneOf(key), key);
+  return runs_.emplace(std::make_tuple(key.profile, key.dt, key.passes, key.steps), std::move(tr)).first->second;
+}
+
+// A run read from a file, cut to the window of `key`; at another time step it is n/a.
+Trajectory RunCache::injectedRun(const Trajectory& whole, const RunKey& key) const {
+  Trajectory tr = whole;
+  if (key.dt != scene_.timeStep) {
+    tr.states.clear();
+    tr.status = RunStatus::NotApplicable;
+    tr.message = "a trajectory read from a file has one time step; this check runs the scene at other time steps";
+    return tr;
   }
-  const auto key = std::make_tuple(profile, dt, passes, s.stepCount);
-  auto it = runs_.find(key);
-  if (it != runs_.end()) return it->second;
-  if (passes > 0) s.core.collisionPasses = passes;
-  return runs_.emplace(key, run(s, {profile, dt, passes, s.stepCount})).first->second;
+  tr.states.resize(std::min(tr.states.size(), (static_cast<std::size_t>(key.steps) + 1) * tr.bodyCount));
+  // A run that diverged after the window's end is, in the window, a run that did not (as an engine's would be).
+  if (tr.status == RunStatus::Diverged && static_cast<std::size_t>(key.steps) < whole.sampleCount())
+    tr.status = RunStatus::Ok, tr.message.clear();
+  markBrokenReference(sceneOf(key), tr);
+  return tr;
 }
 
 Trajectory RunCache::run(const Scene& s, const RunKey& key) const {

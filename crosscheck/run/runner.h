@@ -70,6 +70,14 @@ class RunCache {
   void setWindow(double until) { until_ = until; }
   /// The scene as later get() calls run it at `dt` (duration cut to the window).
   Scene windowed(double dt) const;
+  /// The run that get(profile, dt) would use now (its window and core passes): a core profile at the scene's own
+  /// number of passes is the run at passes 0, the same run.
+  RunKey keyOf(const std::string& profile, double dt) const;
+  /// The scene that run `key` steps: the scene's, at key.dt for key.steps steps, with key.passes core passes if > 0.
+  Scene sceneOf(const RunKey& key) const;
+  /// Uses `tr` as run `key`: a runProfile() of sceneOf(key) made in another process (a worker that ran it ahead of
+  /// the scene, parallel.h). get() returns it as the run it would have made itself, bit for bit the same.
+  void preload(const RunKey& key, Trajectory tr);
   /// Uses `tr` (a whole run at the scene's dt, e.g. read from a file) as the run of `profile`: get() returns it,
   /// cut to the window; at another dt it is "n/a" (a file has one time step). It is judged by the divergence rule of
   /// an engine's run (stopAtDivergence).
@@ -77,6 +85,7 @@ class RunCache {
 
  private:
   Trajectory run(const Scene& s, const RunKey& key) const;  ///< runProfile() under the watch, if any
+  Trajectory injectedRun(const Trajectory& whole, const RunKey& key) const;
 
   Scene scene_;
   const RunWatch* watch_ = nullptr;

@@ -72,7 +72,24 @@ struct Worker {
   int fd = -1;
   RunInProgress* page = nullptr;
   std::size_t index = 0;
+  std::optional<RunKey> ahead;  ///< set: it makes this run of case `index` ahead of the case, not the case
 };
+
+/// A scene split across workers: its engine runs are made first, each in its own worker, then the case itself, in a
+/// worker forked with them (RunCache::preload()), runs its checks. A run ahead costs a fork and its states through a
+/// pipe (64 B per body and step: a few ms per 10⁵), while 10⁵ body-steps cost about 10 ms in the cheapest engine
+/// (core, ~100 ns per body-step, reports/bench.md) and 0.3 s in Bullet: from there on a split gains.
+constexpr double kSplitBodySteps = 1e5;
+
+/// kSplitBodySteps, or CROSSCHECK_TEST_SPLIT when set (test only: 0 splits every scene).
+double splitBodySteps() {
+  const char* text = std::getenv("CROSSCHECK_TEST_SPLIT");
+  return text ? std::atof(text) : kSplitBodySteps;
+}
+
+double bodySteps(const Scene& scene) {
+  return static_cast<double>(scene.bodies.size()) * static_cast<double>(scene.stepCount);
+}
 
 /// The running workers; whatever is left when it goes (interruption, exception) is killed and reaped.
 struct Workers {
@@ -145,14 +162,27 @@ RunWatch watchInto(RunInProgress* page, const std::map<RunKey, std::string>& cra
 
 // The worker: runs the case and writes its result's message into the pipe. Never returns.
 [[noreturn]] void workerMain(const SceneFile& file, const std::vector<std::string>& engines, const RunWatch& watch,
-                             int fd) {
+                             PreloadedRuns preloaded, int fd) {
   int code = 0;
   try {
-    const std::string message = encodeResult(runScene(file, engines, &watch));
+    const std::string message = encodeResult(runScene(file, engines, &watch, std::move(preloaded)));
     writeAll(fd, message.data(), message.size());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "crosscheck: internal error in the worker of %s: %s\n", file.scene.name.c_str(), e.what());
     code = 1;
+  } catch (...) {
+    code = 1;
+  }
+  ::_exit(code);
+}
+
+// The worker of a run ahead: makes run `key` of the scene and writes it, whole, into the pipe. Never returns. A run
+// that crashes or throws here is simply not sent: the case makes it again, under its watch (crash isolation).
+[[noreturn]] void runAheadMain(const SceneFile& file, const RunKey& key, int fd) {
+  int code = 0;
+  try {
+    const RunCache cache(file.scene);
+    writeRun(runProfile(cache.sceneOf(key), key.profile), [fd](const char* p, std::size_t n) { writeAll(fd, p, n); });
   } catch (...) {
     code = 1;
   }
@@ -171,8 +201,9 @@ void becomeWorker(pid_t parent, const StopSignalsBlocked& blocked) {
 
 /// Forks the worker of case `index`, told the runs of that case that crashed before; the parent keeps the read end
 /// of its pipe and the page where the worker notes its run.
-Worker spawn(std::size_t index, const std::vector<SceneFile>& files, const std::vector<std::string>& engines,
-             const std::map<RunKey, std::string>& crashed, const Workers& workers, const StopSignalsBlocked& blocked) {
+Worker spawn(std::size_t index, const std::optional<RunKey>& ahead, const std::vector<SceneFile>& files,
+             const std::vector<std::string>& engines, const std::map<RunKey, std::string>& crashed,
+             PreloadedRuns& preloaded, const Workers& workers, const StopSignalsBlocked& blocked) {
   std::fflush(nullptr);  // what the parent has buffered must not be written twice
   RunInProgress* page = mapRunInProgress();
   int p[2];
@@ -192,8 +223,10 @@ Worker spawn(std::size_t index, const std::vector<SceneFile>& files, const std::
     becomeWorker(parent, blocked);
     ::close(p[0]);
     for (const Worker& w : workers.list) ::close(w.fd);
-    workerMain(files[index], engines, watchInto(page, crashed), p[1]);
+    if (ahead) runAheadMain(files[index], *ahead, p[1]);
+    workerMain(files[index], engines, watchInto(page, crashed), std::move(preloaded), p[1]);
   }
+  if (!ahead) PreloadedRuns().swap(preloaded);  // the worker has them now
   ::close(p[1]);
 #ifdef F_SETPIPE_SZ
   ::fcntl(p[0], F_SETPIPE_SZ, 1 << 20);  // fewer wake-ups for results of many MB; the default if refused
@@ -203,21 +236,28 @@ Worker spawn(std::size_t index, const std::vector<SceneFile>& files, const std::
   w.fd = p[0];
   w.page = page;
   w.index = index;
+  w.ahead = ahead;
   return w;
+}
+
+/// The pipe of worker `w` as a ByteSource: a read waits in ppoll (kStopSignals interrupt it).
+ByteSource pipeOf(const Worker& w, std::vector<pollfd>& fds, const StopSignalsBlocked& blocked, const RunOptions& opt) {
+  fds = {{w.fd, POLLIN, 0}};
+  return [&fds, &blocked, &opt, fd = w.fd](char* to, std::size_t n) -> std::size_t {
+    for (;;) {
+      if (!waitReadable(fds, blocked, opt)) continue;
+      const ssize_t k = ::read(fd, to, n);
+      if (k < 0 && (errno == EINTR || errno == EAGAIN)) continue;
+      return k > 0 ? static_cast<std::size_t>(k) : 0;  // a read error as the end: the exit status tells
+    }
+  };
 }
 
 /// Reads the pipe of a worker to its end and decodes its message; `why` says why there is no result.
 std::optional<SceneResult> readResult(const Worker& w, const SceneFile& file, const StopSignalsBlocked& blocked,
                                       const RunOptions& opt, std::string* why) {
-  std::vector<pollfd> fds{{w.fd, POLLIN, 0}};
-  const ByteSource pipe = [&](char* to, std::size_t n) -> std::size_t {
-    for (;;) {
-      if (!waitReadable(fds, blocked, opt)) continue;
-      const ssize_t k = ::read(w.fd, to, n);
-      if (k < 0 && (errno == EINTR || errno == EAGAIN)) continue;
-      return k > 0 ? static_cast<std::size_t>(k) : 0;  // a read error as the end: the exit status tells
-    }
-  };
+  std::vector<pollfd> fds;
+  const ByteSource pipe = pipeOf(w, fds, blocked, opt);
   try {
     return decodeResult(readMessage(pipe, kMaxResultMessageBytes), file);
   } catch (const std::runtime_error& e) {
@@ -263,6 +303,27 @@ Taken takeCase(const Worker& w, const std::vector<SceneFile>& files, const std::
   return {internalErrorResult(files[w.index], engines, "internal error: the worker running this scene " + why), true};
 }
 
+/// Takes the run of a worker making a run ahead: read to the end of its pipe, then reaped. Nothing when it crashed,
+/// failed or sent bytes that do not decode: the case will make that run itself.
+std::optional<Trajectory> takeRunAhead(const Worker& w, const StopSignalsBlocked& blocked, const RunOptions& opt) {
+  std::vector<pollfd> fds;
+  const ByteSource pipe = pipeOf(w, fds, blocked, opt);
+  std::optional<Trajectory> run;
+  try {
+    run = readRun(pipe);
+  } catch (const std::runtime_error&) {
+    char rest[1 << 16];
+    while (pipe(rest, sizeof rest) > 0) {  // to its end, so that the worker can exit and be reaped
+    }
+  }
+  int status = 0;
+  while (::waitpid(w.pid, &status, 0) < 0) {
+    if (errno != EINTR) throw systemError("waitpid");
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
+  return run;
+}
+
 /// Calls opt.onInOrder on the finished cases that follow the ones already reported, without a gap.
 void reportInOrder(const RunOptions& opt, const std::vector<std::optional<SceneResult>>& done, std::size_t& next) {
   while (next < done.size() && done[next]) {
@@ -287,20 +348,78 @@ std::vector<SceneResult> runInProcess(const std::vector<SceneFile>& files, const
   return results;
 }
 
-/// The cases of a run of runWorkers(): which is next, which run again (a run of theirs crashed), and their state.
+/// What a worker is started on: case `index`, or one of its runs ahead.
+struct Job {
+  std::size_t index = 0;
+  std::optional<RunKey> ahead;
+};
+
+/// The cases of a run of runWorkers(): which is next, which run again (a run of theirs crashed), the runs ahead of
+/// the split ones, and their state.
 struct Cases {
   std::size_t next = 0, finished = 0, inOrder = 0;
   std::vector<std::size_t> again;
   std::vector<std::optional<SceneResult>> done;
   std::vector<std::map<RunKey, std::string>> crashed;  ///< each case's runs that killed a worker, with the message
   std::vector<Clock::time_point> start;
-  explicit Cases(std::size_t n) : done(n), crashed(n), start(n) {}
-  bool more() const { return !again.empty() || next < done.size(); }
-  std::size_t take() {  // a case to run again first: the cases after it wait for it to be reported in order
-    if (again.empty()) return start[next] = Clock::now(), next++;
-    const std::size_t i = again.back();
-    again.pop_back();
-    return i;
+  std::vector<Job> ahead;                ///< runs ahead not started yet, the next one last
+  std::vector<std::size_t> split;        ///< the split cases, the most costly first
+  std::vector<std::size_t> pending;      ///< per case: its runs ahead not back yet
+  std::vector<PreloadedRuns> preloaded;  ///< per case: its runs ahead that came back
+  std::vector<bool> started;
+
+  Cases(const std::vector<SceneFile>& files, const std::vector<std::string>& engines, std::size_t jobs)
+      : done(files.size()),
+        crashed(files.size()),
+        start(files.size()),
+        pending(files.size()),
+        preloaded(files.size()),
+        started(files.size()) {
+    const double splitFrom = splitBodySteps();
+    for (std::size_t i = 0; i < files.size(); ++i)
+      if (jobs > 1 && bodySteps(files[i].scene) >= splitFrom) split.push_back(i);
+    std::stable_sort(split.begin(), split.end(), [&](std::size_t a, std::size_t b) {
+      return bodySteps(files[a].scene) > bodySteps(files[b].scene);
+    });
+    for (auto i = split.rbegin(); i != split.rend(); ++i) {
+      const std::vector<RunKey> runs = plannedRuns(files[*i], engines);
+      for (auto key = runs.rbegin(); key != runs.rend(); ++key) ahead.push_back({*i, *key});
+      pending[*i] = runs.size();
+    }
+  }
+  /// The next job: a case to run again first (the cases after it wait for it to be reported in order), then a split
+  /// case whose runs are back (it is among the longest), then the runs ahead, then the others in order. Nothing
+  /// while the only cases left wait for their runs.
+  std::optional<Job> take() {
+    if (!again.empty()) {
+      const std::size_t i = again.back();
+      again.pop_back();
+      return Job{i, std::nullopt};
+    }
+    for (std::size_t i : split)
+      if (pending[i] == 0 && !done[i] && !isRunning(i)) return startCase(i);
+    if (!ahead.empty()) {
+      const Job j = ahead.back();
+      ahead.pop_back();
+      if (!started[j.index]) start[j.index] = Clock::now(), started[j.index] = true;
+      return j;
+    }
+    while (next < done.size() && (started[next] || pending[next] > 0)) ++next;
+    if (next < done.size()) return startCase(next);
+    return std::nullopt;
+  }
+  void runAheadBack(std::size_t index, const RunKey& key, std::optional<Trajectory> run) {
+    if (run) preloaded[index].emplace_back(key, std::move(*run));
+    --pending[index];
+  }
+
+ private:
+  std::vector<bool> caseTaken = std::vector<bool>(done.size());  ///< its case (not a run ahead) was started
+  bool isRunning(std::size_t i) const { return caseTaken[i]; }
+  Job startCase(std::size_t i) {
+    if (!started[i]) start[i] = Clock::now(), started[i] = true;
+    caseTaken[i] = true;
+    return Job{i, std::nullopt};
   }
 };
 
@@ -309,25 +428,36 @@ std::vector<SceneResult> runWorkers(const std::vector<SceneFile>& files, const s
   const std::size_t jobs = static_cast<std::size_t>(std::max(opt.jobs, 1));
   const StopSignalsBlocked blocked;  // declared before the workers: they are reaped with the signals still blocked
   Workers workers;
-  Cases cases(files.size());
+  Cases cases(files, engines, jobs);
   std::vector<pollfd> fds;
   try {
     while (cases.finished < files.size()) {
       if (interrupted(opt)) throw Interrupted{};
-      while (workers.list.size() < jobs && cases.more()) {
-        const std::size_t i = cases.take();
-        workers.list.push_back(spawn(i, files, engines, cases.crashed[i], workers, blocked));
+      while (workers.list.size() < jobs) {
+        const std::optional<Job> job = cases.take();
+        if (!job) break;
+        const std::size_t i = job->index;
+        workers.list.push_back(
+            spawn(i, job->ahead, files, engines, cases.crashed[i], cases.preloaded[i], workers, blocked));
       }
+      if (workers.list.empty()) throw std::logic_error("runCases: cases left, none runnable and no worker running");
       fds.clear();
       for (const Worker& w : workers.list) fds.push_back({w.fd, POLLIN, 0});
       if (!waitReadable(fds, blocked, opt)) continue;
       for (std::size_t i = fds.size(); i-- > 0;) {
         if (!fds[i].revents) continue;
         const Worker w = workers.list[i];
-        Taken taken = takeCase(w, files, engines, blocked, opt, cases.crashed[w.index]);
+        std::optional<Trajectory> run;
+        Taken taken;
+        if (w.ahead) run = takeRunAhead(w, blocked, opt);
+        else taken = takeCase(w, files, engines, blocked, opt, cases.crashed[w.index]);
         ::close(w.fd);
         unmap(w.page);
         workers.list.erase(workers.list.begin() + static_cast<std::ptrdiff_t>(i));
+        if (w.ahead) {
+          cases.runAheadBack(w.index, *w.ahead, std::move(run));
+          continue;
+        }
         if (!taken.result) {
           cases.again.push_back(w.index);
           continue;
@@ -357,9 +487,7 @@ SceneResult internalErrorResult(const SceneFile& file, const std::vector<std::st
                                 const std::string& message) {
   SceneResult r;
   r.file = file;
-  for (const std::string& p : profileNames()) {
-    if (engines.empty() || std::find(engines.begin(), engines.end(), p) != engines.end()) r.profiles.push_back(p);
-  }
+  r.profiles = shownProfiles(engines);
   for (const std::string& p : r.profiles) {
     ReportedRun run;
     run.profile = p;

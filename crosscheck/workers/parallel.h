@@ -56,6 +56,13 @@ struct RunOutcome {
 /// counts in RunOutcome::internalErrors. Interrupted: every worker is killed with SIGKILL and reaped, and the result
 /// is empty. No worker is left behind when it returns or throws (std::runtime_error when a pipe, a page or a process
 /// cannot be made). opt.inProcess runs the cases here with no isolation: a crash ends the process.
+///
+/// A long scene (at least 10⁵ body-steps: bodies × steps) is split when jobs > 1, so that it does not keep one worker
+/// busy while the others are idle: each run it will ask for (plannedRuns()) is first made in a worker of its own and
+/// sent back whole (writeRun()); its case is then forked with them (RunCache::preload()) and makes only the runs no
+/// plan foresaw. The result is bit for bit the same. A run ahead that crashes or fails is not sent, and the case
+/// makes it itself, under crash isolation as above. Test only: CROSSCHECK_TEST_SPLIT=<body-steps> sets the bound
+/// (0 splits every scene).
 std::vector<SceneResult> runCases(const std::vector<SceneFile>& files, const std::vector<std::string>& engines,
                                   const RunOptions& opt, RunOutcome* outcome = nullptr);
 

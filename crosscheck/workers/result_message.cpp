@@ -2,9 +2,12 @@
 // A scene's result as CBOR and back (result_message.h).
 #include "crosscheck/workers/result_message.h"
 
+#include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <optional>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -15,6 +18,7 @@
 namespace pba::crosscheck {
 
 const std::size_t kMaxResultMessageBytes = static_cast<std::size_t>(2 * detail::kMaxSceneRunBytes);
+const std::size_t kMaxRunMessageBytes = static_cast<std::size_t>(detail::kMaxTrajectoryBytes);
 
 namespace {
 using Json = nlohmann::json;
@@ -147,6 +151,97 @@ Row rowOf(const Json& j) {
   return w;
 }
 }  // namespace
+
+namespace {
+constexpr char kRunMagic[8] = {'p', 'b', 'a', '-', 'r', 'u', 'n', '1'};
+
+/// What precedes a run message's strings and states.
+struct RunHeader {
+  char magic[8];
+  std::int32_t status;
+  double dt;
+  std::uint64_t bodyCount, stateCount, profileBytes, messageBytes, settingsBytes;
+};
+static_assert(std::is_trivially_copyable_v<RunHeader>);
+constexpr std::size_t kStateBytes = kDoublesPerState * sizeof(double);
+
+/// Exactly `n` bytes of `read` at `to`, or a throw when it ends before.
+void readExactly(const ByteSource& read, char* to, std::size_t n) {
+  for (std::size_t got; n > 0; to += got, n -= got)
+    if ((got = read(to, n)) == 0) throw std::runtime_error("a run's message is truncated");
+}
+
+std::string readString(const ByteSource& read, std::uint64_t n) {
+  if (n > kMaxRunMessageBytes) throw std::runtime_error("a run's message has a string too long");
+  std::string text(static_cast<std::size_t>(n), '\0');
+  readExactly(read, text.data(), text.size());
+  return text;
+}
+
+/// The states of a message are sent and read in pieces of this many, through a buffer that stays in the cache.
+constexpr std::size_t kStatesPerPiece = 1024;
+}  // namespace
+
+void writeRun(const Trajectory& tr, const ByteSink& write) {
+  RunHeader h{};
+  std::memcpy(h.magic, kRunMagic, sizeof h.magic);
+  h.status = static_cast<std::int32_t>(tr.status);
+  h.dt = tr.dt;
+  h.bodyCount = tr.bodyCount;
+  h.stateCount = tr.states.size();
+  h.profileBytes = tr.profile.size();
+  h.messageBytes = tr.message.size();
+  h.settingsBytes = tr.settings.size();
+  write(reinterpret_cast<const char*>(&h), sizeof h);
+  for (const std::string* text : {&tr.profile, &tr.message, &tr.settings}) write(text->data(), text->size());
+  std::vector<double> piece;
+  piece.reserve(kStatesPerPiece * kDoublesPerState);
+  for (std::size_t first = 0; first < tr.states.size(); first += kStatesPerPiece) {
+    piece.clear();
+    for (std::size_t i = first; i < std::min(first + kStatesPerPiece, tr.states.size()); ++i) {
+      const BodyState& b = tr.states[i];
+      for (double v : {b.position.x(), b.position.y(), b.position.z(), b.velocity.x(), b.velocity.y(), b.velocity.z(),
+                       b.angle, b.angularVelocity})
+        piece.push_back(v);
+    }
+    write(reinterpret_cast<const char*>(piece.data()), piece.size() * sizeof(double));
+  }
+}
+
+Trajectory readRun(const ByteSource& read) {
+  RunHeader h;
+  readExactly(read, reinterpret_cast<char*>(&h), sizeof h);
+  if (std::memcmp(h.magic, kRunMagic, sizeof h.magic) != 0) throw std::runtime_error("not a run's message");
+  if (h.status < 0 || h.status > static_cast<std::int32_t>(RunStatus::Error))
+    throw std::runtime_error("a run's status is out of range");
+  if (h.stateCount > kMaxRunMessageBytes / kStateBytes) throw std::runtime_error("a run's message is too long");
+  if (h.bodyCount == 0 ? h.stateCount != 0 : h.stateCount % h.bodyCount != 0)
+    throw std::runtime_error("a run's states do not fill its bodies");
+  Trajectory tr;
+  tr.status = static_cast<RunStatus>(h.status);
+  tr.dt = h.dt;
+  tr.bodyCount = static_cast<std::size_t>(h.bodyCount);
+  tr.profile = readString(read, h.profileBytes);
+  tr.message = readString(read, h.messageBytes);
+  tr.settings = readString(read, h.settingsBytes);
+  tr.states.resize(static_cast<std::size_t>(h.stateCount));
+  std::vector<double> piece(kStatesPerPiece * kDoublesPerState);
+  for (std::size_t first = 0; first < tr.states.size(); first += kStatesPerPiece) {
+    const std::size_t count = std::min(kStatesPerPiece, tr.states.size() - first);
+    readExactly(read, reinterpret_cast<char*>(piece.data()), count * kStateBytes);
+    for (std::size_t i = 0; i < count; ++i) {
+      const double* v = piece.data() + i * kDoublesPerState;
+      BodyState& b = tr.states[first + i];
+      b.position = Vec3(v[0], v[1], v[2]);
+      b.velocity = Vec3(v[3], v[4], v[5]);
+      b.angle = v[6];
+      b.angularVelocity = v[7];
+    }
+  }
+  char more;
+  if (read(&more, 1) != 0) throw std::runtime_error("a run's message has more bytes");
+  return tr;
+}
 
 std::string encodeResult(const SceneResult& r) {
   Json j = {{"version", kResultMessageVersion}, {"profiles", r.profiles}};

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "crosscheck/checks/scene_result.h"
+#include "crosscheck/metrics/trajectory.h"
 
 namespace pba::crosscheck {
 
@@ -30,6 +31,21 @@ SceneResult decodeResult(const std::string& bytes, const SceneFile& file);
 
 /// Where readMessage() reads: puts up to `n` bytes at `to` and returns how many; 0 at the end.
 using ByteSource = std::function<std::size_t(char* to, std::size_t n)>;
+/// Where writeRun() writes: every one of `n` bytes at `from`, or a throw.
+using ByteSink = std::function<void(const char* from, std::size_t n)>;
+
+/// The most states a run's message may carry, in bytes: those of a run at the loader's limit.
+extern const std::size_t kMaxRunMessageBytes;
+
+/// A whole engine run, every state, as one message: from a worker that made it ahead of its scene's case to the
+/// parent (parallel.h), written in pieces as it goes (a run may be hundreds of MB; no copy of it is made). Every
+/// double goes as its 8 bytes: it comes back bit for bit (both ends are forks of one process).
+void writeRun(const Trajectory& tr, const ByteSink& write);
+
+/// The run that `read` sends, read to its end. Throws std::runtime_error on bytes that are not such a message
+/// (truncated, followed by more, a status out of range, more states than kMaxRunMessageBytes, states that do not
+/// fill their bodies); exceptions thrown by `read` are passed on.
+Trajectory readRun(const ByteSource& read);
 
 /// Every byte of `read` to its end (a worker's pipe), in pieces as they come. Throws std::runtime_error, having
 /// read `read` to its end, when there are more than `maxBytes`; exceptions thrown by `read` are passed on.

@@ -208,6 +208,119 @@ TEST(Codec, ReadMessageRefusesMoreThanItsBound) {
   EXPECT_EQ(left, 0u);
 }
 
+// A run's message in memory: writeRun() into a string, readRun() from it a few bytes at a time (a pipe).
+std::string runBytes(const Trajectory& tr) {
+  std::string bytes;
+  writeRun(tr, [&](const char* p, std::size_t n) { bytes.append(p, n); });
+  return bytes;
+}
+Trajectory readRunFrom(const std::string& bytes) {
+  std::size_t at = 0;
+  return readRun([&](char* to, std::size_t n) {
+    const std::size_t k = std::min({n, bytes.size() - at, std::size_t{4099}});
+    std::memcpy(to, bytes.data() + at, k);
+    at += k;
+    return k;
+  });
+}
+
+// Oracle: the contract of a run ahead (parallel.h): the run comes back whole, every double bit for bit (those of
+// a real run, and -0, subnormals, the largest, infinities, a NaN's bits), its strings as bytes.
+TEST(Codec, ARunAheadComesBackBitForBit) {
+  const SceneFile file = loadSuite({"head_on"}, PBA_SCENES_DIR).front();
+  Trajectory tr = runProfile(file.scene, "bullet");
+  ASSERT_TRUE(tr.ok());
+  ASSERT_GT(tr.states.size(), 1000u);
+  static const char odd[] = "odd \0 bytes, \xff";
+  tr.message = std::string(odd, sizeof odd - 1);
+  using L = std::numeric_limits<double>;
+  tr.states[1].position = Vec3(-0.0, L::denorm_min(), L::max());
+  tr.states[1].velocity = Vec3(L::infinity(), -L::infinity(), L::quiet_NaN());
+  tr.states[1].angle = -L::min();
+  const Trajectory back = readRunFrom(runBytes(tr));
+  EXPECT_EQ(std::tie(back.profile, back.status, back.message, back.settings, back.bodyCount),
+            std::tie(tr.profile, tr.status, tr.message, tr.settings, tr.bodyCount));
+  EXPECT_TRUE(sameBits(back.dt, tr.dt));
+  ASSERT_EQ(back.states.size(), tr.states.size());
+  for (std::size_t k = 0; k < tr.states.size(); ++k) expectSameBits(back.states[k], tr.states[k]);
+  Trajectory none;  // an n/a run: no state, no body
+  none.status = RunStatus::NotApplicable;
+  EXPECT_EQ(readRunFrom(runBytes(none)).status, RunStatus::NotApplicable);
+}
+
+// Oracle: a run's message cut anywhere, followed by more, of another kind, with a status out of range or states
+// that do not fill its bodies is refused with std::runtime_error (the case then makes the run itself).
+TEST(Codec, ABadRunMessageIsRefused) {
+  Trajectory tr;
+  tr.profile = "core";
+  tr.bodyCount = 2;
+  tr.states.resize(6);
+  const std::string bytes = runBytes(tr);
+  for (std::size_t n : {std::size_t{0}, std::size_t{7}, std::size_t{40}, bytes.size() / 2, bytes.size() - 1})
+    EXPECT_THROW(readRunFrom(bytes.substr(0, n)), std::runtime_error) << n;
+  EXPECT_THROW(readRunFrom(bytes + "x"), std::runtime_error);
+  std::string other = bytes;
+  other[0] = 'q';
+  EXPECT_THROW(readRunFrom(other), std::runtime_error);
+  std::string status = bytes;
+  status[8] = 9;  // the status follows the 8 bytes of the magic
+  EXPECT_THROW(readRunFrom(status), std::runtime_error);
+  tr.states.resize(5);
+  EXPECT_THROW(readRunFrom(runBytes(tr)), std::runtime_error);
+}
+
+// The runs a scene's runScene() starts, in order (RunWatch::starting).
+std::vector<RunKey> runsStarted(const SceneFile& file, PreloadedRuns preloaded = {}) {
+  std::vector<RunKey> started;
+  RunWatch watch;
+  watch.starting = [&](const RunKey& key) { started.push_back(key); };
+  runScene(file, {}, &watch, std::move(preloaded));
+  return started;
+}
+bool sameKeys(std::vector<RunKey> a, std::vector<RunKey> b) {
+  const auto same = [](const RunKey& x, const RunKey& y) { return !(x < y) && !(y < x); };
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), same);
+}
+
+// Oracle: the plan of a split scene is the runs its case makes: on every suite scene without a dt sweep (whose
+// runs at other time steps are not planned) and light enough for a unit test, plannedRuns() is exactly the runs
+// runScene() starts, each once (no run ahead is wasted); with them preloaded, runScene() starts none and its result
+// is the same. The scenes include F16 sweeps (bounce_e08, box_drop_tilted) and windows (`until`).
+TEST(Parallel, ThePlannedRunsAreTheRunsASceneMakes) {
+  int compared = 0;
+  for (const SceneFile& file : loadSuite({}, PBA_SCENES_DIR)) {
+    const bool sweep =
+        std::any_of(file.checks.begin(), file.checks.end(), [](const CheckSpec& c) { return !c.dts.empty(); });
+    if (sweep || static_cast<double>(file.scene.bodies.size()) * file.scene.stepCount > 2e4) continue;
+    const std::vector<RunKey> planned = plannedRuns(file, {});
+    const std::vector<RunKey> started = runsStarted(file);
+    EXPECT_TRUE(sameKeys(planned, started))
+        << file.scene.name << ": " << planned.size() << " planned, " << started.size() << " started";
+    PreloadedRuns preloaded;
+    const RunCache cache(file.scene);
+    for (const RunKey& key : planned) preloaded.emplace_back(key, runProfile(cache.sceneOf(key), key.profile));
+    EXPECT_TRUE(runsStarted(file, preloaded).empty()) << file.scene.name;
+    expectSame(runScene(file, {}, nullptr, std::move(preloaded)), runScene(file, {}));
+    ++compared;
+  }
+  EXPECT_GT(compared, 20);
+}
+
+// Oracle: F16: a core profile at the scene's own number of passes is the run without a sweep, one run.
+TEST(Parallel, TheScenesOwnPassesAreTheRunWithoutASweep) {
+  const SceneFile file = loadSuite({"bounce_e08"}, PBA_SCENES_DIR).front();
+  RunCache cache(file.scene);
+  const RunKey plain = cache.keyOf("core", file.scene.timeStep);
+  cache.setCorePasses(file.scene.core.collisionPasses);
+  const RunKey own = cache.keyOf("core", file.scene.timeStep);
+  EXPECT_TRUE(sameKeys({plain}, {own}));
+  cache.setCorePasses(file.scene.core.collisionPasses + 1);
+  EXPECT_EQ(cache.keyOf("core", file.scene.timeStep).passes, file.scene.core.collisionPasses + 1);
+  EXPECT_EQ(cache.keyOf("bullet", file.scene.timeStep).passes, 0);  // passes are core's only
+}
+
 // Oracle: issue 13: a worker sends what the report uses, not every state. bounce_e08 (10 000 steps, one body):
 // the trajectory CSV keeps one state in sampleEvery and the replay its frames, each the run's own state at that step,
 // the height plot one value per sample, at most kPlotPoints + 1; the message is less than a third of the states.
@@ -260,6 +373,25 @@ TEST(Parallel, ReportAndStdoutDoNotDependOnJobs) {
   EXPECT_GT(files.size(), 10u);
   EXPECT_TRUE(files == tree(d / "r2"));
   EXPECT_TRUE(files == tree(d / "r0"));
+}
+
+// Oracle: issue 16 item 4, "without changing any result": with every scene split (CROSSCHECK_TEST_SPLIT=0: its runs
+// made ahead in workers of their own, then its case), every report file and stdout are those of -j 1, on scenes with
+// F16 sweeps, windows, a dt sweep (runs no plan foresees) and failures. The run prints its wall time.
+TEST(Parallel, SplitScenesGiveTheSameReport) {
+  const fs::path d = freshDir("parallel_split");
+  writeFailingScene(d / "wrong_fast.toml", "wrong_fast", 0.1);
+  const std::string scenes = "wrong_fast.toml bounce_e08 box_drop_tilted point_force dt_sweep head_on";
+  const Result one = run(d, "run " + scenes + " --out r1 -j 1");
+  const Result split = run(d, "run " + scenes + " --out r2 -j 2", "CROSSCHECK_TEST_SPLIT=0");
+  EXPECT_EQ(one.code, 1) << one.out << one.err;
+  EXPECT_EQ(split.code, 1) << split.out << split.err;
+  EXPECT_EQ(one.out, split.out);
+  const auto files = tree(d / "r1");
+  EXPECT_GT(files.size(), 10u);
+  EXPECT_TRUE(files == tree(d / "r2"));
+  EXPECT_NE(split.err.find("crosscheck: 6 scene(s) in "), std::string::npos) << split.err;
+  EXPECT_NE(split.err.find(" s of wall time (-j 2): loading "), std::string::npos) << split.err;
 }
 
 // Oracle: the task: not on a terminal, one "[k/N] <scene> (1.23 s)" line per case, k = 1..N, every scene once.
@@ -316,11 +448,12 @@ std::string withoutUse(const std::string& row) { return row.substr(0, row.rfind(
 // Oracle: issue 12 item 7: an engine that crashes costs its own rows only. With bullet crashing inside its first
 // step, bullet's rows of the scene are verdict error with a note naming the signal, and every other row, and every
 // trajectory file of the other profiles, is byte for byte the run without the crash; the run exits 3.
-void expectCrashCostsItsProfileOnly(const std::string& how, const std::string& signalText) {
-  const fs::path d = freshDir("parallel_crash_" + how);
+void expectCrashCostsItsProfileOnly(const std::string& how, const std::string& signalText,
+                                    const std::string& env = "") {
+  const fs::path d = freshDir("parallel_crash_" + how + (env.empty() ? "" : "_split"));
   const std::string scenes = "run free_fall dt_sweep bounce_e08 -j 2 --out ";
   const Result clean = run(d, scenes + "clean");
-  const Result r = run(d, scenes + "rep", "CROSSCHECK_TEST_CRASH=free_fall:bullet:" + how);
+  const Result r = run(d, scenes + "rep", env + " CROSSCHECK_TEST_CRASH=free_fall:bullet:" + how);
   ASSERT_EQ(clean.code, 0) << clean.out << clean.err;
   EXPECT_EQ(r.code, 3) << r.out << r.err;
   const std::string note = "the engine crashed: killed by signal " + signalText + " in step 1";
@@ -350,6 +483,10 @@ TEST(Parallel, SegfaultingEngineCostsItsProfileOnly) {
   expectCrashCostsItsProfileOnly("segv", "11 (Segmentation fault)");
 }
 TEST(Parallel, AbortingEngineCostsItsProfileOnly) { expectCrashCostsItsProfileOnly("abort", "6 (Aborted)"); }
+// The same in a split scene: the run ahead that crashed is not sent, the case makes it under its watch.
+TEST(Parallel, AbortingEngineInASplitSceneCostsItsProfileOnly) {
+  expectCrashCostsItsProfileOnly("abort", "6 (Aborted)", "CROSSCHECK_TEST_SPLIT=0");
+}
 
 // Oracle: the task: a worker killed outside any engine run (here after the scene's runs, before its checks) is
 // that scene's internal error: one "internal" row per profile; the rest runs, the report is written, exit 3.
