@@ -150,13 +150,14 @@ SceneResult runScene(const SceneFile& file, const std::vector<std::string>& engi
   r.profiles = shownProfiles(engines);
   RunCache cache(file.scene, watch);
   for (auto& [key, run] : preloaded) cache.preload(key, std::move(run));
-  std::vector<Trajectory> runs;
-  for (const std::string& p : r.profiles) runs.push_back(cache.get(p));
+  for (const std::string& p : r.profiles) cache.get(p);  // every shown run first, then the checks
   testCrashHook(file.scene, "harness");
   for (std::size_t i = 0; i < file.checks.size(); ++i) {
     std::vector<Row> rows = evaluateCheck(file, i, cache, r.profiles);
     r.rows.insert(r.rows.end(), rows.begin(), rows.end());
   }
+  std::vector<Trajectory> runs;  // moved out of the cache, which is not used after this: a run may be 100s of MB
+  for (const std::string& p : r.profiles) runs.push_back(cache.release(p));
   if (!solverColumns().empty() && solverColumnRunner()) solverColumnRunner()(file, r.profiles, runs, r.rows);
   r.runs = reportedRuns(file.scene, runs);
   return r;

@@ -141,6 +141,15 @@ Scene RunCache::sceneOf(const RunKey& key) const {
   return s;
 }
 
+Trajectory RunCache::release(const std::string& profile) {
+  get(profile);
+  const RunKey key = keyOf(profile, scene_.timeStep);
+  const auto found = runs_.find(std::make_tuple(key.profile, key.dt, key.passes, key.steps));
+  Trajectory tr = std::move(found->second);
+  runs_.erase(found);
+  return tr;
+}
+
 void RunCache::preload(const RunKey& key, Trajectory tr) {
   runs_[std::make_tuple(key.profile, key.dt, key.passes, key.steps)] = std::move(tr);
 }

@@ -78,6 +78,8 @@ class RunCache {
   /// Uses `tr` as run `key`: a runProfile() of sceneOf(key) made in another process (a worker that ran it ahead of
   /// the scene, parallel.h). get() returns it as the run it would have made itself, bit for bit the same.
   void preload(const RunKey& key, Trajectory tr);
+  /// The run get(profile) returns, moved out of the cache (which then makes it again if asked).
+  Trajectory release(const std::string& profile);
   /// Uses `tr` (a whole run at the scene's dt, e.g. read from a file) as the run of `profile`: get() returns it,
   /// cut to the window; at another dt it is "n/a" (a file has one time step). It is judged by the divergence rule of
   /// an engine's run (stopAtDivergence).
