@@ -120,7 +120,7 @@ SolverColumnRunner& solverColumnRunner() {
 
 void setSolverColumnRunner(SolverColumnRunner runner) { solverColumnRunner() = std::move(runner); }
 
-std::vector<std::string> shownProfiles(const std::vector<std::string>& engines) {
+std::vector<std::string> profilesShownFor(const std::vector<std::string>& engines) {
   std::vector<std::string> shown;
   for (const std::string& p : profileNames()) {
     if (engines.empty() || std::find(engines.begin(), engines.end(), p) != engines.end()) shown.push_back(p);
@@ -129,7 +129,7 @@ std::vector<std::string> shownProfiles(const std::vector<std::string>& engines) 
 }
 
 std::vector<RunKey> plannedRuns(const SceneFile& file, const std::vector<std::string>& engines) {
-  const std::vector<std::string> shown = shownProfiles(engines);
+  const std::vector<std::string> shown = profilesShownFor(engines);
   const RunCache cache(file.scene);
   std::vector<RunKey> keys;
   for (const std::string& p : shown) keys.push_back(cache.keyOf(p, file.scene.timeStep));
@@ -147,7 +147,7 @@ SceneResult runScene(const SceneFile& file, const std::vector<std::string>& engi
                      PreloadedRuns preloaded) {
   SceneResult r;
   r.file = file;
-  r.profiles = shownProfiles(engines);
+  r.profiles = profilesShownFor(engines);
   RunCache cache(file.scene, watch);
   for (auto& [key, run] : preloaded) cache.preload(key, std::move(run));
   for (const std::string& p : r.profiles) cache.get(p);  // every shown run first, then the checks

@@ -70,7 +70,7 @@ using SolverColumnRunner = std::function<void(const SceneFile& file, std::vector
 void setSolverColumnRunner(SolverColumnRunner runner);
 
 /// The profiles a scene shows for `engines` (empty: every profile), in report order.
-std::vector<std::string> shownProfiles(const std::vector<std::string>& engines);
+std::vector<std::string> profilesShownFor(const std::vector<std::string>& engines);
 
 /// The engine runs runScene() will ask for, as far as they can be told without running (each listed once): every
 /// shown profile's run, then those of the checks (plannedCheckRuns()).

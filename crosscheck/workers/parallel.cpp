@@ -487,7 +487,7 @@ SceneResult internalErrorResult(const SceneFile& file, const std::vector<std::st
                                 const std::string& message) {
   SceneResult r;
   r.file = file;
-  r.profiles = shownProfiles(engines);
+  r.profiles = profilesShownFor(engines);
   for (const std::string& p : r.profiles) {
     ReportedRun run;
     run.profile = p;
