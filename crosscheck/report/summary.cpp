@@ -52,7 +52,11 @@ std::string matrix(const std::vector<SceneResult>& results) {
   const std::vector<std::string> shown = shownProfiles(results);
   std::string s =
       "\n## Scene × profile\n\nEach cell: the worst verdict of the profile's checks in that scene and, in "
-      "brackets, its worst |deviation| / tolerance (1.00 = at the edge of the tolerance).\n\n| scene |";
+      "brackets, its worst |deviation| / tolerance (1.00 = at the edge of the tolerance). An `info` cell gives instead "
+      "its largest departure from the reference: in % of the reference, or absolute with its unit where the reference "
+      "is within the tolerance of 0. `ref N: p/j pass`: no check judges the profile, but N checks take it as their "
+      "reference and p of their j judged rows pass (`t ≤ T s`: those checks look at the runs up to T only).\n\n"
+      "| scene |";
   std::string rule = "|---|";
   for (const std::string& p : shown) s += " " + p + " |", rule += "---|";
   s += "\n" + rule + "\n";
@@ -65,14 +69,32 @@ std::string matrix(const std::vector<SceneResult>& results) {
 }
 }  // namespace
 
-MatrixCell matrixCell(const SceneResult& r, const std::string& profile) {
-  MatrixCell c;
+namespace {
+// What `profile` is the reference of in the scene: checks naming it whose rows of other profiles were judged.
+void addReferenceOf(const SceneResult& r, const std::string& profile, MatrixCell& c) {
+  bool everyWindowed = true;
+  for (std::size_t i = 0; i < r.file.checks.size(); ++i) {
+    const CheckSpec& check = r.file.checks[i];
+    if (check.reference != profile) continue;
+    int passed = 0, judged = 0;
+    for (const Row& w : r.rows)
+      if (w.checkIndex == i && (w.verdict == Verdict::Pass || w.verdict == Verdict::Fail))
+        passed += w.verdict == Verdict::Pass, ++judged;
+    if (judged == 0) continue;
+    ++c.referenceChecks, c.referencePassed += passed, c.referenceJudged += judged;
+    everyWindowed = everyWindowed && check.until > 0.0;
+    c.referenceUntil = std::max(c.referenceUntil, check.until);
+  }
+  if (!everyWindowed) c.referenceUntil = 0.0;
+}
+
+// The verdict of a run that did not end (not applicable, not built, an error, a divergence no check predicts).
+std::optional<Verdict> runVerdict(const SceneResult& r, const std::string& profile, MatrixCell& c) {
   for (const ReportedRun& tr : r.runs) {
     if (tr.profile != profile) continue;
-    std::optional<Verdict> ofRun;  // a run that did not end is the cell's verdict
-    if (tr.status == RunStatus::NotApplicable) ofRun = Verdict::NotApplicable;
-    if (tr.status == RunStatus::NotBuilt) ofRun = Verdict::NotBuilt;
-    if (tr.status == RunStatus::Error) ofRun = Verdict::Error;
+    if (tr.status == RunStatus::NotApplicable) return Verdict::NotApplicable;
+    if (tr.status == RunStatus::NotBuilt) return Verdict::NotBuilt;
+    if (tr.status == RunStatus::Error) return Verdict::Error;
     if (tr.status == RunStatus::Diverged) {
       // A divergence the scene predicts (divergence_step) is judged like any check; any other one is the verdict.
       c.diverged = true;
@@ -80,12 +102,20 @@ MatrixCell matrixCell(const SceneResult& r, const std::string& profile) {
         return w.engine == profile && w.verdict == Verdict::Diverged;
       });
       if (unexpected || std::none_of(r.rows.begin(), r.rows.end(), [&](const Row& w) { return w.engine == profile; }))
-        ofRun = Verdict::Diverged;
+        return Verdict::Diverged;
     }
-    if (ofRun) return c.verdict = *ofRun, c;
   }
+  return std::nullopt;
+}
+}  // namespace
+
+MatrixCell matrixCell(const SceneResult& r, const std::string& profile) {
+  MatrixCell c;
+  addReferenceOf(r, profile, c);
+  if (const std::optional<Verdict> ofRun = runVerdict(r, profile, c)) return c.verdict = *ofRun, c;
   int fail = 0, info = 0;
   double worstJudged = 0.0, worstInfo = 0.0;  // judged rows speak for the profile; info rows only if alone
+  std::vector<const Row*> infoRows;
   for (const Row& w : r.rows) {
     if (w.engine != profile) continue;
     c.passed += w.verdict == Verdict::Pass, fail += w.verdict == Verdict::Fail, info += w.verdict == Verdict::Info;
@@ -93,6 +123,7 @@ MatrixCell matrixCell(const SceneResult& r, const std::string& profile) {
     if (std::isnan(use) || w.mode == CheckMode::Differ) continue;  // a differ row's use is its margin past the edge
     double& worst = w.verdict == Verdict::Info ? worstInfo : worstJudged;
     worst = std::max(worst, use);
+    if (w.verdict == Verdict::Info) infoRows.push_back(&w);
   }
   c.judged = c.passed + fail;
   c.worst = c.judged ? worstJudged : worstInfo;
@@ -100,7 +131,36 @@ MatrixCell matrixCell(const SceneResult& r, const std::string& profile) {
               : fail               ? Verdict::Fail
               : info && !c.passed  ? Verdict::Info
                                    : Verdict::Pass;
+  if (c.verdict == Verdict::Info) c.departing = largestDeparture(infoRows);
   return c;
+}
+
+Departure departure(const Row& row) {
+  Departure d;
+  d.percent = std::isfinite(row.reference) && std::fabs(row.reference) > row.tolerance;
+  d.value = d.percent ? 100.0 * row.deviation / std::fabs(row.reference) : row.deviation;
+  d.unit = d.percent || row.unit == "1" ? "" : row.unit;
+  return d;
+}
+
+std::string Departure::text() const {
+  char number[48];
+  if (percent)
+    std::snprintf(number, sizeof number, std::fabs(value) >= 0.1 || value == 0.0 ? "%+.1f %%" : "%+.2g %%", value);
+  else std::snprintf(number, sizeof number, "%+.3g", value);
+  return number + (unit.empty() ? std::string() : " " + unit);
+}
+
+const Row* largestDeparture(const std::vector<const Row*>& rows) {
+  const Row* worst = nullptr;
+  for (const Row* w : rows)
+    if (!std::isnan(rowUse(*w)) && (!worst || rowUse(*w) > rowUse(*worst))) worst = w;
+  return worst;
+}
+
+std::string departureSentence(const Row& row) {
+  const Departure d = departure(row);
+  return row.quantity + " " + formatNumber(row.deviation) + " " + row.unit + (d.percent ? " (" + d.text() + ")" : "");
 }
 
 std::string formatUse(double use) {
@@ -129,7 +189,13 @@ std::string MatrixCell::label() const {
   if (verdict == Verdict::Fail)
     return "FAIL " + std::to_string(judged - passed) + "/" + std::to_string(judged) + ratio +
            (diverged ? ", diverged" : "");
-  if (verdict == Verdict::Info) return verdictText(verdict) + ratio + (diverged ? ", diverged" : "");
+  if (verdict == Verdict::Info)
+    return verdictText(verdict) + (departing ? " (" + departure(*departing).text() + ")" : "") +
+           (diverged ? ", diverged" : "");
+  if (isReference())
+    return "ref " + std::to_string(referenceChecks) + ": " + std::to_string(referencePassed) + "/" +
+           std::to_string(referenceJudged) + " pass" +
+           (referenceUntil > 0.0 ? ", t ≤ " + formatNumber(referenceUntil) + " s" : "");
   const std::string tail = diverged && verdict != Verdict::Diverged ? ", diverged" : "";
   if (verdict == Verdict::Pass) return verdictText(verdict) + " " + std::to_string(passed) + ratio + tail;
   return verdictText(verdict) + tail;
@@ -157,23 +223,16 @@ std::vector<std::string> shownProfiles(const std::vector<SceneResult>& results) 
   return ordered;
 }
 
-namespace {
-// " Largest departure: apex_1 -4.31 m (-67.3 %)." for the informational rows of a profile in a check.
-std::string largestDeparture(const SceneResult& r, std::size_t check, const std::string& profile) {
-  const Row* worst = nullptr;
-  for (const Row& w : r.rows) {
-    if (w.checkIndex != check || w.engine != profile || std::isnan(w.deviation)) continue;
-    if (!worst || std::fabs(w.deviation) > std::fabs(worst->deviation)) worst = &w;
-  }
-  if (!worst) return "";
-  std::string s = " Largest departure: " + worst->quantity + " " + formatNumber(worst->deviation) + " " + worst->unit;
-  if (worst->reference != 0.0) {
-    char pct[32];
-    std::snprintf(pct, sizeof pct, " (%+.1f %%)", 100.0 * worst->deviation / std::fabs(worst->reference));
-    s += pct;
-  }
-  return s + ".";
+// The informational rows of a profile in a check: its departure sentence.
+std::string largestDepartureOf(const SceneResult& r, std::size_t check, const std::string& profile) {
+  std::vector<const Row*> rows;
+  for (const Row& w : r.rows)
+    if (w.checkIndex == check && w.engine == profile && !std::isnan(w.deviation)) rows.push_back(&w);
+  const Row* worst = largestDeparture(rows);
+  return worst ? " Largest departure: " + departureSentence(*worst) + "." : "";
 }
+
+namespace {
 
 // The rows of check `i` (or kSchemeCheck) as a table, then their notes and what the informational ones are.
 std::string rowsTable(const SceneResult& r, std::size_t i) {
@@ -192,7 +251,7 @@ std::string rowsTable(const SceneResult& r, std::size_t i) {
   }
   for (const std::string& n : notes) s += "\n- " + md(n);
   for (const std::string& p : infos) {
-    s += "\n- `" + p + "` is informational, not judged." + largestDeparture(r, i, p) +
+    s += "\n- `" + p + "` is informational, not judged." + largestDepartureOf(r, i, p) +
          " Why it differs: " + md(columnDescription(p)) + ".";
   }
   return s;

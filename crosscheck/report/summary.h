@@ -10,16 +10,48 @@
 
 namespace pba::crosscheck {
 
+/// How far an informational row departs from its reference (departure(), also summary.md's "Largest departure"):
+/// in % of the reference, (measured - reference) / |reference|, where the reference is farther from 0 than the
+/// tolerance; otherwise (a reference of 0, or 1e-16, within the tolerance of 0) a percentage means nothing and the
+/// absolute deviation is given, with its unit.
+struct Departure {
+  bool percent = false;
+  double value = 0.0;        ///< %, or the deviation in `unit`
+  std::string unit;          ///< "" for a dimensionless deviation (unit "1")
+  std::string text() const;  ///< "-67.3 %", "+0.672 rad/s", "+8.96e-16"
+};
+Departure departure(const Row& row);
+/// Of `rows` (each with a measured value), the one that departs most: the largest use, |deviation| / tolerance,
+/// which compares items of different units and scales; nullptr when none has a use.
+const Row* largestDeparture(const std::vector<const Row*>& rows);
+/// "apex_1 -4.30936623 m (-67.3 %)": the row's deviation, then its departure() when that is a percentage.
+std::string departureSentence(const Row& row);
+
+/// " Largest departure: apex_1 -4.31 m (-67.3 %)." for the informational rows of `profile` in check `check` (the
+/// largestDeparture() of those with a deviation), "" when none has one.
+std::string largestDepartureOf(const SceneResult& r, std::size_t check, const std::string& profile);
+
 /// One cell of the scene × profile matrix (summary.md and index.html): the worst verdict of the profile's checks
-/// in the scene and its worst |deviation| / tolerance (1.00 = at the edge of the tolerance).
+/// in the scene and its worst |deviation| / tolerance (1.00 = at the edge of the tolerance); for an informational
+/// cell its largest departure instead; for a profile no check judges but some take as their reference (the
+/// analytic oracle), what it was the reference of.
 struct MatrixCell {
   Verdict verdict = Verdict::Ran;  ///< any Verdict; ran: the profile ran, no check judged it
   int passed = 0;                  ///< judged rows that passed
   int judged = 0;                  ///< rows judged (pass or fail)
   double worst = 0.0;              ///< of the judged rows, or of the info rows when none is judged
   bool diverged = false;  ///< the run diverged (as its divergence_step check predicts, unless verdict is "diverged")
-  std::string label() const;  ///< "pass 3 (0.42)", "FAIL 1/3 (2.10)", "info (5.00)", or the verdict alone; ", diverged"
-                              ///< added when a judged run diverged
+  const Row* departing = nullptr;                ///< an info cell's largestDeparture() over its rows (of agree checks)
+  int referenceChecks = 0;                       ///< checks with judged rows whose reference is this profile
+  int referencePassed = 0, referenceJudged = 0;  ///< their judged rows (of other profiles): passed, in all
+  double referenceUntil = 0.0;  ///< s: the latest window of those checks when every one has one (0: a whole run)
+  /// No check judges the profile (ran or n/a) but some take it as their reference: the label says so.
+  bool isReference() const {
+    return referenceChecks > 0 && (verdict == Verdict::Ran || verdict == Verdict::NotApplicable);
+  }
+  /// "pass 3 (0.42)", "FAIL 1/3 (2.10)", "info (-67.3 %)", "ref 8: 16/16 pass, t <= 0.6 s", or the verdict alone;
+  /// ", diverged" added when a judged run diverged
+  std::string label() const;
 };
 MatrixCell matrixCell(const SceneResult& r, const std::string& profile);
 /// Each profile that ran (its engine's settings line) or is not built ("not built"), in catalog order.
