@@ -4,15 +4,46 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "crosscheck/metrics/metric_registry.h"
 #include "crosscheck/profiles/profile_registry.h"
 
 namespace pba::crosscheck {
 namespace {
-// Okabe–Ito palette: distinguishable with the common colour-vision deficiencies.
-const char* kColours[] = {"#000000", "#E69F00", "#56B4E9", "#009E73", "#D55E00", "#0072B2", "#CC79A7", "#F0E442"};
+// A profile's style in every plot: colour, dash and marker, one triple per profile of the registry, in its order.
+// Colours: Okabe–Ito (distinguishable with the common colour-vision deficiencies), its orange and sky blue
+// darkened and its yellow replaced by a dark gold so that every stroke has 3:1 contrast on white, then wine and
+// grey. The sphere scenes show ten profiles at once, each in its own colour; box2d and box2d-defaults (box scenes
+// only, never beside ode) share ode's and ode-defaults' colours with another dash and marker.
+struct Style {
+  const char* colour;
+  const char* dash;
+  Marker marker;
+};
+constexpr Style kStyles[] = {
+    {"#000000", "", Marker::Plus},             // analytic
+    {"#0072B2", "", Marker::Circle},           // core
+    {"#3A98D4", "7 3", Marker::Square},        // core-symplectic
+    {"#D55E00", "2 2", Marker::Triangle},      // core-printed
+    {"#009E73", "", Marker::Diamond},          // bullet
+    {"#C48500", "7 3", Marker::Cross},         // bullet-defaults
+    {"#CC79A7", "", Marker::TriangleDown},     // ode
+    {"#997700", "8 3 2 3", Marker::Square},    // ode-defaults
+    {"#CC79A7", "8 3 2 3", Marker::Circle},    // box2d
+    {"#997700", "2 2", Marker::Diamond},       // box2d-defaults
+    {"#882255", "8 3 2 3", Marker::Triangle},  // core-midpoint
+    {"#666666", "2 2", Marker::Cross},         // core-rk4
+};
+constexpr std::size_t kStyleCount = sizeof kStyles / sizeof kStyles[0];
+const char* kColours[] = {"#000000", "#0072B2", "#3A98D4", "#D55E00", "#009E73",
+                          "#C48500", "#CC79A7", "#997700", "#882255", "#666666"};
+const char* kDashes[] = {"", "7 3", "2 2", "8 3 2 3"};
+constexpr int kMarkerCount = 7;
+
 constexpr double kW = 680, kH = 300, kL = 78, kR = 170, kT = 20, kB = 40;
 
 struct Axes {
@@ -64,18 +95,25 @@ std::string frame(const Axes& a, const std::string& xLabel, const std::string& y
   return s;
 }
 
-std::string legend(std::size_t slot, const std::string& name, const char* colour, const char* dash) {
+std::string legend(std::size_t slot, const std::string& name, const char* colour, const char* dash,
+                   std::optional<Marker> marker = std::nullopt) {
   const double y = kT + 10 + 16 * static_cast<double>(slot);
-  return "<line x1=\"" + num(kW - kR + 10) + "\" y1=\"" + num(y) + "\" x2=\"" + num(kW - kR + 30) + "\" y2=\"" +
-         num(y) + "\" stroke=\"" + colour + "\" stroke-width=\"2\" stroke-dasharray=\"" + dash + "\"/><text x=\"" +
-         num(kW - kR + 34) + "\" y=\"" + num(y + 4) + "\">" + name + "</text>\n";
+  std::string s = "<line x1=\"" + num(kW - kR + 6) + "\" y1=\"" + num(y) + "\" x2=\"" + num(kW - kR + 34) + "\" y2=\"" +
+                  num(y) + "\" stroke=\"" + colour + "\" stroke-width=\"2\" stroke-dasharray=\"" + dash + "\"/>";
+  if (marker) s += markerPath(*marker, {{kW - kR + 20, y}}, colour);
+  return s + "<text x=\"" + num(kW - kR + 38) + "\" y=\"" + num(y + 4) + "\">" + name + "</text>\n";
 }
-const char* kDashes[] = {"", "6 3", "2 2", "8 3 2 3"};
 
-// The same colour and dash for a profile in every plot: its place in the catalog.
+// The same style for a profile in every plot: its place in the catalog; a column past the table (a solver's) gets
+// a triple of its own from the same colours, dashes and markers.
 std::size_t styleIndex(const std::string& profile) {
   const std::vector<std::string> names = reportColumns();
   return static_cast<std::size_t>(std::find(names.begin(), names.end(), profile) - names.begin());
+}
+Style styleOf(const std::string& profile) {
+  const std::size_t i = styleIndex(profile);
+  if (i < kStyleCount) return kStyles[i];
+  return {kColours[i % 10], kDashes[(i / 10 + 1) % 4], static_cast<Marker>((i + i / 10) % kMarkerCount)};
 }
 
 // Ramer–Douglas–Peucker on pixel coordinates: keeps the points that a polyline within `eps` px of every dropped
@@ -97,6 +135,21 @@ void simplify(const std::vector<std::pair<double, double>>& p, std::size_t a, st
   simplify(p, at, b, eps, keep);
 }
 
+// Where a curve's markers go: kMarkersPerCurve points spread over it, shifted by the profile's place so that the
+// markers of curves that lie on each other do not hide each other.
+std::vector<std::pair<double, double>> markerPoints(const std::vector<std::pair<double, double>>& p,
+                                                    std::size_t style) {
+  constexpr int kMarkersPerCurve = 6;
+  std::vector<std::pair<double, double>> at;
+  if (p.empty()) return at;
+  const double shift = static_cast<double>(style % kStyleCount) / static_cast<double>(kStyleCount);
+  for (int m = 0; m < kMarkersPerCurve; ++m) {
+    const double f = (m + 0.15 + 0.7 * shift) / kMarkersPerCurve;
+    at.push_back(p[static_cast<std::size_t>(std::lround(f * static_cast<double>(p.size() - 1)))]);
+  }
+  return at;
+}
+
 std::string polylinePoints(const std::vector<std::pair<double, double>>& p) {
   constexpr double kEps = 0.2;  // px: below what a 1.2 px stroke shows
   std::vector<bool> keep(p.size(), false);
@@ -109,8 +162,41 @@ std::string polylinePoints(const std::vector<std::pair<double, double>>& p) {
 }
 }  // namespace
 
-const char* profileColour(const std::string& profile) { return kColours[styleIndex(profile) % 8]; }
-const char* profileDash(const std::string& profile) { return kDashes[styleIndex(profile) % 4]; }
+const char* profileColour(const std::string& profile) { return styleOf(profile).colour; }
+const char* profileDash(const std::string& profile) { return styleOf(profile).dash; }
+Marker profileMarker(const std::string& profile) { return styleOf(profile).marker; }
+
+std::string markerPath(Marker m, const std::vector<std::pair<double, double>>& at, const char* colour, bool filled) {
+  constexpr double r = 3.2;  // px
+  std::string d;
+  for (const auto& [x, y] : at) {
+    const std::string X = num(x), Y = num(y);
+    switch (m) {
+      case Marker::Circle: d += "M" + num(x - r) + "," + Y + "a3.2,3.2 0 1,0 6.4,0a3.2,3.2 0 1,0 -6.4,0"; break;
+      case Marker::Square: d += "M" + num(x - r) + "," + num(y - r) + "h6.4v6.4h-6.4z"; break;
+      case Marker::Triangle: d += "M" + X + "," + num(y - 3.8) + "l3.6,6.4h-7.2z"; break;
+      case Marker::TriangleDown: d += "M" + X + "," + num(y + 3.8) + "l3.6,-6.4h-7.2z"; break;
+      case Marker::Diamond: d += "M" + X + "," + num(y - 4) + "l4,4l-4,4l-4,-4z"; break;
+      case Marker::Cross: d += "M" + num(x - r) + "," + num(y - r) + "l6.4,6.4m0,-6.4l-6.4,6.4"; break;
+      case Marker::Plus: d += "M" + num(x - 4) + "," + Y + "h8m-4,-4v8"; break;
+    }
+  }
+  const bool open = m == Marker::Cross || m == Marker::Plus;
+  return "<path d=\"" + d + "\" fill=\"" +
+         (open     ? "none"
+          : filled ? colour
+                   : "white") +
+         "\" stroke=\"" + colour + "\" stroke-width=\"1.3\"/>";
+}
+
+std::string profileStyleSvg(const std::string& profile) {
+  const Style st = styleOf(profile);
+  return "<svg class=\"style\" xmlns=\"http://www.w3.org/2000/svg\" width=\"36\" height=\"12\" "
+         "aria-hidden=\"true\"><line "
+         "x1=\"1\" y1=\"6\" x2=\"35\" y2=\"6\" stroke=\"" +
+         std::string(st.colour) + "\" stroke-width=\"2\" stroke-dasharray=\"" + st.dash + "\"/>" +
+         markerPath(st.marker, {{18.0, 6.0}}, st.colour) + "</svg>";
+}
 
 namespace {
 // Every profile's curves on one time axis.
@@ -129,16 +215,16 @@ std::string curvesSvg(const SceneResult& r, PlotCurves ReportedRun::*series, con
   std::size_t slot = 0;
   for (const ReportedRun& tr : r.runs) {
     if (!tr.ok()) continue;
-    const char* colour = profileColour(tr.profile);
-    const char* dash = profileDash(tr.profile);
+    const Style st = styleOf(tr.profile);
     for (const std::vector<double>& c : (tr.*series).curves) {
-      svg += "<polyline fill=\"none\" stroke=\"" + std::string(colour) + "\" stroke-width=\"1.2\" stroke-dasharray=\"" +
-             dash + "\" points=\"";
+      svg += "<polyline fill=\"none\" stroke=\"" + std::string(st.colour) +
+             "\" stroke-width=\"1.2\" stroke-dasharray=\"" + st.dash + "\" points=\"";
       std::vector<std::pair<double, double>> points;
       for (std::size_t k = 0; k < c.size(); ++k) points.emplace_back(a.px(tr.time(k * (tr.*series).every)), a.py(c[k]));
-      svg += polylinePoints(points) + "\"/>\n";
+      svg += polylinePoints(points) + "\"/>" +
+             markerPath(st.marker, markerPoints(points, styleIndex(tr.profile)), st.colour) + "\n";
     }
-    svg += legend(slot++, tr.profile, colour, dash);
+    svg += legend(slot++, tr.profile, st.colour, st.dash, st.marker);
   }
   return svg + "</svg>\n";
 }
@@ -219,17 +305,17 @@ std::string apexPanel(const std::vector<const Row*>& rows, const std::string& yL
   std::vector<std::string> engines = enginesOf(rows);
   std::size_t slot = 1;
   for (std::size_t e = 0; e < engines.size(); ++e) {
-    const char* colour = profileColour(engines[e]);
-    bool shown = false;
+    const Style st = styleOf(engines[e]);
+    std::vector<std::pair<double, double>> at;
     for (const Row* row : rows) {
       if (row->engine != engines[e] || std::isnan(row->measured) || (judgedOnly && row->verdict == Verdict::Info))
         continue;
       const double k = apexIndex(*row) - 0.25 + 0.5 * static_cast<double>(e) / static_cast<double>(engines.size());
-      svg += "<circle cx=\"" + num(a.px(k)) + "\" cy=\"" + num(a.py(value(*row))) + "\" r=\"3.5\" fill=\"" + colour +
-             "\"/>\n";
-      shown = true;
+      at.emplace_back(a.px(k), a.py(value(*row)));
     }
-    if (shown) svg += legend(slot++, engines[e], colour, "");
+    if (at.empty()) continue;
+    svg += markerPath(st.marker, at, st.colour, true) + "\n";
+    svg += legend(slot++, engines[e], st.colour, st.dash, st.marker);
   }
   return svg + "</svg>\n";
 }
