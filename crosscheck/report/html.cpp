@@ -50,6 +50,9 @@ std::string verdictClass(Verdict v) {
   return "v-na";
 }
 
+// A matrix cell's class: its verdict's, or "v-ref" for a profile that is only a reference.
+std::string cellClass(const MatrixCell& c) { return c.isReference() ? "v-ref" : verdictClass(c.verdict); }
+
 // ---- Replay data -------------------------------------------------------------------------------------------------
 
 // The frames themselves are sampled in the worker, to a budget (reportedRuns(), checks/scene_result.cpp).
@@ -211,25 +214,79 @@ std::string headerHtml(const std::vector<SceneResult>& results) {
   s += "<p class=\"tally\"><code>crosscheck: " + std::to_string(t.passed) + " passed, " + std::to_string(t.failed) +
        " failed, " + std::to_string(t.skipped) +
        " skipped</code> (counted per check and profile; <em>info</em> rows are reported, not judged).</p>\n"
-       "<p>How to read it: the matrix gives each scene's verdict per engine profile; a scene's section then says what "
-       "it "
-       "teaches, replays every profile side by side, plots the trajectories, and lists every check with the reason for "
-       "its tolerance. After the scenes: <a href=\"#errata\">the errata</a> (the course's printed formulas against the "
-       "corrected ones, measured) and <a href=\"#profiles\">the profiles and their settings</a>.</p>\n</header>\n";
+       "<p>How to read it: the matrix gives each scene's verdict per engine profile; a scene's section (folded: click "
+       "its title, or a scene in the matrix) then says what it teaches, replays every profile side by side, plots "
+       "the trajectories, and lists every check with the reason for its tolerance. After the scenes: the errata (the "
+       "course's printed formulas against the corrected ones, measured) and the profiles and their settings.</p>\n"
+       "</header>\n";
   return s;
+}
+
+// The table of contents: the matrix, every scene (folded sections), the errata and the profiles.
+std::string tocHtml(const std::vector<SceneResult>& results) {
+  std::string s =
+      "<nav id=\"toc\"><h2>Contents</h2>\n<p><a href=\"#matrix-section\">Scene × profile matrix</a> · <a "
+      "href=\"#errata\">Errata</a> · <a href=\"#profiles\">Profiles and their settings</a> · <button "
+      "type=\"button\" id=\"open-all\">open every section</button> <button type=\"button\" id=\"fold-all\">fold "
+      "every section</button></p>\n<ol class=\"scenes\">";
+  for (const SceneResult& r : results)
+    s += "<li><a href=\"#" + esc(r.file.scene.name) + "\" title=\"" + esc(r.file.scene.title) + "\">" +
+         esc(r.file.scene.name) + "</a></li>";
+  return s + "</ol></nav>\n";
 }
 
 std::string profilesHtml(const std::vector<SceneResult>& results) {
   std::string s =
-      "<section id=\"profiles\"><h2>Profiles and their settings</h2>\n<table "
+      "<section id=\"profiles\"><details class=\"fold\"><summary><h2>Profiles and their "
+      "settings</h2></summary>\n<table "
       "class=\"profiles\"><thead><tr><th>profile</th>"
       "<th>what it is</th><th>settings</th></tr></thead><tbody>\n";
   for (const auto& [p, settings] : profileSettings(results)) {
-    s += "<tr><td><span class=\"swatch\" style=\"background:" + std::string(profileColour(p)) + "\"></span><code>" +
-         esc(p) + "</code></td><td>" + esc(columnDescription(p)) + "</td><td><details><summary>settings</summary>" +
-         esc(settings) + "</details></td></tr>\n";
+    s += "<tr><td><span class=\"swatch\" style=\"background:" + std::string(profileColour(p)) + "\"></span>" +
+         profileStyleSvg(p) + " <code>" + esc(p) + "</code></td><td>" + esc(columnDescription(p)) +
+         "</td><td><details><summary>settings</summary>" + esc(settings) + "</details></td></tr>\n";
   }
-  return s + "</tbody></table></section>\n";
+  return s + "</tbody></table></details></section>\n";
+}
+
+// A matrix header: the profile's name in two lines at its first '-' (the table fits a 1280 px window), its style.
+std::string matrixHeader(const std::string& p) {
+  const std::size_t dash = p.find('-');
+  const std::string name =
+      dash == std::string::npos ? esc(p) : esc(p.substr(0, dash + 1)) + "<br>" + esc(p.substr(dash + 1));
+  return "<th scope=\"col\" title=\"" + esc(columnDescription(p)) + "\">" + name + "<br>" + profileStyleSvg(p) +
+         "</th>";
+}
+
+// What a matrix cell's tooltip says beyond its label: the row behind an info cell's departure, the checks a
+// reference cell is the reference of, the reason a profile did not run.
+std::string cellTitle(const SceneResult& r, const std::string& p, const MatrixCell& c) {
+  if (c.departing)
+    return "largest departure from the reference: " + departureSentence(*c.departing) + " in " + c.departing->check +
+           " (" + formatUse(rowUse(*c.departing)) + " times the judged profiles' tolerance); reported, not judged";
+  std::string s;
+  if (c.isReference()) {
+    s = "reference of " + std::to_string(c.referenceChecks) + " check" + (c.referenceChecks > 1 ? "s" : "") + ":";
+    for (const CheckSpec& check : r.file.checks)
+      if (check.reference == p) s += " " + check.metric + (check.body.empty() ? "" : "(" + check.body + ")") + ";";
+    s += " their judged rows: " + std::to_string(c.referencePassed) + " of " + std::to_string(c.referenceJudged) +
+         " pass" + (c.referenceUntil > 0.0 ? ", on the runs up to t = " + formatNumber(c.referenceUntil) + " s" : "");
+  }
+  for (const ReportedRun& tr : r.runs)
+    if (tr.profile == p && !tr.ok() && !tr.message.empty()) s += (s.empty() ? "" : ". The whole run: ") + tr.message;
+  if (s.empty() && c.judged) s = "worst |deviation| / tolerance of its judged rows: " + formatUse(c.worst);
+  return s;
+}
+
+// A matrix cell's label in short lines, so that the table fits a 1280 px window: "pass 3<br>(0.42)",
+// "ref 8:<br>16/16 pass<br>t ≤ 0.6 s", "FAIL 1/3<br>(2.10)<br>diverged".
+std::string cellLines(const std::string& label) {
+  std::string s = esc(label);
+  for (const char* at : {" (", ": ", ", "}) {
+    for (std::size_t i = s.find(at); i != std::string::npos; i = s.find(at, i + 4))
+      s.replace(i, 2, at[0] == ' ' ? "<br>(" : std::string(1, at[0]) + "<br>");
+  }
+  return s;
 }
 
 std::string matrixHtml(const std::vector<SceneResult>& results) {
@@ -237,18 +294,25 @@ std::string matrixHtml(const std::vector<SceneResult>& results) {
   std::string s =
       "<section id=\"matrix-section\"><h2>Scene × profile</h2>\n<p>Each cell: the worst verdict of the "
       "profile's checks in that scene and, in brackets, its worst |deviation| / tolerance (1.00 = at the "
-      "edge of the tolerance). <span class=\"v-pass key\">pass</span> <span class=\"v-fail key\">FAIL</span> "
-      "<span class=\"v-info key\">info: reported, not judged</span> <span class=\"v-error key\">diverged / "
-      "error</span> <span class=\"v-na key\">n/a: the engine cannot express the scene</span></p>\n"
-      "<div class=\"scroll\"><table id=\"matrix\"><thead><tr><th>scene</th>";
-  for (const std::string& p : shown) s += "<th>" + esc(p) + "</th>";
+      "edge of the tolerance); an <em>info</em> cell gives instead its largest departure from the reference, in % of "
+      "the reference, or absolute with its unit where the reference is within the tolerance of 0; <em>ref N: p/j "
+      "pass</em>: no check judges the profile, N checks take it as their reference and p of their j judged rows "
+      "pass (<em>t ≤ T s</em>: on the runs up to T). Hover a cell for its detail, a profile for what it is. <span "
+      "class=\"v-pass key\">pass</span> <span class=\"v-fail key\">FAIL</span> <span class=\"v-info key\">info: "
+      "reported, not judged</span> <span class=\"v-ref key\">ref: a reference</span> <span class=\"v-error "
+      "key\">diverged / error</span> <span class=\"v-na key\">n/a: the engine cannot express the scene</span></p>\n"
+      "<div id=\"matrix-box\"><table id=\"matrix\"><thead><tr><th scope=\"col\">scene</th>";
+  for (const std::string& p : shown) s += matrixHeader(p);
   s += "</tr></thead><tbody>\n";
   for (const SceneResult& r : results) {
     const std::string& name = r.file.scene.name;
-    s += "<tr data-scene=\"" + esc(name) + "\"><th><a href=\"#" + esc(name) + "\">" + esc(name) + "</a></th>";
+    s += "<tr data-scene=\"" + esc(name) + "\"><th scope=\"row\"><a href=\"#" + esc(name) + "\">" + esc(name) +
+         "</a></th>";
     for (const std::string& p : shown) {
       const MatrixCell c = matrixCell(r, p);
-      s += "<td class=\"" + verdictClass(c.verdict) + "\">" + esc(c.label()) + "</td>";
+      const std::string title = cellTitle(r, p, c);
+      s += "<td class=\"" + cellClass(c) + "\"" + (title.empty() ? "" : " title=\"" + esc(title) + "\"") + ">" +
+           cellLines(c.label()) + "</td>";
     }
     s += "</tr>\n";
   }
@@ -257,7 +321,8 @@ std::string matrixHtml(const std::vector<SceneResult>& results) {
 
 std::string errataHtml(const std::vector<SceneResult>& results) {
   std::string s =
-      "<section id=\"errata\"><h2>Errata: the printed formulas against the corrected ones</h2>\n<p>Where "
+      "<section id=\"errata\"><details class=\"fold\"><summary><h2>Errata: the printed formulas against the "
+      "corrected ones</h2></summary>\n<p>Where "
       "<code>docs/formulas.md</code> corrects the course, <code>core-printed</code> runs the formula as printed "
       "and a <em>differ</em> check pins the difference as a fact; the corrected form runs in "
       "<code>core</code> (<code>core-rk4</code> for the spring and the orbit, whose explicit-Euler errors "
@@ -270,7 +335,7 @@ std::string errataHtml(const std::vector<SceneResult>& results) {
          esc(e.scene) + "</a></td><td>" + esc(erratumMeasured(results, e, true)) + "</td><td>" +
          esc(erratumMeasured(results, e, false)) + "</td></tr>\n";
   }
-  return s + "</tbody></table></div></section>\n";
+  return s + "</tbody></table></div></details></section>\n";
 }
 
 std::string replayHtml(const SceneResult& r, const Replay& rp) {
@@ -292,7 +357,7 @@ std::string replayHtml(const SceneResult& r, const Replay& rp) {
     s += "<figure><canvas width=\"" + std::to_string(rp.width) + "\" height=\"" + std::to_string(rp.height) +
          "\" aria-label=\"replay of " + esc(tr->profile) +
          "\"></canvas><figcaption><span class=\"swatch\" style=\"background:" + profileColour(tr->profile) +
-         "\"></span>" + esc(tr->profile) + " <span class=\"" + verdictClass(c.verdict) + " key\">" + esc(c.label()) +
+         "\"></span>" + esc(tr->profile) + " <span class=\"" + cellClass(c) + " key\">" + esc(c.label()) +
          "</span></figcaption></figure>";
   }
   s += "</div>\n<p class=\"sampling\">Seen along −z, the same scale in every view. One frame every " +
@@ -331,7 +396,8 @@ std::string rowsTableHtml(const SceneResult& r, std::size_t i) {
          esc(w.verdict == Verdict::Fail ? std::string("FAIL") : verdictText(w.verdict)) + "</td></tr>\n";
     if (!w.note.empty()) notes.insert(w.engine + ": " + w.note);
     if (w.verdict == Verdict::Info)
-      notes.insert(w.engine + " is informational, not judged: " + columnDescription(w.engine) + ".");
+      notes.insert(w.engine + " is informational, not judged." + largestDepartureOf(r, i, w.engine) +
+                   " Why it differs: " + columnDescription(w.engine) + ".");
   }
   s += "</tbody></table></div>\n";
   if (!notes.empty()) {
@@ -375,11 +441,26 @@ std::string figure(const std::string& svg, const std::string& caption) {
   return "<figure class=\"plot\">" + svg + "<figcaption>" + caption + "</figcaption></figure>\n";
 }
 
+// A folded scene's line after its title: its rows by verdict ("32 pass, 1 FAIL, 12 info").
+std::string sceneDigest(const SceneResult& r) {
+  int pass = 0, fail = 0, info = 0, other = 0;
+  for (const Row& w : r.rows)
+    pass += w.verdict == Verdict::Pass, fail += w.verdict == Verdict::Fail, info += w.verdict == Verdict::Info,
+        other += isFailure(w.verdict) && w.verdict != Verdict::Fail;
+  std::string s = std::to_string(pass) + " pass";
+  if (fail) s += ", " + std::to_string(fail) + " FAIL";
+  if (other) s += ", " + std::to_string(other) + " diverged or error";
+  if (info) s += ", " + std::to_string(info) + " info";
+  return s + " rows";
+}
+
 std::string sceneHtml(const SceneResult& r, const Replay& rp) {
   const Scene& sc = r.file.scene;
-  std::string s = "<section class=\"scene\" id=\"" + esc(sc.name) + "\"><h2>" + esc(sc.name) + ": " + esc(sc.title) +
-                  " <a class=\"top\" href=\"#matrix-section\">matrix ↑</a></h2>\n<p class=\"note\">" + esc(sc.note) +
-                  "</p>\n";
+  std::string s = "<section class=\"scene\" id=\"" + esc(sc.name) + "\"><details class=\"fold\"><summary><h2>" +
+                  esc(sc.name) + ": " + esc(sc.title) + "</h2> <span class=\"digest\">" + esc(sceneDigest(r)) +
+                  "</span></summary>\n<p><a class=\"top\" href=\"#matrix-section\">matrix ↑</a></p>\n<p "
+                  "class=\"note\">" +
+                  esc(sc.note) + "</p>\n";
   s += "<p class=\"facts\">dt = " + formatNumber(sc.timeStep) + " s, " + std::to_string(sc.stepCount) + " steps (" +
        formatNumber(sc.duration()) + " s), " + std::to_string(sc.bodies.size()) + " bodies, " +
        std::to_string(sc.planes.size()) + " planes.</p>\n";
@@ -394,7 +475,7 @@ std::string sceneHtml(const SceneResult& r, const Replay& rp) {
   }
   s += "</div>\n";
   for (std::size_t i = 0; i < r.file.checks.size(); ++i) s += checkHtml(r, i);
-  return s + schemeHtml(r) + "</section>\n";
+  return s + schemeHtml(r) + "</details></section>\n";
 }
 
 // JSON inside <script>: "<" never appears outside strings in JSON, and inside them \u003c means the same, so no
@@ -420,8 +501,8 @@ std::string indexHtml(const std::vector<SceneResult>& results) {
       "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<meta name=\"viewport\" "
       "content=\"width=device-width, initial-scale=1\">\n<title>Crosscheck report</title>\n<style>\n";
   s += kReportCss;
-  s += "</style></head>\n<body>\n" + headerHtml(results) + matrixHtml(results) + sections + errataHtml(results) +
-       profilesHtml(results);
+  s += "</style></head>\n<body>\n" + headerHtml(results) + tocHtml(results) + matrixHtml(results) + sections +
+       errataHtml(results) + profilesHtml(results);
   s += "<script type=\"application/json\" id=\"replay-data\">" + scriptJson(replays) + "</script>\n<script>\n";
   s += kReportJs;
   return s + "</script>\n</body></html>\n";

@@ -1,4 +1,44 @@
-// index.html's replays: every profile of a scene side by side on one clock (slider, play/pause, speed).
+// index.html's script: the folded sections and their deep links, then the replays.
+//
+// Sections (every scene, the errata, the profiles) are <details> inside a <section id=NAME>, folded until opened.
+// A link to #NAME, from the page or in the address (on load and on every hashchange), opens that section and every
+// folded one around its target, then scrolls it into view. Works before and without the replays below.
+(function () {
+  "use strict";
+  function openTarget(id) {
+    var target = id && document.getElementById(id);
+    if (!target) return null;
+    var own = target.querySelector(":scope > details");
+    if (own) own.open = true;
+    for (var e = target; e; e = e.parentElement) if (e.tagName === "DETAILS") e.open = true;
+    return target;
+  }
+  function fromHash() {
+    var id = decodeURIComponent(window.location.hash.slice(1));
+    var target = openTarget(id);
+    if (target) target.scrollIntoView({ block: "start" });
+  }
+  document.addEventListener("click", function (ev) {
+    var a = ev.target.closest && ev.target.closest("a[href^='#']");
+    if (!a) return;
+    var id = decodeURIComponent(a.getAttribute("href").slice(1));
+    // Same hash again (no hashchange): open and scroll here; otherwise the hashchange below does it.
+    if (openTarget(id) && "#" + id === decodeURIComponent(window.location.hash)) {
+      ev.preventDefault();
+      document.getElementById(id).scrollIntoView({ block: "start" });
+    }
+  });
+  window.addEventListener("hashchange", fromHash);
+  function setAll(open) {
+    document.querySelectorAll("details.fold").forEach(function (d) { d.open = open; });
+  }
+  var openAll = document.getElementById("open-all"), foldAll = document.getElementById("fold-all");
+  if (openAll) openAll.addEventListener("click", function () { setAll(true); });
+  if (foldAll) foldAll.addEventListener("click", function () { setAll(false); });
+  if (window.location.hash) fromHash();
+})();
+
+// The replays: every profile of a scene side by side on one clock (slider, play/pause, speed).
 // The data (script#replay-data) holds, per scene, the frames of each run as changes since the previous frame in
 // quanta (positions in units of q, angles of aq); decoded once here into world coordinates.
 (function () {
