@@ -10,9 +10,17 @@
 //   - the page's script sets <body data-ready="1">;
 //   - the matrix (#matrix tbody tr[data-scene]) lists exactly the scenes of SCENES_DIR/*.toml (their top-level
 //     `name = "..."`), each once, and each has its <section class="scene" id="NAME">;
-//   - the first .replay widget plays: after a click on its button.play its data-frame advances within 2 s and
-//     its input.time slider moves; a second click pauses it.
-// Then saves matrix.png, replay.png and overview.png into SHOTS_DIR. Exit 0 only if every check held,
+//   - at 1280 x 800, the page does not overflow sideways (document.documentElement.scrollWidth <= innerWidth),
+//     with every section folded and with every section open; the matrix fits its box (#matrix-box scrollWidth <=
+//     clientWidth), so matrix.png shows it whole at 1280 px;
+//   - with every section folded, the page is shorter than a bound derived from the scene count S (foldedBound());
+//   - a click on a scene in the matrix opens its section and brings it into view;
+//   - a fresh page opened at index.html#SCENE (bounce_e08 if there is one, and the last scene) shows that
+//     section open, its top in the viewport, its height > 0, its first content visible, and the element at the
+//     middle of the viewport inside it (not a blank page); deeplink.png is the viewport;
+//   - the first .replay widget plays: its section opened by a click on its summary, after a click on its
+//     button.play its data-frame advances within 2 s and its input.time slider moves; a second click pauses it.
+// Then saves matrix.png, replay.png, deeplink.png and overview.png into SHOTS_DIR. Exit 0 only if every check held,
 // 1 if one failed, 2 on a bad command line.
 import fs from 'node:fs';
 import path from 'node:path';
@@ -23,7 +31,7 @@ const CHROMIUM = '/usr/bin/chromium';
 const CHROMIUM_ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
                        '--disable-background-networking', '--disable-component-update', '--disable-sync'];
 const MAX_BYTES = 5_000_000;
-const VIEWPORT = { width: 1280, height: 1600 };
+const VIEWPORT = { width: 1280, height: 800 };
 const READY_TIMEOUT_MS = 20_000;
 const ADVANCE_TIMEOUT_MS = 2_000;
 const WATCHDOG_MS = 150_000;  // the whole test; ctest's TIMEOUT is larger
@@ -72,7 +80,22 @@ function fmtList(xs, max = 10) {
 const opts = parseArgs(process.argv.slice(2));
 const reportPath = path.resolve(opts.report);
 const shotsDir = path.resolve(opts.shots);
-const SHOTS = ['matrix.png', 'replay.png', 'overview.png', 'failure.png'];
+const SHOTS = ['matrix.png', 'replay.png', 'deeplink.png', 'overview.png', 'failure.png'];
+
+// The height the page may have with every section folded, at 1280 px, for S scenes (each term generous by design;
+// a section left open, or matrix rows of four lines or more, exceed it):
+//   header (h1 and three paragraphs)                        260 px
+//   table of contents: heading and links                     120 px + ceil(S / 4) rows of scene links x 22 px
+//   matrix: heading and key, its two-line header with styles 190 px + S rows of at most three lines x 48 px
+//   folded sections: S scenes, the errata, the profiles      (S + 2) x 36 px (a summary line and its rule)
+//   bottom padding                                           60 px
+function foldedBound(S) {
+  const terms = { header: 260, toc: 120 + Math.ceil(S / 4) * 22, matrix: 190 + S * 48, folded: (S + 2) * 36,
+                  padding: 60 };
+  const total = Object.values(terms).reduce((a, b) => a + b, 0);
+  return { total, text: `header 260 + TOC 120 + ${Math.ceil(S / 4)} x 22 + matrix 190 + ${S} x 48 + folded ` +
+                        `${S + 2} x 36 + padding 60 = ${total} px` };
+}
 for (const f of SHOTS) fs.rmSync(path.join(shotsDir, f), { force: true });  // none left from an earlier run
 
 const watchdog = setTimeout(() => {
@@ -196,8 +219,92 @@ try {
           (noSection.length ? `; missing for: ${fmtList(noSection)}` : ` (${matrix.sections.length})`));
   }
 
+  // ---- Layout at 1280 px: no sideways overflow, the matrix whole, the folded height -------------------------------
+  const setAll = open => page.evaluate(o => {
+    for (const d of document.querySelectorAll('details.fold')) d.open = o;
+    return document.querySelectorAll('details.fold').length;
+  }, open);
+  const widths = () => page.evaluate(() => {
+    const box = document.getElementById('matrix-box');
+    return { page: document.documentElement.scrollWidth, inner: window.innerWidth,
+             height: document.documentElement.scrollHeight,
+             box: box ? { scroll: box.scrollWidth, client: box.clientWidth } : null };
+  });
+  const folds = await setAll(false);
+  const folded = await widths();
+  check(folded.page <= folded.inner,
+        `no sideways overflow, every section folded: scrollWidth ${folded.page} <= innerWidth ${folded.inner}`);
+  check(folded.box !== null && folded.box.scroll <= folded.box.client,
+        folded.box === null ? 'matrix box: no #matrix-box'
+        : `matrix fits its box at ${VIEWPORT.width} px: #matrix-box scrollWidth ${folded.box.scroll} <= clientWidth ` +
+          `${folded.box.client}`);
+  const bound = foldedBound(expected.length);
+  check(folds > 0 && folded.height <= bound.total,
+        `folded height: ${folded.height} px with ${folds} folded sections <= bound ${bound.text}`);
+  await setAll(true);
+  const opened = await widths();
+  check(opened.page <= opened.inner,
+        `no sideways overflow, every section open: scrollWidth ${opened.page} <= innerWidth ${opened.inner} ` +
+        `(page ${opened.height} px tall)`);
+  await setAll(false);
+
+  // A section is shown: open, its top in the viewport, not empty, its first content visible, and the middle of
+  // the viewport inside it.
+  const shown = (pg, id) => pg.evaluate(name => {
+    const s = document.getElementById(name);
+    if (!s) return { error: `no element with id "${name}"` };
+    const d = s.querySelector(':scope > details');
+    const r = s.getBoundingClientRect();
+    const first = d && d.querySelector(':scope > :not(summary)');
+    const fr = first ? first.getBoundingClientRect() : null;
+    const mid = document.elementFromPoint(window.innerWidth / 2, window.innerHeight / 2);
+    return { open: !!(d && d.open), top: Math.round(r.top), height: Math.round(r.height), inner: window.innerHeight,
+             firstVisible: !!(first && first.checkVisibility() && fr.height > 0 && fr.top < window.innerHeight),
+             middleInside: !!(mid && s.contains(mid)) };
+  }, id);
+  const isShown = v => !v.error && v.open && v.top >= -1 && v.top < v.inner && v.height > 0 && v.firstVisible &&
+                       v.middleInside;
+  const describe = v => v.error ? v.error
+    : `open ${v.open}, top ${v.top} px of ${v.inner}, height ${v.height}, first content visible ${v.firstVisible}, ` +
+      `middle of the viewport inside ${v.middleInside}`;
+
+  // A click on a scene in the matrix opens its section.
+  if (expected.length > 0) {
+    const target = expected[Math.floor(expected.length / 2)];
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await page.locator(`#matrix tr[data-scene="${target}"] th a`).click({ timeout: 5_000 });
+    await page.waitForTimeout(200);
+    const v = await shown(page, target);
+    check(isShown(v), `matrix link: a click on ${target} shows its section (${describe(v)})`);
+    await setAll(false);
+  }
+
+  // ---- Deep links in a fresh page ----------------------------------------------------------------------------------
+  const deepTargets = [...new Set([expected.includes('bounce_e08') ? 'bounce_e08' : expected[0],
+                                   expected[expected.length - 1]])].filter(Boolean);
+  for (const [n, target] of deepTargets.entries()) {
+    const fresh = await context.newPage();
+    fresh.on('pageerror', err => pageErrors.push(`(#${target}) ${err.message}`));
+    fresh.on('console', msg => { if (msg.type() === 'error') consoleErrors.push(`(#${target}) ${msg.text()}`); });
+    await fresh.goto(`${reportUrl}#${encodeURIComponent(target)}`, { waitUntil: 'load' });
+    await fresh.waitForFunction(() => document.body && document.body.dataset.ready === '1', null,
+                                { timeout: READY_TIMEOUT_MS }).catch(() => {});
+    await fresh.waitForTimeout(200);
+    const v = await shown(fresh, target);
+    check(isShown(v), `deep link: a fresh page at index.html#${target} shows its section (${describe(v)})`);
+    if (n === 0) {
+      fs.mkdirSync(shotsDir, { recursive: true });
+      await fresh.screenshot({ path: path.join(shotsDir, 'deeplink.png') });
+    }
+    await fresh.close();
+  }
+
   // ---- The first replay plays ----------------------------------------------------------------------------------
   const replay = page.locator('div.replay').first();
+  if (await page.locator('div.replay').count() > 0) {
+    // Its section is folded: open it as a reader would, by a click on its summary.
+    await page.locator('section.scene:has(div.replay) > details > summary').first().click({ timeout: 5_000 });
+  }
   let replayOk = false;
   if (ready && await page.locator('div.replay').count() > 0) {
     const state = await replay.evaluate(r => ({
@@ -271,26 +378,32 @@ try {
   fs.mkdirSync(shotsDir, { recursive: true });
   const shots = [];
   if (await page.locator('#matrix').count() > 0) {
-    // The whole table, also where it is wider than its scrolling box: for this one shot the boxes around it let
-    // it overflow (their inline style is put back after) and the viewport is widened to its right edge.
-    const right = await page.locator('#matrix').evaluate(t => {
+    // The whole table at once: the window is made as tall as the page down to the table's end (its header row is
+    // sticky, so a shot pieced together while scrolling would show it mid-table), and, only where the table is
+    // wider than its box (the check above then failed), the boxes around it let it overflow and the window is
+    // widened to its right edge; all put back after.
+    const extent = await page.locator('#matrix').evaluate(t => {
       for (let e = t.parentElement; e && e !== document.body; e = e.parentElement)
         if (getComputedStyle(e).overflowX !== 'visible') {
           e.dataset.shotOverflow = e.style.overflow;
           e.style.overflow = 'visible';
         }
-      return Math.ceil(t.getBoundingClientRect().right + window.scrollX);
+      const r = t.getBoundingClientRect();
+      return { right: Math.ceil(r.right + window.scrollX), bottom: Math.ceil(r.bottom + window.scrollY) };
     });
-    const width = Math.max(VIEWPORT.width, right + 16);
-    if (width !== VIEWPORT.width) await page.setViewportSize({ width, height: VIEWPORT.height });
+    const size = { width: Math.max(VIEWPORT.width, extent.right + 16), height: Math.max(VIEWPORT.height, extent.bottom + 16) };
+    await page.setViewportSize(size);
+    await page.evaluate(() => window.scrollTo(0, 0));
     await page.locator('#matrix').screenshot({ path: path.join(shotsDir, 'matrix.png') });
-    if (width !== VIEWPORT.width) await page.setViewportSize(VIEWPORT);
+    await page.setViewportSize(VIEWPORT);
     await page.evaluate(() => {
       for (const e of document.querySelectorAll('[data-shot-overflow]')) {
         e.style.overflow = e.dataset.shotOverflow;
         delete e.dataset.shotOverflow;
       }
     });
+    info(`matrix.png: the window ${size.width} x ${size.height} for the shot (${size.width === VIEWPORT.width
+      ? `the table whole at ${VIEWPORT.width} px` : `widened: the table is wider than ${VIEWPORT.width} px`})`);
     shots.push('matrix.png');
   }
   if (replayOk) {
@@ -323,6 +436,7 @@ try {
   await page.waitForTimeout(100);
   await page.screenshot({ path: path.join(shotsDir, 'overview.png') });
   shots.push('overview.png');
+  if (fs.existsSync(path.join(shotsDir, 'deeplink.png'))) shots.push('deeplink.png');
   check(true, `screenshots: ${shots.join(', ')} in ${shotsDir} (overview: ${VIEWPORT.width}x${VIEWPORT.height} ` +
               `at scroll ${Math.round(scrollY)}, ${where})`);
 } catch (e) {
