@@ -17,6 +17,9 @@
 #ifdef PBA_HAVE_BOX2D
 #include "adapters/box2d/box2d_engine.h"
 #endif
+#ifdef PBA_HAVE_CHIPMUNK
+#include "adapters/chipmunk/chipmunk_engine.h"
+#endif
 
 namespace pba::crosscheck {
 namespace {
@@ -40,6 +43,11 @@ constexpr AdapterFactory kOde = nullptr;
 constexpr AdapterFactory kBox2d = adapters::makeBox2dEngine;
 #else
 constexpr AdapterFactory kBox2d = nullptr;
+#endif
+#ifdef PBA_HAVE_CHIPMUNK
+constexpr AdapterFactory kChipmunk = adapters::makeChipmunkEngine;
+#else
+constexpr AdapterFactory kChipmunk = nullptr;
 #endif
 
 ProfileInfo analytic(std::string name, std::string description) {
@@ -186,6 +194,19 @@ const std::vector<ProfileInfo>& profileTable() {
       core("core-rk4", kNoOtherUse, {Integrator::RungeKutta4},
            "core with the classic Runge-Kutta 4 (fourth order): four slopes weighted 1, 2, 2, 1; particles and "
            "spheres"),
+      adapter("chipmunk", Judged, kNoOtherUse, kChipmunk, Textbook,
+              "Chipmunk2D 7.0.3 (double) set up as the textbook scene: one cpSpaceStep(dt) per step, friction 0, "
+              "the pair's restitution set per arbiter in preSolve (instead of the product of the shapes' "
+              "elasticities), collision slop 0 and bias 0 (an overlap is pushed out whole in the next step), 100 "
+              "iterations (a stack of three converges), no sleeping, no skin. Left as Chipmunk has them: positions "
+              "move before velocities in a "
+              "step (the state after a step is explicit Euler's), restitution on the approach speed before this "
+              "step's gravity"),
+      adapter("chipmunk-defaults", Informational, kNoOtherUse, kChipmunk, Defaults,
+              "Chipmunk2D as a user gets it: collision slop 0.1 m (overlaps up to 10 cm are left), collision bias "
+              "pow(0.9, 60) (10 % of the rest per 1/60 s), 10 iterations, friction 0, sleeping off; each body's "
+              "shape has its e against the ground and the statics 1, multiplied by Chipmunk (two bodies get "
+              "e_a e_b); damping through Chipmunk's law v *= pow(exp(-k/m), dt)"),
   });
   return table;
 }

@@ -55,8 +55,8 @@ class EveryEngine : public ::testing::TestWithParam<EngineUnderTest> {};
 class SphereEngine : public ::testing::TestWithParam<EngineUnderTest> {};
 class PlanarEngine : public ::testing::TestWithParam<EngineUnderTest> {};
 
-// Oracle: the double semi-implicit recurrence v -= g h; y += v h, at every step of 1 s (docs/findings.md), in both
-// profiles; nothing moves sideways.
+// Oracle: the double semi-implicit recurrence v -= g h; y += v h (explicit y += v h; v -= g h for an engine that
+// moves positions first), at every step of 1 s (docs/findings.md), in both profiles; nothing moves sideways.
 TEST_P(EveryEngine, FreeFallMatchesSemiImplicitRecurrence) {
   const EngineUnderTest& e = GetParam();
   for (EngineProfile profile : {EngineProfile::Textbook, EngineProfile::Defaults}) {
@@ -67,8 +67,9 @@ TEST_P(EveryEngine, FreeFallMatchesSemiImplicitRecurrence) {
     double y = 10.5, v = 0.0;
     for (int n = 0; n < s.stepCount; ++n) {
       engine->step();
+      if (e.positionsFirst) y += v * kH;  // explicit Euler: the position moves with the old velocity
       v -= kG * kH;
-      y += v * kH;
+      if (!e.positionsFirst) y += v * kH;
       ASSERT_NEAR(engine->state()[0].position.y(), y, e.freeFall.value)
           << engine->name() << " step " << n << ": " << e.freeFall.reason;
     }
@@ -321,7 +322,7 @@ TEST_P(PlanarEngine, PointForceStopsAtItsEndTime) {
 TEST(EngineFacts, NoTestNameInTwoEngineFiles) {
   std::map<std::string, std::string> fileOf;  // test name -> the first engine file that has it
   const std::regex test(R"(TEST\(\w+, (\w+)\))");
-  for (const char* file : {"box2d_test.cpp", "bullet_test.cpp", "ode_test.cpp"}) {
+  for (const char* file : {"box2d_test.cpp", "bullet_test.cpp", "ode_test.cpp", "chipmunk_test.cpp"}) {
     std::ifstream in(std::string(PBA_ADAPTER_TESTS_DIR) + "/" + file);
     ASSERT_TRUE(in) << file;
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -20,6 +20,9 @@
 #ifdef PBA_HAVE_BOX2D
 #include "adapters/box2d/box2d_engine.h"
 #endif
+#ifdef PBA_HAVE_CHIPMUNK
+#include "adapters/chipmunk/chipmunk_engine.h"
+#endif
 
 namespace pba::adapters::testing {
 
@@ -40,6 +43,9 @@ struct EngineUnderTest {
   bool spheres3D = false;   ///< runs 3D spheres, particles, static spheres and triangles (Bullet, ODE)
   bool planar = false;      ///< runs 2D boxes and polygons (Bullet's planar path, Box2D)
   bool floatState = false;  ///< keeps its state in float (Box2D 2.4.1): bit-level oracles are float recurrences
+  /// Moves the positions before the velocities within a step (Chipmunk2D): the state after a step is then explicit
+  /// Euler's, x += v h with the old v, and the free-fall oracle is that recurrence.
+  bool positionsFirst = false;
 
   Bound freeFall;            ///< m: free fall's height against the double semi-implicit recurrence, every step
   Bound freeFallSpeed;       ///< m/s: its speed after 1 s
@@ -153,6 +159,37 @@ inline EngineUnderTest box2dUnderTest() {
 }
 #endif
 
+#ifdef PBA_HAVE_CHIPMUNK
+inline EngineUnderTest chipmunkUnderTest() {
+  EngineUnderTest e;
+  e.name = "Chipmunk";
+  e.profile = "chipmunk";
+  e.make = [](EngineProfile p) {
+    return makeChipmunkEngine(p, p == EngineProfile::Textbook ? "chipmunk" : "chipmunk-defaults");
+  };
+  e.planar = true;
+  e.positionsFirst = true;
+  e.freeFall = e.freeFallSpeed = {1e-12, "Chipmunk's free flight is the double explicit recurrence (docs/findings.md)"};
+  e.dampingRel = {1e-9, "F = -k v as a force each step matches (1 - k h/m)^N"};
+  e.defaultsDampingRel = e.dampingRel;
+  e.defaultsDamped = [] { return 10.0 * std::exp(-1.0); };
+  e.defaultsDampingLaw = "Chipmunk's v *= pow(d, h) with d = exp(-k/m): the continuous 10 e^-1";
+  e.apexSlack = {0.0, "no skin: the late contact alone, within v_imp dt (measured 0.007 m at dt 1e-3)"};
+  e.forceRel = {1e-12, "one step of F/m and τ/I in double"};
+  e.impactRel = {0.01, "measured 0.43 %: as Bullet, the impulse also cancels this step's gravity, g h over 1.5 v_in"};
+  e.spinAngle = {1e-10, "a += w h in double over 10 s (measured 5e-13)"};
+  e.restTilt = {1e-9, "lying flat: the impulses on the two corners converge in 100 iterations"};
+  e.restLow = {0.5 - kG * kH * kH, "half the side, less one step of gravity's travel g h² before the bias lifts it"};
+  // No restitution threshold: at ε 0.5 the box keeps micro-bouncing, like core's explicit Euler, launched at most at
+  // the fixed point u = 2 ε g h / (1 - ε) = 2 g h (docs/findings.md, bounce_rest; measured 4/3 g h).
+  e.restHigh = {0.5 + 2.0 * kG * kH * kH, "half the side, plus the (2 g h)²/(2 g) = 2 g h² of a micro-bounce"};
+  e.restSpeed = {2.0 * kG * kH, "micro-bounces start from at most 2 ε g h/(1 - ε) = 2 g h at ε 0.5"};
+  e.restSpin = {1e-9, "lying flat, round-off only"};
+  e.textbookSettings = e.defaultsSettings = {"cpSpaceStep(space,dt)", "double"};
+  return e;
+}
+#endif
+
 /// gtest prints a parameter by its name.
 inline void PrintTo(const EngineUnderTest& e, std::ostream* os) { *os << e.name; }
 
@@ -167,6 +204,9 @@ inline std::vector<EngineUnderTest> builtEngines() {
 #endif
 #ifdef PBA_HAVE_BOX2D
   engines.push_back(box2dUnderTest());
+#endif
+#ifdef PBA_HAVE_CHIPMUNK
+  engines.push_back(chipmunkUnderTest());
 #endif
   return engines;
 }
