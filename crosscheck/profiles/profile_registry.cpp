@@ -147,12 +147,33 @@ std::vector<ProfileInfo> withVerifyModels(std::vector<ProfileInfo> table) {
     }
   return table;
 }
+// The engines that came after the Runge-Kutta profiles, appended in the order they came (a profile's place sets its
+// column and plot style, so the earlier reports keep theirs).
+std::vector<ProfileInfo> withLaterEngines(std::vector<ProfileInfo> table) {
+  std::vector<ProfileInfo> later = {
+      adapter("chipmunk", Judged, kNoOtherUse, kChipmunk, Textbook,
+              "Chipmunk2D 7.0.3 (double) set up as the textbook scene: one cpSpaceStep(dt) per step, friction 0, "
+              "the pair's restitution set per arbiter in preSolve (instead of the product of the shapes' "
+              "elasticities), collision slop 0 and bias 0 (an overlap is pushed out whole in the next step), 100 "
+              "iterations (a stack of three converges), no sleeping, no skin. Left as Chipmunk has them: positions "
+              "move before velocities in a step (the state after a step is explicit Euler's), restitution on the "
+              "approach speed before this step's gravity"),
+      adapter("chipmunk-defaults", Informational, kNoOtherUse, kChipmunk, Defaults,
+              "Chipmunk2D as a user gets it: collision slop 0.1 m (overlaps up to 10 cm are left), collision bias "
+              "pow(0.9, 60) (10 % of the overlap beyond the slop pushed out per 1/60 s), 10 iterations, friction 0, "
+              "sleeping off; each body's "
+              "shape has its e against the ground and the statics 1, multiplied by Chipmunk (two bodies get "
+              "e_a e_b); damping through Chipmunk's law v *= pow(exp(-k/m), dt)"),
+  };
+  for (ProfileInfo& p : later) table.push_back(std::move(p));
+  return table;
+}
 }  // namespace
 
 const std::vector<ProfileInfo>& profileTable() {
   // The Runge-Kutta profiles come after the engines: a profile's place sets its column and its plot style in every
   // report, so appending them left the earlier reports as they were. The verify models come last (no column).
-  static const std::vector<ProfileInfo> table = withVerifyModels({
+  static const std::vector<ProfileInfo> table = withVerifyModels(withLaterEngines({
       analytic("analytic",
                "closed forms: F2, linear drag, event-exact bounce sequence, harmonic oscillator (F8, F7), circular "
                "orbit (F9)"),
@@ -194,20 +215,7 @@ const std::vector<ProfileInfo>& profileTable() {
       core("core-rk4", kNoOtherUse, {Integrator::RungeKutta4},
            "core with the classic Runge-Kutta 4 (fourth order): four slopes weighted 1, 2, 2, 1; particles and "
            "spheres"),
-      adapter("chipmunk", Judged, kNoOtherUse, kChipmunk, Textbook,
-              "Chipmunk2D 7.0.3 (double) set up as the textbook scene: one cpSpaceStep(dt) per step, friction 0, "
-              "the pair's restitution set per arbiter in preSolve (instead of the product of the shapes' "
-              "elasticities), collision slop 0 and bias 0 (an overlap is pushed out whole in the next step), 100 "
-              "iterations (a stack of three converges), no sleeping, no skin. Left as Chipmunk has them: positions "
-              "move before velocities in a "
-              "step (the state after a step is explicit Euler's), restitution on the approach speed before this "
-              "step's gravity"),
-      adapter("chipmunk-defaults", Informational, kNoOtherUse, kChipmunk, Defaults,
-              "Chipmunk2D as a user gets it: collision slop 0.1 m (overlaps up to 10 cm are left), collision bias "
-              "pow(0.9, 60) (10 % of the rest per 1/60 s), 10 iterations, friction 0, sleeping off; each body's "
-              "shape has its e against the ground and the statics 1, multiplied by Chipmunk (two bodies get "
-              "e_a e_b); damping through Chipmunk's law v *= pow(exp(-k/m), dt)"),
-  });
+  }));
   return table;
 }
 
