@@ -137,6 +137,28 @@ TEST(ChipmunkEngine, DefaultsBiasPushesOutTenPercentPerSixtiethOfASecond) {
   EXPECT_NEAR(rise, 0.1 * (0.2 - kSlop), 1e-6);
 }
 
+// Oracle: sequential impulses over a stack of three frictionless boxes (ε 0) converge only with enough iterations:
+// at the textbook's 100 the top box keeps its place (positions move with the solved velocity 0), at Chipmunk's
+// default 10 it slides sideways by millimetres or more within 5 s (docs/findings.md: 2.9 cm in the defaults).
+TEST(ChipmunkEngine, AStackHoldsAtTheTextbooksIterationsAndSlidesAtTheDefaults) {
+  Scene s = scene2D(kH, 5.0);
+  for (int i = 0; i < 3; ++i)
+    s.bodies.push_back(box2D("box" + std::to_string(i), Vec2(1.0, 1.0), 1.0, Vec3(0.0, 0.5 + i, 0.0)));
+  s.planes.push_back(groundLine());
+  s.defaultMaterial = {"", "", 0.0, 0.0};
+  auto course = textbook();
+  course->load(s);
+  auto shipped = defaults();
+  shipped->load(s);
+  for (int n = 0; n < s.stepCount; ++n) {
+    course->step();
+    shipped->step();
+  }
+  const BodyState held = course->state()[2], slid = shipped->state()[2];
+  EXPECT_LE((held.position - Vec3(0.0, 2.5, 0.0)).norm(), 1e-12);
+  EXPECT_GT(std::abs(slid.position.x()), 1e-3);
+}
+
 // Oracle: sleeping is off in both profiles (Chipmunk's sleepTimeThreshold is INFINITY unless set): a slow free body
 // keeps its speed for 5 s.
 TEST(ChipmunkEngine, NeitherProfileSleeps) {
