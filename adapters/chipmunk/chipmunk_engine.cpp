@@ -4,10 +4,14 @@
 #include "adapters/chipmunk/chipmunk_engine.h"
 
 #include <chipmunk/chipmunk.h>
+#include <fcntl.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -84,6 +88,25 @@ struct BodyForce {
   PointForce force;
 };
 
+/// A new space. Debian's libchipmunk is a debug build whose first cpSpaceInit of a process prints a two-line banner to
+/// stdout ("Initializing cpSpace - Chipmunk v7.0.3 (Debug Enabled)"), which would change the output of `crosscheck`
+/// with the number of jobs; that first call runs with stdout pointed at /dev/null (the banner is printed once only).
+cpSpace* newSpace() {
+  static std::once_flag banner;
+  std::call_once(banner, [] {
+    std::fflush(stdout);
+    const int saved = ::dup(STDOUT_FILENO);
+    const int null = ::open("/dev/null", O_WRONLY);
+    const bool silenced = saved >= 0 && null >= 0 && ::dup2(null, STDOUT_FILENO) >= 0;
+    cpSpaceFree(cpSpaceNew());
+    std::fflush(stdout);  // the banner leaves stdio's buffer while stdout is still /dev/null
+    if (silenced) ::dup2(saved, STDOUT_FILENO);
+    if (null >= 0) ::close(null);
+    if (saved >= 0) ::close(saved);
+  });
+  return cpSpaceNew();
+}
+
 struct SpaceDeleter {
   void operator()(cpSpace* space) const { cpSpaceFree(space); }
 };
@@ -142,7 +165,7 @@ void ChipmunkEngine::clear() {
 }
 
 void ChipmunkEngine::setUpSpace(const Scene& scene) {
-  space_.reset(cpSpaceNew());
+  space_.reset(newSpace());
   cpSpace* space = space_.get();
   cpSpaceSetGravity(space, toCp(scene.gravity));  // F6
   if (textbook()) {
