@@ -172,8 +172,8 @@ void checkRunSize(const Scene& s, const std::vector<CheckSpec>& checks, SourcePo
                      "keeps " +
                      std::to_string(runs.size()) + " runs = " + bytes(total) +
                      " of states in memory, more than the limit of " + bytes(kMaxSceneRunBytes) + " (" +
-                     std::to_string(profileNames().size()) + " runs of " + bytes(kMaxTrajectoryBytes) +
-                     "); use fewer dts, pass counts or profiles, or a larger dt");
+                     std::to_string(std::llround(kMaxSceneRunBytes / kMaxTrajectoryBytes)) + " runs of " +
+                     bytes(kMaxTrajectoryBytes) + "); use fewer dts, pass counts or profiles, or a larger dt");
     return;
   }
 }
