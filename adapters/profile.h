@@ -58,6 +58,32 @@ inline bool checkSceneShapes(const Scene& s, std::string* why, bool acceptRigid2
   return reason.empty();
 }
 
+/// How an adapter builds the scene's planes. The suite always gets Planes (each engine's infinite plane);
+/// `crosscheck bench` also times Boxes, the walls as an engine's users build them (docs/bench.md).
+enum class WallShape { Planes, Boxes };
+
+/// m: how thick a wall box is (WallShape::Boxes), behind its plane.
+inline constexpr double kWallBoxThickness = 1.0;
+/// m: how far a wall box reaches past the bodies' bounding box, along its plane, on every side.
+inline constexpr double kWallBoxReach = 1.0;
+
+/// A plane as a static box: its inner face lies on the plane, kWallBoxThickness behind it, square along the plane
+/// and centred on the point of the plane nearest the bodies' bounding-box centre, so every body that starts
+/// within the bounding box, or up to kWallBoxReach beyond it, meets the box where it would meet the plane.
+struct WallBox {
+  Vec3 center;           ///< m, the box's centre, half a thickness behind the plane
+  Vec3 normal;           ///< unit, the plane's: the box's local y axis
+  double halfThickness;  ///< m, along the normal
+  double halfWidth;      ///< m, along the plane (both directions; in 2D the one in the xy plane)
+};
+inline WallBox wallBox(const Scene& s, const Plane& p) {
+  Vec3 lo = p.point, hi = p.point;
+  for (const Body& b : s.bodies) lo = lo.cwiseMin(b.position), hi = hi.cwiseMax(b.position);
+  const Vec3 n = p.normal.normalized(), middle = 0.5 * (lo + hi);
+  const Vec3 onPlane = middle - n.dot(middle - p.point) * n;
+  return {onPlane - 0.5 * kWallBoxThickness * n, n, 0.5 * kWallBoxThickness, 0.5 * (hi - lo).norm() + kWallBoxReach};
+}
+
 /// Object ids shared by the adapters: bodies in scene order, then planes, static spheres, triangles.
 struct ObjectIds {
   explicit ObjectIds(const Scene& s)

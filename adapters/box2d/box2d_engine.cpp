@@ -44,6 +44,10 @@ constexpr const char* kTextbookSettings =
     "Step; "
     "point force as ApplyForce(F, GetWorldPoint(p), wake) before each Step that starts before its 'until' (F "
     "turned by the body's rotation if given in body axes); Step clears the forces";
+/// settings() suffix of a Box2D engine built with WallShape::Boxes (bench only).
+constexpr const char* kBoxWallsSettings =
+    "; walls as users build them: each plane a static b2PolygonShape::SetAsBox 1 m thick behind the line (skin "
+    "0.01 m as on edges), reaching 1 m past the bodies' bounding box";
 constexpr const char* kDefaultsSettings =
     "world.Step(dt,8,3) once per step(); float; shapes, skin (0.01 m on polygons and edges), edges (+-1000 m), "
     "density and state as 'box2d'; friction 0.2 on every fixture (default, mixed sqrt(f1 f2); scene mu ignored); "
@@ -85,20 +89,24 @@ struct BodyForce {
 
 class Box2dEngine final : public Engine {
  public:
-  Box2dEngine(EngineProfile profile, std::string name) : profile_(profile), name_(std::move(name)) {}
+  Box2dEngine(EngineProfile profile, std::string name, WallShape walls)
+      : profile_(profile), name_(std::move(name)), walls_(walls) {}
 
   std::string name() const override { return name_; }
   bool supports(const Scene& scene, std::string* whyNot) const override { return checkBox2dScene(scene, whyNot); }
   void load(const Scene& scene) override;
   void step() override;
   std::vector<BodyState> state() const override;
-  std::string settings() const override { return textbook() ? kTextbookSettings : kDefaultsSettings; }
+  std::string settings() const override {
+    return std::string(textbook() ? kTextbookSettings : kDefaultsSettings) +
+           (walls_ == WallShape::Boxes ? kBoxWallsSettings : "");
+  }
 
  private:
   bool textbook() const { return profile_ == EngineProfile::Textbook; }
   void clear();
   void addStatics(const Scene& scene);
-  void addStatic(const Vec3& origin, const b2Shape& shape, std::size_t id);
+  void addStatic(const Vec3& origin, const b2Shape& shape, std::size_t id, double angle = 0.0);
   void addBody(const Scene& scene, std::size_t i);
   /// Fills the circle (sphere) or the polygon (box, polygon) of `b`; returns its area in m^2.
   double buildShape(const Body& b, b2CircleShape* circle, b2PolygonShape* polygon) const;
@@ -108,7 +116,8 @@ class Box2dEngine final : public Engine {
   double defaultsRestitution(const Scene& scene, std::size_t i) const;
 
   EngineProfile profile_;
-  std::string name_;        // the profile name the harness gave it
+  std::string name_;  // the profile name the harness gave it
+  WallShape walls_;
   double dt_ = 0.0;         ///< s
   std::int64_t steps_ = 0;  ///< steps taken since load; the next one starts at steps_ · dt
   std::vector<double> k_;   ///< F7 coefficient per body for ApplyForceToCenter, N·s/m (Textbook)
@@ -161,6 +170,13 @@ void Box2dEngine::addStatics(const Scene& scene) {
   for (std::size_t j = 0; j < scene.planes.size(); ++j) {
     // F10 in 2D: the plane is the line through its point along t ⊥ n; two-sided, so either side may be free.
     const Plane& p = scene.planes[j];
+    if (walls_ == WallShape::Boxes) {
+      const WallBox box = wallBox(scene, p);
+      b2PolygonShape wall;  // local y along the normal: turned by atan2(-n_x, n_y)
+      wall.SetAsBox(static_cast<float>(box.halfWidth), static_cast<float>(box.halfThickness));
+      addStatic(box.center, wall, ids.plane(j), std::atan2(-box.normal.x(), box.normal.y()));
+      continue;
+    }
     const Vec2 n = p.normal.head<2>().normalized();
     const Vec2 t(-n.y(), n.x());
     b2EdgeShape edge;
@@ -174,9 +190,10 @@ void Box2dEngine::addStatics(const Scene& scene) {
   }
 }
 
-void Box2dEngine::addStatic(const Vec3& origin, const b2Shape& shape, std::size_t id) {
+void Box2dEngine::addStatic(const Vec3& origin, const b2Shape& shape, std::size_t id, double angle) {
   b2BodyDef def;  // static by default
   def.position = toB2(origin);
+  def.angle = static_cast<float>(angle);
   const b2FixtureDef fixture = fixtureDef(shape, id);
   world_->CreateBody(&def)->CreateFixture(&fixture);
 }
@@ -280,8 +297,12 @@ std::vector<BodyState> Box2dEngine::state() const {
 
 }  // namespace
 
+std::unique_ptr<pba::Engine> makeBox2dEngine(EngineProfile profile, std::string name, WallShape walls) {
+  return std::make_unique<Box2dEngine>(profile, std::move(name), walls);
+}
+
 std::unique_ptr<pba::Engine> makeBox2dEngine(EngineProfile profile, std::string name) {
-  return std::make_unique<Box2dEngine>(profile, std::move(name));
+  return makeBox2dEngine(profile, std::move(name), WallShape::Planes);
 }
 
 }  // namespace pba::adapters

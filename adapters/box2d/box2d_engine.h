@@ -11,6 +11,9 @@ namespace pba::adapters {
 
 /// A Box2D engine for 2D scenes in `profile`; name() reports `name` (the harness's profile name); settings() lists
 /// the choices.
+/// `walls`: the scene's planes as two-sided edges (the suite's), or as static boxes (bench only).
+std::unique_ptr<pba::Engine> makeBox2dEngine(EngineProfile profile, std::string name, WallShape walls);
+/// The same with the planes as planes (the suite's engines).
 std::unique_ptr<pba::Engine> makeBox2dEngine(EngineProfile profile, std::string name);
 
 }  // namespace pba::adapters

@@ -6,6 +6,8 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -47,7 +49,8 @@ struct BodyForce {
 
 class BulletEngine final : public Engine {
  public:
-  BulletEngine(EngineProfile profile, std::string name) : profile_(profile), name_(std::move(name)) {}
+  BulletEngine(EngineProfile profile, std::string name, WallShape walls)
+      : profile_(profile), name_(std::move(name)), walls_(walls) {}
   ~BulletEngine() override { clear(); }
   BulletEngine(const BulletEngine&) = delete;
   BulletEngine& operator=(const BulletEngine&) = delete;
@@ -59,7 +62,10 @@ class BulletEngine final : public Engine {
   void load(const Scene& scene) override;
   void step() override;
   std::vector<BodyState> state() const override;
-  std::string settings() const override { return textbook() ? kTextbookSettings : kDefaultsSettings; }
+  std::string settings() const override {
+    const std::string walls = walls_ == WallShape::Boxes ? std::string("; ") + kBoxWallsSettings : "";
+    return (textbook() ? kTextbookSettings : kDefaultsSettings) + walls;
+  }
 
  private:
   bool textbook() const { return profile_ == EngineProfile::Textbook; }
@@ -71,12 +77,16 @@ class BulletEngine final : public Engine {
   void clear();
   void createWorld(const Vec3& gravity, bool planar);
   void addStatics(const Scene& scene, const ObjectMaterials& m);
-  void addStatic(btCollisionShape* shape, const Vec3& origin, double e, double mu, bool forParticles);
+  void addStatic(btCollisionShape* shape, const Vec3& origin, double e, double mu, bool forParticles,
+                 const btQuaternion& turn = btQuaternion::getIdentity());
+  /// The shape and pose of plane `p` moved back by `back` m: a btStaticPlaneShape, or a box (WallShape::Boxes).
+  btCollisionShape* planeShape(const Scene& scene, const Plane& p, double back, Vec3* origin, btQuaternion* turn);
   btCollisionShape* triangleShape(const Triangle& t, double back);
   void addBody(const Body& b, double restitution, double friction, double k);
 
   EngineProfile profile_;
-  std::string name_;                        // the profile name the harness gave it
+  std::string name_;  // the profile name the harness gave it
+  WallShape walls_;
   double dt_ = 0.0;                         ///< s
   std::int64_t steps_ = 0;                  ///< steps taken since load; the next one starts at steps_ · dt
   std::vector<double> k_;                   ///< F7 coefficient per body for applyCentralForce, N·s/m (Textbook)
@@ -204,11 +214,11 @@ void BulletEngine::addStatics(const Scene& scene, const ObjectMaterials& m) {
   const bool particles = hasParticle(scene);
   auto mu = [&](std::size_t id) { return textbook() ? m.mu[id] : 0.0; };
   for (std::size_t j = 0; j < scene.planes.size(); ++j) {
-    const Vec3 n = scene.planes[j].normal.normalized();
     for (int copy = 0; copy <= (particles ? 1 : 0); ++copy) {
-      shapes_.push_back(
-          std::make_unique<btStaticPlaneShape>(toBt(n), n.dot(scene.planes[j].point) - copy * kParticleRadius));
-      addStatic(shapes_.back().get(), Vec3::Zero(), m.e[ids.plane(j)], mu(ids.plane(j)), copy == 1);
+      Vec3 origin = Vec3::Zero();
+      btQuaternion turn = btQuaternion::getIdentity();
+      btCollisionShape* shape = planeShape(scene, scene.planes[j], copy * kParticleRadius, &origin, &turn);
+      addStatic(shape, origin, m.e[ids.plane(j)], mu(ids.plane(j)), copy == 1, turn);
     }
   }
   for (std::size_t j = 0; j < scene.staticSpheres.size(); ++j) {
@@ -224,6 +234,22 @@ void BulletEngine::addStatics(const Scene& scene, const ObjectMaterials& m) {
                 mu(ids.triangle(j)), copy == 1);
 }
 
+btCollisionShape* BulletEngine::planeShape(const Scene& scene, const Plane& p, double back, Vec3* origin,
+                                           btQuaternion* turn) {
+  const Vec3 n = p.normal.normalized();
+  if (walls_ == WallShape::Planes) {
+    shapes_.push_back(std::make_unique<btStaticPlaneShape>(toBt(n), n.dot(p.point) - back));
+    return shapes_.back().get();
+  }
+  // A box's margin lies inside its extents (btBoxShape), so its inner face is exactly the plane.
+  const WallBox box = wallBox(scene, p);
+  shapes_.push_back(std::make_unique<btBoxShape>(btVector3(box.halfWidth, box.halfThickness, box.halfWidth)));
+  *origin = box.center - back * n;
+  const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitY(), n);  // local y along the normal
+  *turn = btQuaternion(q.x(), q.y(), q.z(), q.w());
+  return shapes_.back().get();
+}
+
 btCollisionShape* BulletEngine::triangleShape(const Triangle& t, double back) {
   const Vec3 shift = -back * t.normal();  // moved back along the normal of the free side
   meshes_.push_back(std::make_unique<btTriangleMesh>());
@@ -232,10 +258,12 @@ btCollisionShape* BulletEngine::triangleShape(const Triangle& t, double back) {
   return shapes_.back().get();
 }
 
-void BulletEngine::addStatic(btCollisionShape* shape, const Vec3& origin, double e, double mu, bool forParticles) {
+void BulletEngine::addStatic(btCollisionShape* shape, const Vec3& origin, double e, double mu, bool forParticles,
+                             const btQuaternion& turn) {
   btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape);
   info.m_startWorldTransform.setIdentity();
   info.m_startWorldTransform.setOrigin(toBt(origin));
+  info.m_startWorldTransform.setRotation(turn);
   info.m_restitution = e;                // product rule: the pair's ε is this times the body's value
   if (textbook()) info.m_friction = mu;  // the same for μ
   statics_.push_back(std::make_unique<btRigidBody>(info));
@@ -330,8 +358,12 @@ std::vector<BodyState> BulletEngine::state() const {
 
 }  // namespace
 
+std::unique_ptr<pba::Engine> makeBulletEngine(EngineProfile profile, std::string name, WallShape walls) {
+  return std::make_unique<BulletEngine>(profile, std::move(name), walls);
+}
+
 std::unique_ptr<pba::Engine> makeBulletEngine(EngineProfile profile, std::string name) {
-  return std::make_unique<BulletEngine>(profile, std::move(name));
+  return makeBulletEngine(profile, std::move(name), WallShape::Planes);
 }
 
 }  // namespace pba::adapters

@@ -53,4 +53,9 @@ inline constexpr const char* kDefaultsSettings =
     "polygon corners are rounded by 4 cm), one new contact per convex-plane or hull pair and step, and the "
     "gyroscopic term on (defaults)";
 
+/// settings() suffix of a Bullet engine built with WallShape::Boxes (bench only).
+inline constexpr const char* kBoxWallsSettings =
+    "walls as users build them: each plane a mass-0 btRigidBody with a btBoxShape 1 m thick behind the plane (its "
+    "margin inside the extents, so its inner face is the plane), reaching 1 m past the bodies' bounding box";
+
 }  // namespace pba::adapters

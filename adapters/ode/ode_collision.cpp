@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <utility>
 
+#include <Eigen/Geometry>
+
 namespace pba::adapters {
 namespace {
 
@@ -51,7 +53,7 @@ SweepAxes sweepAxes(const Scene& s) {
   return out;
 }
 
-OdeCollision::OdeCollision(const Scene& scene, bool textbook)
+OdeCollision::OdeCollision(const Scene& scene, bool textbook, WallShape walls)
     : textbook_(textbook),
       materials_(scene),
       axes_(sweepAxes(scene)),
@@ -62,7 +64,8 @@ OdeCollision::OdeCollision(const Scene& scene, bool textbook)
   // A particle is a kParticleRadius sphere: its copy of each static object is moved back by that radius, which
   // puts the contact at the particle's centre. The copies exist only when the scene has particles.
   const bool particles = hasParticle(scene);
-  addPlanes(scene, particles);
+  if (walls == WallShape::Boxes) addWallBoxes(scene, particles);
+  else addPlanes(scene, particles);
   addStaticSpheres(scene, particles);
   addTriangles(scene, particles);
   bodies_.reserve(scene.bodies.size());
@@ -83,6 +86,23 @@ void OdeCollision::addPlanes(const Scene& scene, bool particles) {
       dGeomID g = dCreatePlane(nullptr, n.x(), n.y(), n.z(), offset);
       setTag(g, ids.plane(j));
       planes_.push_back(PlaneGeom{g, n, offset, copy == 1});
+    }
+  }
+}
+
+void OdeCollision::addWallBoxes(const Scene& scene, bool particles) {
+  const ObjectIds ids(scene);
+  for (std::size_t j = 0; j < scene.planes.size(); ++j) {
+    const WallBox box = wallBox(scene, scene.planes[j]);
+    const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitY(), box.normal);  // y along n
+    const dQuaternion turn = {q.w(), q.x(), q.y(), q.z()};
+    for (int copy = 0; copy <= (particles ? 1 : 0); ++copy) {
+      const Vec3 c = box.center - copy * kParticleRadius * box.normal;
+      dGeomID g = dCreateBox(space_.get(), 2 * box.halfWidth, 2 * box.halfThickness, 2 * box.halfWidth);  // no body
+      dGeomSetPosition(g, c.x(), c.y(), c.z());
+      dGeomSetQuaternion(g, turn);
+      setTag(g, ids.plane(j));
+      setStaticFilter(g, copy == 1);
     }
   }
 }

@@ -32,7 +32,8 @@ SweepAxes sweepAxes(const Scene& scene);
 class OdeCollision {
  public:
   /// The static objects of `scene`; `textbook` picks the contact surface (docs/findings.md, §7.12).
-  OdeCollision(const Scene& scene, bool textbook);
+  /// `walls` chooses planes (dCreatePlane outside the space) or static boxes in it.
+  OdeCollision(const Scene& scene, bool textbook, WallShape walls = WallShape::Planes);
   ~OdeCollision();
   OdeCollision(const OdeCollision&) = delete;
   OdeCollision& operator=(const OdeCollision&) = delete;
@@ -63,6 +64,7 @@ class OdeCollision {
   };
 
   void addPlanes(const Scene& scene, bool particles);
+  void addWallBoxes(const Scene& scene, bool particles);
   void addStaticSpheres(const Scene& scene, bool particles);
   void addTriangles(const Scene& scene, bool particles);
   void addTriangle(const Triangle& t, double back, std::size_t id, bool forParticles);

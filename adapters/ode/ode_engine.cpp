@@ -51,6 +51,10 @@ constexpr const char* kDefaultsSettings =
     "dContactSoftCFM, mu=dInfinity (scene mu ignored), bounce=scene e, bounce_vel=0.1 m/s, soft_cfm=0.01; F7 as "
     "dBodySetLinearDamping(k*dt/m) (ODE damps per step, after the position update, only while |v| > 0.01 m/s, "
     "the default threshold); F8 and F9 as in 'ode' (ODE has neither); dReal=double";
+/// settings() suffix of an ODE engine built with WallShape::Boxes (bench only).
+constexpr const char* kBoxWallsSettings =
+    "; walls as users build them: each plane a body-less dCreateBox in the space, 1 m thick behind the plane, "
+    "reaching 1 m past the bodies' bounding box";
 
 /// ODE's messages (e.g. "LCP internal error" when dWorldStep meets a degenerate row of touching contacts): the
 /// first of each number is printed, the repeats counted silently, so a run's log stays readable.
@@ -110,7 +114,8 @@ struct GroupDeleter {
 
 class OdeEngine final : public Engine {
  public:
-  OdeEngine(EngineProfile profile, std::string name) : profile_(profile), name_(std::move(name)) {}
+  OdeEngine(EngineProfile profile, std::string name, WallShape walls)
+      : profile_(profile), name_(std::move(name)), walls_(walls) {}
   ~OdeEngine() override { clear(); }
 
   std::string name() const override { return name_; }
@@ -130,7 +135,8 @@ class OdeEngine final : public Engine {
   void addBody(const Body& b, std::size_t i, double k);
 
   EngineProfile profile_;
-  std::string name_;        // the profile name the harness gave it
+  std::string name_;  // the profile name the harness gave it
+  WallShape walls_;
   double dt_ = 0.0;         ///< s
   bool quickStep_ = false;  ///< this scene's stepper: dWorldQuickStep, else dWorldStep
   bool loaded_ = false;
@@ -144,7 +150,8 @@ class OdeEngine final : public Engine {
 };
 
 std::string OdeEngine::settings() const {
-  const std::string profile = textbook() ? kTextbookSettings : kDefaultsSettings;
+  const std::string profile = std::string(textbook() ? kTextbookSettings : kDefaultsSettings) +
+                              (walls_ == WallShape::Boxes ? kBoxWallsSettings : "");
   if (!loaded_) return profile + "; no scene loaded";
   const std::string stepper = quickStep_ ? "dWorldQuickStep(w,dt), 20 iterations" : "dWorldStep(w,dt)";
   return profile + "; this scene (" + std::to_string(bodies_.size()) + " dynamic bodies): " + stepper +
@@ -169,7 +176,7 @@ void OdeEngine::load(const Scene& scene) {
   dt_ = scene.timeStep;
   quickStep_ = !textbook() || scene.bodies.size() > kDirectStepMaxBodies;
   createWorld(scene.gravity);
-  collision_ = std::make_unique<OdeCollision>(scene, textbook());
+  collision_ = std::make_unique<OdeCollision>(scene, textbook(), walls_);
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) addBody(scene.bodies[i], i, scene.dampingOf(i));
   if (scene.hasPairForces()) pairForces_ = std::make_unique<PairForces>(scene);
   loaded_ = true;
@@ -246,8 +253,12 @@ std::vector<BodyState> OdeEngine::state() const {
 
 }  // namespace
 
+std::unique_ptr<pba::Engine> makeOdeEngine(EngineProfile profile, std::string name, WallShape walls) {
+  return std::make_unique<OdeEngine>(profile, std::move(name), walls);
+}
+
 std::unique_ptr<pba::Engine> makeOdeEngine(EngineProfile profile, std::string name) {
-  return std::make_unique<OdeEngine>(profile, std::move(name));
+  return makeOdeEngine(profile, std::move(name), WallShape::Planes);
 }
 
 }  // namespace pba::adapters
