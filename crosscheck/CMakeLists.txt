@@ -107,12 +107,13 @@ target_sources(pba_cc_report PRIVATE ${PBA_ASSETS_HEADER})
 target_include_directories(pba_cc_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # The commands: run (main.cpp), bench, verify, grade, merge, scene; the executable is `crosscheck`.
 pba_crosscheck_stage(cli
-  SOURCES bench.cpp bench_grading.cpp grade.cpp grade_merge.cpp merge.cpp run_end.cpp solver_columns.cpp verify.cpp verify_checks.cpp verify_json.cpp
-          verify_models.cpp verify_readings.cpp
+  SOURCES bench.cpp bench_grading.cpp bench_measure.cpp bench_quality.cpp grade.cpp grade_merge.cpp merge.cpp run_end.cpp
+          solver_columns.cpp verify.cpp verify_checks.cpp verify_json.cpp verify_models.cpp verify_readings.cpp
   STAGES_PUBLIC report workers checks run scene
   STAGES_PRIVATE metrics
   LIBS_PUBLIC pba_core
-  LIBS_PRIVATE nlohmann_json::nlohmann_json)
+  # bench builds Bullet, ODE and Box2D with their walls as boxes (the adapters' WallShape), beside the registry
+  LIBS_PRIVATE nlohmann_json::nlohmann_json ${PBA_ENGINES})
 
 add_executable(crosscheck cli/main.cpp)
 target_link_libraries(crosscheck PRIVATE pba_cc_cli CLI11::CLI11)

@@ -2,20 +2,14 @@
 // The benchmark: timings in one run, memory from each child's peak resident set (getrusage).
 #include "crosscheck/cli/bench.h"
 
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <functional>
 #include <map>
-#include <memory>
 #include <random>
 
 #include "crosscheck/cli/bench_grading.h"
+#include "crosscheck/cli/bench_measure.h"
 #include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/report/report_folder.h"
 #include "crosscheck/scene/loader.h"
@@ -27,9 +21,14 @@ constexpr double kRadius = 0.05;
 const std::vector<std::string> kCoreBenchNames = {"core:grid", "core:sap", "core:brute"};
 
 // What bench can run: core with each broad phase, then the profiles the registry lets bench compare core with.
+// Each adapter that can build its walls as boxes comes twice: "bullet" (planes) and "bullet:boxwalls".
 std::vector<std::string> benchNames(ProfileUse use) {
   std::vector<std::string> names = kCoreBenchNames;
-  for (const std::string& p : profilesFor(use)) names.push_back(p);
+  const std::vector<std::string> walls = boxWallEngines();
+  for (const std::string& p : profilesFor(use)) {
+    names.push_back(p);
+    if (std::find(walls.begin(), walls.end(), p) != walls.end()) names.push_back(p + kBoxWallsSuffix);
+  }
   return names;
 }
 const std::vector<std::string> kBenchEngines = benchNames(kBenchCompared);
@@ -38,61 +37,6 @@ const std::vector<std::string> kScenarios = {"spheres", "boxes", "grading"};
 // more memory than a machine has (about 1 kB per body).
 constexpr long kMaxBodies = 1000000, kMaxSteps = 100000;
 
-struct Figures {
-  double activeNs = NAN, settledNs = NAN, bytesPerBody = NAN;  // ns per body per step; peak RSS per body
-};
-
-// The engine of a bench name: "core:grid" → core-symplectic with a grid broad phase; others by profile.
-std::unique_ptr<Engine> benchEngine(const std::string& name, Scene& scene) {
-  if (name.rfind("core:", 0) == 0) {
-    const std::string kind = name.substr(5);
-    scene.core.broadPhase = kind == "grid"  ? BroadPhaseKind::Grid
-                            : kind == "sap" ? BroadPhaseKind::SweepAndPrune
-                                            : BroadPhaseKind::BruteForce;
-    return makeEngine(coreProfileName({Integrator::SymplecticEuler}));
-  }
-  return makeEngine(name);
-}
-
-double nsPerBodyStep(const std::string& name, Scene scene, int steps) {
-  if (scene.hasRigid2D() && name.rfind("core:", 0) != 0) {
-    std::string why;
-    std::unique_ptr<Engine> probe = makeEngine(name);
-    if (!probe || !probe->supports(scene, &why)) return NAN;
-  }
-  std::unique_ptr<Engine> engine = benchEngine(name, scene);
-  if (!engine) return NAN;
-  engine->load(scene);
-  engine->step();  // warm-up: first contacts, buffers
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < steps; ++i) engine->step();
-  const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
-  return ns / (static_cast<double>(steps) * static_cast<double>(scene.bodies.size()));
-}
-
-long peakKb(const rusage& u) { return u.ru_maxrss; }  // Linux: kilobytes
-
-// Runs `work` in a child; returns its two numbers and its peak resident set in kB.
-bool inChild(const std::function<void(double*)>& work, double out[2], long* kb) {
-  int fd[2];
-  if (pipe(fd) != 0) return false;
-  const pid_t pid = fork();
-  if (pid == 0) {
-    close(fd[0]);
-    double r[2] = {NAN, NAN};
-    work(r);
-    const ssize_t w = write(fd[1], r, sizeof r);
-    _exit(w == static_cast<ssize_t>(sizeof r) ? 0 : 1);
-  }
-  close(fd[1]);
-  const ssize_t got = read(fd[0], out, 2 * sizeof(double));
-  close(fd[0]);
-  int status = 0;
-  rusage u{};
-  wait4(pid, &status, 0, &u);
-  *kb = peakKb(u);
-  return got == static_cast<ssize_t>(2 * sizeof(double)) && WIFEXITED(status) && WEXITSTATUS(status) == 0;
-}
 }  // namespace
 
 std::vector<std::string> defaultBenchEngines() { return benchNames(kBenchDefault); }
@@ -187,10 +131,15 @@ void checkBenchOptions(const BenchOptions& o) {
     return s;
   };
   const std::string at = "(command line):1:1: ";
-  if (o.engines.empty()) problems.push_back(at + "--engines: no engine given; the engines are " + join(kBenchEngines));
+  // The engines, then their wall variants apart: "core:grid, ..., box2d; with walls as boxes: bullet:boxwalls, ..."
+  std::vector<std::string> plain, boxWalls;
+  for (const std::string& e : kBenchEngines)
+    (e.find(kBoxWallsSuffix) == std::string::npos ? plain : boxWalls).push_back(e);
+  const std::string engines = join(plain) + (boxWalls.empty() ? "" : "; with walls as boxes: " + join(boxWalls));
+  if (o.engines.empty()) problems.push_back(at + "--engines: no engine given; the engines are " + engines);
   for (const std::string& e : o.engines) {
     if (std::find(kBenchEngines.begin(), kBenchEngines.end(), e) == kBenchEngines.end())
-      problems.push_back(at + "--engines: unknown engine '" + e + "'; the engines are " + join(kBenchEngines));
+      problems.push_back(at + "--engines: unknown engine '" + e + "'; the engines are " + engines);
   }
   if (o.sizes.empty()) problems.push_back(at + "--sizes: no size given; give numbers of bodies, e.g. 1000,10000");
   for (int n : o.sizes) {
@@ -209,72 +158,229 @@ void checkBenchOptions(const BenchOptions& o) {
 }
 
 namespace {
-using FiguresByRun = std::map<std::pair<std::string, int>, Figures>;  // by (engine, N)
+using FiguresByRun = std::map<std::pair<std::string, int>, RunFigures>;  // by (engine, N)
+
+// core:grid at the fewest collision passes (F16) whose deepest overlap, at the end of both phases, is no deeper than
+// the stricter (shallower) baseline variant's in that phase: the equal-quality row.
+struct EqualQuality {
+  RunFigures figures;
+  bool reached = false;                            ///< false: not within maxPasses (the figures are at maxPasses)
+  std::string matchedActive, matchedSettled;       ///< the baseline variant whose overlap each phase matches
+  double targetActive = NAN, targetSettled = NAN;  ///< m
+};
+using EqualByN = std::map<int, EqualQuality>;
+
+struct Baseline {
+  std::string name;   ///< the engine the ratios are against: bullet (spheres), box2d (boxes)
+  std::string label;  ///< Bullet, Box2D
+};
+Baseline baselineOf(const BenchOptions& o) {
+  const bool boxes = o.scenario == "boxes";
+  return {profilesFor(boxes ? kBenchBoxesBase : kBenchSpheresBase).front(), boxes ? "Box2D" : "Bullet"};
+}
+// The baseline's variants in this run: its planes, then its boxes if asked.
+std::vector<std::string> baselineVariants(const BenchOptions& o) {
+  std::vector<std::string> out;
+  const std::string base = baselineOf(o).name;
+  for (const std::string& v : {base, base + kBoxWallsSuffix})
+    if (std::find(o.engines.begin(), o.engines.end(), v) != o.engines.end()) out.push_back(v);
+  return out;
+}
+
+bool runsAt(const BenchOptions& o, const std::string& e, int n) {
+  if (e == "core:brute" && n > o.bruteMax) return false;
+  return e == "core:grid" || n <= o.othersMax;
+}
+
+void logRun(const std::string& e, int n, const RunFigures& f) {
+  std::fprintf(stderr,
+               "bench: %-16s N=%-7d passes %2d  active %9.1f  settled %9.1f ns/body/step  %8.0f B/body  deepest "
+               "overlap %.3g / %.3g m\n",
+               e.c_str(), n, f.passes, f.active.nsPerBodyStep, f.settled.nsPerBodyStep, f.bytesPerBody,
+               f.active.quality.deepestOverlap, f.settled.quality.deepestOverlap);
+}
+
+// The smallest k in 1..maxPasses that `reaches`, by doubling then bisection (assumes that more passes never leave a
+// deeper overlap; every k tried is its own timed child).
+EqualQuality searchPasses(const BenchOptions& o, const PhaseScene& scene, int n, long baseKb, EqualQuality eq) {
+  std::map<int, RunFigures> tried;
+  auto at = [&](int k) -> const RunFigures& {
+    if (!tried.count(k)) {
+      tried[k] = measureInChild("core:grid", scene, n, o.steps, k, baseKb);
+      logRun("core:grid (search)", n, tried[k]);
+    }
+    return tried[k];
+  };
+  auto reaches = [&](const RunFigures& f) {
+    return f.measured && f.active.quality.deepestOverlap <= eq.targetActive &&
+           f.settled.quality.deepestOverlap <= eq.targetSettled;
+  };
+  int failing = 0, passing = -1;
+  for (int k = 1;; k = std::min(2 * k, o.maxPasses)) {
+    if (reaches(at(k))) {
+      passing = k;
+      break;
+    }
+    failing = k;
+    if (k == o.maxPasses) break;
+  }
+  while (passing > 0 && passing - failing > 1) {
+    const int mid = (failing + passing) / 2;
+    (reaches(at(mid)) ? passing : failing) = mid;
+  }
+  eq.reached = passing > 0;
+  eq.figures = tried[eq.reached ? passing : o.maxPasses];
+  return eq;
+}
+
+// The equal-quality row at size n, if core:grid and a baseline variant ran there.
+void equalQualityAt(const BenchOptions& o, const PhaseScene& scene, int n, long baseKb, const FiguresByRun& fig,
+                    EqualByN& equal) {
+  if (std::find(o.engines.begin(), o.engines.end(), "core:grid") == o.engines.end()) return;
+  EqualQuality eq;
+  eq.targetActive = eq.targetSettled = INFINITY;
+  for (const std::string& v : baselineVariants(o)) {
+    const auto it = fig.find({v, n});
+    if (it == fig.end() || !it->second.measured) continue;
+    const RunFigures& f = it->second;
+    if (f.active.quality.deepestOverlap < eq.targetActive)
+      eq.targetActive = f.active.quality.deepestOverlap, eq.matchedActive = v;
+    if (f.settled.quality.deepestOverlap < eq.targetSettled)
+      eq.targetSettled = f.settled.quality.deepestOverlap, eq.matchedSettled = v;
+  }
+  if (eq.matchedActive.empty()) return;
+  equal[n] = searchPasses(o, scene, n, baseKb, eq);
+}
 
 // Each engine at each size, measured in a child process of its own; the memory is net of building the scenes.
-FiguresByRun measureAll(const BenchOptions& o) {
+FiguresByRun measureAll(const BenchOptions& o, EqualByN& equal) {
   FiguresByRun fig;
   for (int n : o.sizes) {
-    double none[2];
-    long baseKb = 0;
     const bool boxes = o.scenario == "boxes";
-    auto scene = [&](bool settled) { return boxes ? benchBoxScene(n, settled) : benchScene(n, settled); };
-    inChild(
-        [&](double*) {
-          const Scene a = scene(false), b = scene(true);
-          (void)a, (void)b;
-        },
-        none, &baseKb);
+    const PhaseScene scene = [&](bool settled) { return boxes ? benchBoxScene(n, settled) : benchScene(n, settled); };
+    const long baseKb = sceneOnlyPeakKb(scene);
     for (const std::string& e : o.engines) {
-      if (e == "core:brute" && n > o.bruteMax) continue;
-      double r[2];
-      long kb = 0;
-      const bool ok = inChild(
-          [&](double* out) {
-            out[0] = nsPerBodyStep(e, scene(false), o.steps);
-            out[1] = nsPerBodyStep(e, scene(true), o.steps);
-          },
-          r, &kb);
-      Figures& f = fig[{e, n}];
-      if (ok) f = {r[0], r[1], static_cast<double>(kb - baseKb) * 1024.0 / n};
-      std::fprintf(stderr, "bench: %-10s N=%-7d active %10.1f  settled %10.1f ns/body/step  %8.0f B/body\n", e.c_str(),
-                   n, f.activeNs, f.settledNs, f.bytesPerBody);
+      if (!runsAt(o, e, n)) continue;
+      fig[{e, n}] = measureInChild(e, scene, n, o.steps, 1, baseKb);
+      logRun(e, n, fig[{e, n}]);
     }
+    equalQualityAt(o, scene, n, baseKb, fig, equal);
   }
   return fig;
 }
 
-// The figures as bench.md's tables (`md`) and bench.csv (`csv`), with the ratios to the scenario's baseline.
-void writeTables(const BenchOptions& o, FiguresByRun& fig, std::string& md, std::string& csv) {
-  // The ratios are against the engine the issue names for the scenario: Bullet for spheres, Box2D for boxes.
-  const std::string baseline = profilesFor(o.scenario == "boxes" ? kBenchBoxesBase : kBenchSpheresBase).front();
-  const std::string Baseline = o.scenario == "boxes" ? "Box2D" : "Bullet";
-  md = "| engine | N | active ns/body/step | settled ns/body/step | active: " + Baseline +
-       " / engine | settled: " + Baseline + " / engine | peak memory B/body |\n|---|---|---|---|---|---|---|\n";
-  csv = "engine,n,active_ns_per_body_step,settled_ns_per_body_step," + baseline + "_ratio_active," + baseline +
-        "_ratio_settled,peak_bytes_per_body\n";
-  for (const std::string& e : o.engines) {
-    for (int n : o.sizes) {
-      if (!fig.count({e, n})) continue;
-      const Figures& f = fig[{e, n}];
-      const bool base = fig.count({baseline, n}) > 0;
-      const double ratioActive = base ? fig[{baseline, n}].activeNs / f.activeNs : NAN;
-      const double ratio = base ? fig[{baseline, n}].settledNs / f.settledNs : NAN;
-      md += "| " + e + " | " + std::to_string(n) + " | " + cell(f.activeNs, "%.0f") + " | " +
-            cell(f.settledNs, "%.0f") + " | " + cell(ratioActive, "%.1f") + " | " + cell(ratio, "%.1f") + " | " +
-            cell(f.bytesPerBody, "%.0f") + " |\n";
-      csv += e + "," + std::to_string(n) + "," + cell(f.activeNs, "%.1f") + "," + cell(f.settledNs, "%.1f") + "," +
-             cell(ratioActive, "%.2f") + "," + cell(ratio, "%.2f") + "," + cell(f.bytesPerBody, "%.0f") + "\n";
+// The typical size of a body, for overlaps in per cent: a sphere's radius, half a box's side.
+double bodySize(const BenchOptions& o) { return o.scenario == "boxes" ? 0.1 : kRadius; }
+
+std::string qualityCsv(const PhaseFigures& f) {
+  return cell(f.quality.deepestOverlap, "%.4g") + "," + cell(f.quality.kineticEnergyPerBody, "%.4g") + "," +
+         cell(f.quality.meanHeight, "%.4g") + "," + cell(f.quality.topHeight, "%.4g");
+}
+
+struct Tables {
+  std::string md, csv;
+};
+
+// One row of the cost table and of the CSV: `label` is the engine column, `walls` and the ratios to each variant of
+// the baseline (`ratioTo`) at that size.
+void addCostRow(const BenchOptions& o, const FiguresByRun& fig, const std::string& label, const std::string& engine,
+                int n, const RunFigures& f, const std::string& matched, Tables& t) {
+  const std::string walls = engine.find(kBoxWallsSuffix) != std::string::npos ? "boxes" : "planes";
+  std::string mdRatios, csvRatios;
+  for (const std::string phase : {"active", "settled"})
+    for (const std::string& v : baselineVariants(o)) {
+      const auto it = fig.find({v, n});
+      double ratio = NAN;
+      if (it != fig.end()) {
+        ratio = phase == "active" ? it->second.active.nsPerBodyStep / f.active.nsPerBodyStep
+                                  : it->second.settled.nsPerBodyStep / f.settled.nsPerBodyStep;
+      }
+      mdRatios += " " + cell(ratio, "%.1f") + " |";
+      csvRatios += "," + cell(ratio, "%.2f");
     }
+  t.md += "| " + label + " | " + std::to_string(n) + " | " + walls + " | " + std::to_string(f.passes) + " | " +
+          cell(f.active.nsPerBodyStep, "%.0f") + " | " + cell(f.settled.nsPerBodyStep, "%.0f") + " |" + mdRatios + " " +
+          cell(f.bytesPerBody, "%.0f") + " |\n";
+  t.csv += label + "," + std::to_string(n) + "," + walls + "," + std::to_string(f.passes) + "," +
+           cell(f.active.nsPerBodyStep, "%.1f") + "," + cell(f.settled.nsPerBodyStep, "%.1f") + csvRatios + "," +
+           cell(f.bytesPerBody, "%.0f") + "," + qualityCsv(f.active) + "," + qualityCsv(f.settled) + "," + matched +
+           "\n";
+}
+
+void costTable(const BenchOptions& o, const FiguresByRun& fig, const EqualByN& equal, Tables& t) {
+  const Baseline base = baselineOf(o);
+  t.md = "| engine | N | walls | collision passes | active ns/body/step | settled ns/body/step |";
+  std::string rule = "|---|---|---|---|---|---|";
+  t.csv = "engine,n,walls,collision_passes,active_ns_per_body_step,settled_ns_per_body_step";
+  for (const std::string phase : {"active", "settled"})
+    for (const std::string& v : baselineVariants(o)) {
+      t.md += " " + phase + ": " + v + " / engine |", rule += "---|";
+      t.csv += "," + v + "_ratio_" + phase;
+    }
+  t.md += " peak memory B/body |\n" + rule + "---|\n";
+  t.csv += ",peak_bytes_per_body";
+  for (const std::string phase : {"active", "settled"})
+    t.csv += "," + phase + "_deepest_overlap_m," + phase + "_kinetic_energy_j_per_body," + phase + "_mean_height_m," +
+             phase + "_top_m";
+  t.csv += ",equal_quality_to\n";
+  for (const std::string& e : o.engines)
+    for (int n : o.sizes)
+      if (fig.count({e, n})) addCostRow(o, fig, e, e, n, fig.at({e, n}), "", t);
+  for (const auto& [n, eq] : equal)
+    addCostRow(o, fig, "core:grid (equal quality)", "core:grid", n, eq.figures,
+               eq.reached ? eq.matchedActive + " (active) " + eq.matchedSettled + " (settled)" : "not reached", t);
+  (void)base;
+}
+
+void qualityRow(const BenchOptions& o, const std::string& label, int n, const RunFigures& f, Tables& t) {
+  for (const std::string phase : {"active", "settled"}) {
+    const PileQuality& q = phase == "active" ? f.active.quality : f.settled.quality;
+    t.md += "| " + label + " | " + std::to_string(n) + " | " + std::to_string(f.passes) + " | " + phase + " | " +
+            cell(q.deepestOverlap, "%.3g") + " | " + cell(100.0 * q.deepestOverlap / bodySize(o), "%.2f") + " | " +
+            cell(q.kineticEnergyPerBody, "%.3g") + " | " + cell(q.meanHeight, "%.4f") + " | " +
+            cell(q.topHeight, "%.4f") + " |\n";
   }
-  md += "\n| engine | fitted exponent of the cost per step against N (active) | (settled) |\n|---|---|---|\n";
+}
+
+void qualityTable(const BenchOptions& o, const FiguresByRun& fig, const EqualByN& equal, Tables& t) {
+  const std::string size = o.scenario == "boxes" ? "% of half a side" : "% of r";
+  t.md +=
+      "\nQuality at the end of each phase (the same measure for every engine, docs/bench.md):\n\n| engine | N | "
+      "collision passes | phase | deepest overlap m | " +
+      size + " | kinetic energy J/body | mean height m | top m |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const std::string& e : o.engines)
+    for (int n : o.sizes)
+      if (fig.count({e, n})) qualityRow(o, e, n, fig.at({e, n}), t);
+  for (const auto& [n, eq] : equal) qualityRow(o, "core:grid (equal quality)", n, eq.figures, t);
+}
+
+void equalTable(const BenchOptions& o, const EqualByN& equal, Tables& t) {
+  if (equal.empty()) return;
+  const Baseline base = baselineOf(o);
+  t.md += "\nEqual quality: core:grid at the fewest collision passes k (1 to " + std::to_string(o.maxPasses) +
+          ", doubling then bisection) whose deepest overlap at the end of both phases is at most the shallower of " +
+          base.label +
+          "'s wall variants in that phase:\n\n| N | k | matches (active) | target active m | core active "
+          "m | matches (settled) | target settled m | core settled m |\n|---|---|---|---|---|---|---|---|\n";
+  for (const auto& [n, eq] : equal)
+    t.md += "| " + std::to_string(n) + " | " +
+            (eq.reached ? std::to_string(eq.figures.passes) : "not reached at " + std::to_string(o.maxPasses)) + " | " +
+            eq.matchedActive + " | " + cell(eq.targetActive, "%.3g") + " | " +
+            cell(eq.figures.active.quality.deepestOverlap, "%.3g") + " | " + eq.matchedSettled + " | " +
+            cell(eq.targetSettled, "%.3g") + " | " + cell(eq.figures.settled.quality.deepestOverlap, "%.3g") + " |\n";
+}
+
+void exponentTable(const BenchOptions& o, const FiguresByRun& fig, Tables& t) {
+  t.md += "\n| engine | fitted exponent of the cost per step against N (active) | (settled) |\n|---|---|---|\n";
   for (const std::string& e : o.engines) {
     std::vector<int> ns;
     std::vector<double> active, settled;
     for (int n : o.sizes)
       if (fig.count({e, n}))
-        ns.push_back(n), active.push_back(fig[{e, n}].activeNs), settled.push_back(fig[{e, n}].settledNs);
-    md += "| " + e + " | " + cell(exponent(ns, active), "%.2f") + " | " + cell(exponent(ns, settled), "%.2f") + " |\n";
+        ns.push_back(n), active.push_back(fig.at({e, n}).active.nsPerBodyStep),
+            settled.push_back(fig.at({e, n}).settled.nsPerBodyStep);
+    t.md +=
+        "| " + e + " | " + cell(exponent(ns, active), "%.2f") + " | " + cell(exponent(ns, settled), "%.2f") + " |\n";
   }
 }
 }  // namespace
@@ -283,9 +389,15 @@ int runBench(const BenchOptions& o) {
   checkBenchOptions(o);
   if (o.scenario == "grading") return runGradingBench(o.solvers, o.scenes, o.out, o.scenesDir);
   removeLeftovers(o.out);
-  FiguresByRun fig = measureAll(o);
-  std::string md, csv;
-  writeTables(o, fig, md, csv);
+  EqualByN equal;
+  const FiguresByRun fig = measureAll(o, equal);
+  Tables t;
+  costTable(o, fig, equal, t);
+  qualityTable(o, fig, equal, t);
+  equalTable(o, equal, t);
+  exponentTable(o, fig, t);
+  const std::string& md = t.md;
+  const std::string& csv = t.csv;
   std::printf("%s", md.c_str());
   const std::string stem = o.scenario == "boxes" ? "bench_boxes" : "bench";
   StagedReport staged(o.out);

@@ -14,11 +14,13 @@ namespace pba::crosscheck {
 std::vector<std::string> defaultBenchEngines();
 
 struct BenchOptions {
-  std::vector<int> sizes = {1000, 10000, 100000};
+  std::vector<int> sizes = {1000, 10000, 100000, 1000000};
   /// core:grid, core:sap, core:brute (core-symplectic with that broad phase), and profiles bench may compare
   std::vector<std::string> engines = defaultBenchEngines();
-  int steps = 20;        ///< measured steps per phase
-  int bruteMax = 10000;  ///< brute force is O(N²): not run above this N
+  int steps = 20;          ///< measured steps per phase
+  int bruteMax = 10000;    ///< brute force is O(N²): not run above this N
+  int othersMax = 100000;  ///< every engine but core:grid: not run above this N (Bullet at 10⁶: ~100 GB)
+  int maxPasses = 64;      ///< the equal-quality search tries core:grid with 1 to this many collision passes
   std::string out = "reports";
   std::string scenario = "spheres";  ///< "spheres" (3D, vs Bullet), "boxes" (2D rigid boxes, vs Box2D) or "grading"
   std::vector<std::string> solvers = {};  ///< grading: NAME=COMMAND (none: the example solvers)
@@ -40,8 +42,10 @@ Scene benchScene(int n, bool settled);
 void checkBenchOptions(const BenchOptions& options);
 
 /// Checks the options (checkBenchOptions), runs every (engine, N) in its own child process (for its peak memory),
-/// prints the table, adds `bench.md` and `bench.csv` (`bench_boxes.*` for boxes) to the report folder `out`. Returns
-/// the exit code; a write that fails throws std::runtime_error (exit 3) and leaves the folder as it was.
+/// measures each pile's quality at the end of each phase, searches the collision passes at which core:grid is as
+/// deep in overlap as the baseline (Bullet, Box2D: the equal-quality row), prints the tables, adds `bench.md` and
+/// `bench.csv` (`bench_boxes.*` for boxes) to the report folder `out`. Returns the exit code; a write that fails
+/// throws std::runtime_error (exit 3) and leaves the folder as it was.
 int runBench(const BenchOptions& options);
 
 }  // namespace pba::crosscheck
