@@ -20,6 +20,12 @@ constexpr double kCellsPerBody = 4.0;  // cap on the cell count (padding include
 constexpr double kCellsFloor = 64.0;
 constexpr double kCellsMax = 1073741824.0;  // 2³⁰: keys fit in uint32 and the rounding bound above holds
 constexpr double kUniformSizes = 4.0;       // r_max ≤ 4 mean r: every finite body goes into the grid
+// The kept pairs' skin, as a share of the mean radius, and the share of it a body may move before a new search
+// (under 1/2: a pair closes by at most twice the largest move; the rest is slack). A fresh search is also made when
+// the skin is not this many times the rounding of the coordinates.
+constexpr double kSkinShare = 0.5;
+constexpr double kMoveShare = 0.45;
+constexpr double kSkinOverRounding = 1e6;
 // Cost estimate for r_cut, in exact tests: per grid body a fixed cost plus the bodies of 14 cells; per large
 // body one per row and one per body of the box its reach covers; the large bodies among themselves.
 constexpr double kCostPerBody = 8.0;
@@ -88,6 +94,51 @@ void UniformGrid::findPairs(const double* x, const double* y, const double* z, c
                             double margin, std::vector<BodyPair>& pairs) {
   PBA_ASSERT(std::isfinite(margin) && margin >= 0.0);
   PBA_ASSERT(n <= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()));
+  if (!keptPairsHold(x, y, z, r, n, margin) && !keepPairs(x, y, z, r, n, margin))
+    return search(x, y, z, r, n, margin, pairs);
+  pairs.clear();
+  for (const BodyPair& p : keptPairs_) {  // F29's exact test, with the operands a fresh search uses
+    const auto i = static_cast<std::size_t>(p.first), j = static_cast<std::size_t>(p.second);
+    if (withinReach(x[i] - x[j], y[i] - y[j], z[i] - z[j], r[i], r[j], margin)) pairs.push_back(p);
+  }
+}
+
+bool UniformGrid::keptPairsHold(const double* x, const double* y, const double* z, const double* r, std::size_t n,
+                                double margin) const {
+  if (!(skin_ > 0.0) || n != kept_.size() || margin != keptMargin_) return false;
+  // A pair within reach now was within reach + 2 · the largest move at the search: inside the skin.
+  const double moveMax = kMoveShare * skin_, moveMax2 = moveMax * moveMax;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Kept& b = kept_[k];
+    if (r[k] != b.r) return false;
+    const double dx = x[k] - b.x, dy = y[k] - b.y, dz = z[k] - b.z;
+    if (!((dx * dx + dy * dy) + dz * dz <= moveMax2)) return false;  // NaN fails too
+  }
+  return true;
+}
+
+bool UniformGrid::keepPairs(const double* x, const double* y, const double* z, const double* r, std::size_t n,
+                            double margin) {
+  skin_ = 0.0;
+  double rSum = 0.0, far = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!(std::isfinite(x[k]) && std::isfinite(y[k]) && std::isfinite(z[k]) && std::isfinite(r[k]))) return false;
+    rSum += r[k];
+    far = std::max({far, std::abs(x[k]), std::abs(y[k]), std::abs(z[k]), r[k]});
+  }
+  const double skin = n > 0 ? kSkinShare * rSum / static_cast<double>(n) : 0.0;
+  // The skin must dwarf the rounding of the distances (far · 2⁻⁵³), so that the move bound decides, not rounding.
+  if (!(skin > kSkinOverRounding * far * std::numeric_limits<double>::epsilon()) || n < 2) return false;
+  search(x, y, z, r, n, margin + skin, keptPairs_);
+  kept_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) kept_[k] = {x[k], y[k], z[k], r[k]};
+  keptMargin_ = margin;
+  skin_ = skin;
+  return true;
+}
+
+void UniformGrid::search(const double* x, const double* y, const double* z, const double* r, std::size_t n,
+                         double margin, std::vector<BodyPair>& pairs) {
   found_.clear();
   const Bounds b = measure(x, y, z, r, n);
   const double rCut = chooseRadiusCut(r, n, b, margin);
@@ -279,7 +330,8 @@ void UniformGrid::queryLarge(const double* x, const double* y, const double* z, 
 std::size_t UniformGrid::memoryBytes() const {
   return (key_.capacity() + cellStart_.capacity()) * sizeof(std::uint32_t) + slots_.capacity() * sizeof(Slot) +
          (slotBody_.capacity() + large_.capacity() + outliers_.capacity()) * sizeof(std::int32_t) +
-         (found_.capacity() + scratch_.capacity()) * sizeof(BodyPair) + counts_.capacity() * sizeof(std::size_t);
+         (found_.capacity() + scratch_.capacity() + keptPairs_.capacity()) * sizeof(BodyPair) +
+         counts_.capacity() * sizeof(std::size_t) + kept_.capacity() * sizeof(Kept);
 }
 
 }  // namespace pba

@@ -13,6 +13,10 @@ namespace pba {
 /// pair lies in the same or adjacent cells; scanning a cell's own bodies and 13 of its 26 neighbours finds each
 /// pair once. Bodies above r_cut (chosen by a cost estimate, so one huge sphere does not inflate the cells)
 /// scan the cells their reach covers; bodies with non-finite data meet all others. Buffers persist.
+///
+/// Between calls it keeps the pairs within reach + a skin (a Verlet list): while no body has moved more than
+/// kMoveShare of the skin since, and no radius or the margin changed, every pair within reach now is among them,
+/// and filtering them in their (i, j) order with the same exact test gives exactly the pairs a fresh search would.
 class UniformGrid final : public BroadPhase {
  public:
   void findPairs(const double* x, const double* y, const double* z, const double* r, std::size_t n, double margin,
@@ -20,6 +24,20 @@ class UniformGrid final : public BroadPhase {
   std::size_t memoryBytes() const override;
 
  private:
+  /// What the kept pairs were found from: a centre (m) and a radius (m).
+  struct Kept {
+    double x, y, z, r;
+  };
+  /// Whether the kept pairs still hold every pair within reach of the bodies now.
+  bool keptPairsHold(const double* x, const double* y, const double* z, const double* r, std::size_t n,
+                     double margin) const;
+  /// A fresh search within reach + skin, kept with the bodies it was made from; false (nothing kept) for scenes
+  /// where a skin cannot be used (non-finite data, points only, a skin lost in rounding).
+  bool keepPairs(const double* x, const double* y, const double* z, const double* r, std::size_t n, double margin);
+  /// The search itself: every pair within reach, sorted.
+  void search(const double* x, const double* y, const double* z, const double* r, std::size_t n, double margin,
+              std::vector<BodyPair>& pairs);
+
   /// Centre (m) and radius (m) of a small body, in cell order so that each cell's bodies are contiguous.
   struct Slot {
     double x, y, z, r;
@@ -51,6 +69,10 @@ class UniformGrid final : public BroadPhase {
   std::vector<BodyPair> found_;           ///< pairs before ordering
   std::vector<std::size_t> counts_;       ///< scratch of sortPairs
   std::vector<BodyPair> scratch_;         ///< scratch of sortPairs
+  std::vector<BodyPair> keptPairs_;       ///< the pairs within reach + skin of kept_, sorted
+  std::vector<Kept> kept_;                ///< the bodies keptPairs_ was found from
+  double keptMargin_ = 0.0;               ///< m, the margin asked when they were kept
+  double skin_ = 0.0;                     ///< m, 0 while nothing is kept
   double origin_[3] = {0.0, 0.0, 0.0};    ///< m, low corner of the first unpadded cell
   double lastCell_[3] = {0.0, 0.0, 0.0};  ///< largest unpadded cell coordinate on each axis (cells − 1)
   double invCell_ = 1.0;                  ///< 1/m
