@@ -36,6 +36,24 @@ struct RadiusBins {
   std::array<double, kBins> count{}, largest{};  // bodies, and their largest radius (m), per bin
 };
 
+// `found` (each pair i < j) into `pairs` sorted by (i, j), the order of sortPairs: a counting sort by i, then each
+// i's pairs by j in place, so no second buffer of pairs is held (`ends`: n + 1 entries, kept by the caller).
+void sortByBody(const std::vector<BodyPair>& found, std::size_t n, std::vector<std::size_t>& ends,
+                std::vector<BodyPair>& pairs) {
+  ends.assign(n + 1, 0);
+  for (const BodyPair& p : found) ++ends[static_cast<std::size_t>(p.first) + 1];
+  for (std::size_t i = 1; i <= n; ++i) ends[i] += ends[i - 1];
+  pairs.resize(found.size());
+  for (const BodyPair& p : found) pairs[ends[static_cast<std::size_t>(p.first)]++] = p;  // ends[i]: i's end
+  auto bySecond = [](const BodyPair& a, const BodyPair& b) { return a.second < b.second; };
+  std::size_t begin = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::sort(pairs.begin() + static_cast<std::ptrdiff_t>(begin), pairs.begin() + static_cast<std::ptrdiff_t>(ends[i]),
+              bySecond);  // the j of one i are distinct: any sort gives the one order
+    begin = ends[i];
+  }
+}
+
 double cellCap(double bodies) { return std::min(kCellsMax, std::max(kCellsFloor, kCellsPerBody * bodies)); }
 
 // Unpadded cells along an axis. An extent that overflowed gets one cell: every body shares it, never wrong.
@@ -105,15 +123,17 @@ void UniformGrid::findPairs(const double* x, const double* y, const double* z, c
 
 bool UniformGrid::keptPairsHold(const double* x, const double* y, const double* z, const double* r, std::size_t n,
                                 double margin) const {
-  if (!(skin_ > 0.0) || n != kept_.size() || margin != keptMargin_) return false;
+  if (!(skin_ > 0.0) || n != slots_.size() + large_.size() || margin != keptMargin_) return false;
   // A pair within reach now was within reach + 2 · the largest move at the search: inside the skin.
   const double moveMax = kMoveShare * skin_, moveMax2 = moveMax * moveMax;
-  for (std::size_t k = 0; k < n; ++k) {
-    const Kept& b = kept_[k];
-    if (r[k] != b.r) return false;
-    const double dx = x[k] - b.x, dy = y[k] - b.y, dz = z[k] - b.z;
-    if (!((dx * dx + dy * dy) + dz * dz <= moveMax2)) return false;  // NaN fails too
-  }
+  auto held = [&](const Slot& then, std::size_t k) {
+    const double dx = x[k] - then.x, dy = y[k] - then.y, dz = z[k] - then.z;
+    return r[k] == then.r && (dx * dx + dy * dy) + dz * dz <= moveMax2;  // NaN fails
+  };
+  for (std::size_t l = 0; l < slots_.size(); ++l)
+    if (!held(slots_[l], static_cast<std::size_t>(slotBody_[l]))) return false;
+  for (std::size_t t = 0; t < large_.size(); ++t)
+    if (!held(keptLarge_[t], static_cast<std::size_t>(large_[t]))) return false;
   return true;
 }
 
@@ -129,9 +149,9 @@ bool UniformGrid::keepPairs(const double* x, const double* y, const double* z, c
   const double skin = n > 0 ? kSkinShare * rSum / static_cast<double>(n) : 0.0;
   // The skin must dwarf the rounding of the distances (far · 2⁻⁵³), so that the move bound decides, not rounding.
   if (!(skin > kSkinOverRounding * far * std::numeric_limits<double>::epsilon()) || n < 2) return false;
-  search(x, y, z, r, n, margin + skin, keptPairs_);
-  kept_.resize(n);
-  for (std::size_t k = 0; k < n; ++k) kept_[k] = {x[k], y[k], z[k], r[k]};
+  search(x, y, z, r, n, margin + skin, keptPairs_);  // every body finite: each is in slots_ or large_
+  keptLarge_.clear();
+  for (const std::int32_t i : large_) keptLarge_.push_back({x[i], y[i], z[i], r[i]});
   keptMargin_ = margin;
   skin_ = skin;
   return true;
@@ -147,7 +167,7 @@ void UniformGrid::search(const double* x, const double* y, const double* z, cons
   scanCells(margin);
   queryLarge(x, y, z, r, rCut, margin);
   testListAgainstAll(x, y, z, r, n, margin, outliers_, found_);
-  sortPairs(found_, n, counts_, scratch_, pairs);
+  sortByBody(found_, n, counts_, pairs);
 }
 
 UniformGrid::Bounds UniformGrid::measure(const double* x, const double* y, const double* z, const double* r,
@@ -330,8 +350,8 @@ void UniformGrid::queryLarge(const double* x, const double* y, const double* z, 
 std::size_t UniformGrid::memoryBytes() const {
   return (key_.capacity() + cellStart_.capacity()) * sizeof(std::uint32_t) + slots_.capacity() * sizeof(Slot) +
          (slotBody_.capacity() + large_.capacity() + outliers_.capacity()) * sizeof(std::int32_t) +
-         (found_.capacity() + scratch_.capacity() + keptPairs_.capacity()) * sizeof(BodyPair) +
-         counts_.capacity() * sizeof(std::size_t) + kept_.capacity() * sizeof(Kept);
+         (found_.capacity() + keptPairs_.capacity()) * sizeof(BodyPair) + counts_.capacity() * sizeof(std::size_t) +
+         keptLarge_.capacity() * sizeof(Slot);
 }
 
 }  // namespace pba

@@ -14,9 +14,10 @@ namespace pba {
 /// pair once. Bodies above r_cut (chosen by a cost estimate, so one huge sphere does not inflate the cells)
 /// scan the cells their reach covers; bodies with non-finite data meet all others. Buffers persist.
 ///
-/// Between calls it keeps the pairs within reach + a skin (a Verlet list): while no body has moved more than
-/// kMoveShare of the skin since, and no radius or the margin changed, every pair within reach now is among them,
-/// and filtering them in their (i, j) order with the same exact test gives exactly the pairs a fresh search would.
+/// Between calls it keeps the pairs within reach + a skin (a Verlet list) and the bodies they were found from (its
+/// slots, and the large bodies): while no body has moved more than kMoveShare of the skin since, and no radius or the
+/// margin changed, every pair within reach now is among them, and filtering them in their (i, j) order with the same
+/// exact test gives exactly the pairs a fresh search would.
 class UniformGrid final : public BroadPhase {
  public:
   void findPairs(const double* x, const double* y, const double* z, const double* r, std::size_t n, double margin,
@@ -24,10 +25,6 @@ class UniformGrid final : public BroadPhase {
   std::size_t memoryBytes() const override;
 
  private:
-  /// What the kept pairs were found from: a centre (m) and a radius (m).
-  struct Kept {
-    double x, y, z, r;
-  };
   /// Whether the kept pairs still hold every pair within reach of the bodies now.
   bool keptPairsHold(const double* x, const double* y, const double* z, const double* r, std::size_t n,
                      double margin) const;
@@ -67,10 +64,9 @@ class UniformGrid final : public BroadPhase {
   std::vector<std::int32_t> large_;       ///< finite bodies with r > r_cut, ascending: they query the grid
   std::vector<std::int32_t> outliers_;    ///< bodies with non-finite data, ascending: tested against all
   std::vector<BodyPair> found_;           ///< pairs before ordering
-  std::vector<std::size_t> counts_;       ///< scratch of sortPairs
-  std::vector<BodyPair> scratch_;         ///< scratch of sortPairs
-  std::vector<BodyPair> keptPairs_;       ///< the pairs within reach + skin of kept_, sorted
-  std::vector<Kept> kept_;                ///< the bodies keptPairs_ was found from
+  std::vector<std::size_t> counts_;       ///< scratch of the pair sort
+  std::vector<BodyPair> keptPairs_;       ///< the pairs within reach + skin of the last search, sorted
+  std::vector<Slot> keptLarge_;           ///< the large bodies at that search (the others are in slots_)
   double keptMargin_ = 0.0;               ///< m, the margin asked when they were kept
   double skin_ = 0.0;                     ///< m, 0 while nothing is kept
   double origin_[3] = {0.0, 0.0, 0.0};    ///< m, low corner of the first unpadded cell

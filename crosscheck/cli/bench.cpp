@@ -57,6 +57,7 @@ Scene benchScene(int n, bool settled) {
               {"x1", Vec3(half, 0, 0), -Vec3::UnitX()},
               {"z0", Vec3(0, 0, -half), Vec3::UnitZ()},
               {"z1", Vec3(0, 0, half), -Vec3::UnitZ()}};
+  s.bodies.reserve(static_cast<std::size_t>(n));  // exactly n: the memory figures are net of the scenes
   for (int k = 0; k < n; ++k) {
     const int i = k % side, j = (k / side) % side, layer = k / (side * side);
     Body b;
@@ -85,6 +86,7 @@ Scene benchBoxScene(int n, bool settled) {
   s.planes = {{"floor", Vec3::Zero(), Vec3::UnitY()},
               {"x0", Vec3(-half, 0, 0), Vec3::UnitX()},
               {"x1", Vec3(half, 0, 0), -Vec3::UnitX()}};
+  s.bodies.reserve(static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k) {
     const int i = k % columns, layer = k / columns;
     Body b;
