@@ -239,6 +239,8 @@ EqualQuality searchPasses(const BenchOptions& o, const PhaseScene& scene, int n,
 void equalQualityAt(const BenchOptions& o, const PhaseScene& scene, int n, long baseKb, const FiguresByRun& fig,
                     EqualByN& equal) {
   if (std::find(o.engines.begin(), o.engines.end(), "core:grid") == o.engines.end()) return;
+  const int equalMax = o.equalMax >= 0 ? o.equalMax : o.scenario == "boxes" ? 1000 : 100000;
+  if (n > equalMax) return;
   EqualQuality eq;
   eq.targetActive = eq.targetSettled = INFINITY;
   for (const std::string& v : baselineVariants(o)) {

@@ -21,6 +21,9 @@ struct BenchOptions {
   int bruteMax = 10000;    ///< brute force is O(N²): not run above this N
   int othersMax = 100000;  ///< every engine but core:grid: not run above this N (Bullet at 10⁶: ~100 GB)
   int maxPasses = 64;      ///< the equal-quality search tries core:grid with 1 to this many collision passes
+  /// The equal-quality search runs at N up to this; -1: the scenario's (spheres 100000, boxes 1000, the sizes of
+  /// the targets: the boxes' search costs up to 64 runs of 200 steps).
+  int equalMax = -1;
   std::string out = "reports";
   std::string scenario = "spheres";  ///< "spheres" (3D, vs Bullet), "boxes" (2D rigid boxes, vs Box2D) or "grading"
   std::vector<std::string> solvers = {};  ///< grading: NAME=COMMAND (none: the example solvers)
