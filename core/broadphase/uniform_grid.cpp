@@ -20,6 +20,12 @@ constexpr double kCellsPerBody = 4.0;  // cap on the cell count (padding include
 constexpr double kCellsFloor = 64.0;
 constexpr double kCellsMax = 1073741824.0;  // 2³⁰: keys fit in uint32 and the rounding bound above holds
 constexpr double kUniformSizes = 4.0;       // r_max ≤ 4 mean r: every finite body goes into the grid
+// The kept pairs' skin, as a share of the mean radius, and the share of it a body may move before a new search
+// (under 1/2: a pair closes by at most twice the largest move; the rest is slack). A fresh search is also made when
+// the skin is not this many times the rounding of the coordinates.
+constexpr double kSkinShare = 0.5;
+constexpr double kMoveShare = 0.45;
+constexpr double kSkinOverRounding = 1e6;
 // Cost estimate for r_cut, in exact tests: per grid body a fixed cost plus the bodies of 14 cells; per large
 // body one per row and one per body of the box its reach covers; the large bodies among themselves.
 constexpr double kCostPerBody = 8.0;
@@ -29,6 +35,24 @@ constexpr std::size_t kBins = 2 * kExponents + 2;
 struct RadiusBins {
   std::array<double, kBins> count{}, largest{};  // bodies, and their largest radius (m), per bin
 };
+
+// `found` (each pair i < j) into `pairs` sorted by (i, j), the order of sortPairs: a counting sort by i, then each
+// i's pairs by j in place, so no second buffer of pairs is held (`ends`: n + 1 entries, kept by the caller).
+void sortByBody(const std::vector<BodyPair>& found, std::size_t n, std::vector<std::size_t>& ends,
+                std::vector<BodyPair>& pairs) {
+  ends.assign(n + 1, 0);
+  for (const BodyPair& p : found) ++ends[static_cast<std::size_t>(p.first) + 1];
+  for (std::size_t i = 1; i <= n; ++i) ends[i] += ends[i - 1];
+  pairs.resize(found.size());
+  for (const BodyPair& p : found) pairs[ends[static_cast<std::size_t>(p.first)]++] = p;  // ends[i]: i's end
+  auto bySecond = [](const BodyPair& a, const BodyPair& b) { return a.second < b.second; };
+  std::size_t begin = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::sort(pairs.begin() + static_cast<std::ptrdiff_t>(begin), pairs.begin() + static_cast<std::ptrdiff_t>(ends[i]),
+              bySecond);  // the j of one i are distinct: any sort gives the one order
+    begin = ends[i];
+  }
+}
 
 double cellCap(double bodies) { return std::min(kCellsMax, std::max(kCellsFloor, kCellsPerBody * bodies)); }
 
@@ -88,6 +112,53 @@ void UniformGrid::findPairs(const double* x, const double* y, const double* z, c
                             double margin, std::vector<BodyPair>& pairs) {
   PBA_ASSERT(std::isfinite(margin) && margin >= 0.0);
   PBA_ASSERT(n <= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()));
+  if (!keptPairsHold(x, y, z, r, n, margin) && !keepPairs(x, y, z, r, n, margin))
+    return search(x, y, z, r, n, margin, pairs);
+  pairs.clear();
+  for (const BodyPair& p : keptPairs_) {  // F29's exact test, with the operands a fresh search uses
+    const auto i = static_cast<std::size_t>(p.first), j = static_cast<std::size_t>(p.second);
+    if (withinReach(x[i] - x[j], y[i] - y[j], z[i] - z[j], r[i], r[j], margin)) pairs.push_back(p);
+  }
+}
+
+bool UniformGrid::keptPairsHold(const double* x, const double* y, const double* z, const double* r, std::size_t n,
+                                double margin) const {
+  if (!(skin_ > 0.0) || n != slots_.size() + large_.size() || margin != keptMargin_) return false;
+  // A pair within reach now was within reach + 2 · the largest move at the search: inside the skin.
+  const double moveMax = kMoveShare * skin_, moveMax2 = moveMax * moveMax;
+  auto held = [&](const Slot& then, std::size_t k) {
+    const double dx = x[k] - then.x, dy = y[k] - then.y, dz = z[k] - then.z;
+    return r[k] == then.r && (dx * dx + dy * dy) + dz * dz <= moveMax2;  // NaN fails
+  };
+  for (std::size_t l = 0; l < slots_.size(); ++l)
+    if (!held(slots_[l], static_cast<std::size_t>(slotBody_[l]))) return false;
+  for (std::size_t t = 0; t < large_.size(); ++t)
+    if (!held(keptLarge_[t], static_cast<std::size_t>(large_[t]))) return false;
+  return true;
+}
+
+bool UniformGrid::keepPairs(const double* x, const double* y, const double* z, const double* r, std::size_t n,
+                            double margin) {
+  skin_ = 0.0;
+  double rSum = 0.0, far = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!(std::isfinite(x[k]) && std::isfinite(y[k]) && std::isfinite(z[k]) && std::isfinite(r[k]))) return false;
+    rSum += r[k];
+    far = std::max({far, std::abs(x[k]), std::abs(y[k]), std::abs(z[k]), r[k]});
+  }
+  const double skin = n > 0 ? kSkinShare * rSum / static_cast<double>(n) : 0.0;
+  // The skin must dwarf the rounding of the distances (far · 2⁻⁵³), so that the move bound decides, not rounding.
+  if (!(skin > kSkinOverRounding * far * std::numeric_limits<double>::epsilon()) || n < 2) return false;
+  search(x, y, z, r, n, margin + skin, keptPairs_);  // every body finite: each is in slots_ or large_
+  keptLarge_.clear();
+  for (const std::int32_t i : large_) keptLarge_.push_back({x[i], y[i], z[i], r[i]});
+  keptMargin_ = margin;
+  skin_ = skin;
+  return true;
+}
+
+void UniformGrid::search(const double* x, const double* y, const double* z, const double* r, std::size_t n,
+                         double margin, std::vector<BodyPair>& pairs) {
   found_.clear();
   const Bounds b = measure(x, y, z, r, n);
   const double rCut = chooseRadiusCut(r, n, b, margin);
@@ -96,7 +167,7 @@ void UniformGrid::findPairs(const double* x, const double* y, const double* z, c
   scanCells(margin);
   queryLarge(x, y, z, r, rCut, margin);
   testListAgainstAll(x, y, z, r, n, margin, outliers_, found_);
-  sortPairs(found_, n, counts_, scratch_, pairs);
+  sortByBody(found_, n, counts_, pairs);
 }
 
 UniformGrid::Bounds UniformGrid::measure(const double* x, const double* y, const double* z, const double* r,
@@ -279,7 +350,8 @@ void UniformGrid::queryLarge(const double* x, const double* y, const double* z, 
 std::size_t UniformGrid::memoryBytes() const {
   return (key_.capacity() + cellStart_.capacity()) * sizeof(std::uint32_t) + slots_.capacity() * sizeof(Slot) +
          (slotBody_.capacity() + large_.capacity() + outliers_.capacity()) * sizeof(std::int32_t) +
-         (found_.capacity() + scratch_.capacity()) * sizeof(BodyPair) + counts_.capacity() * sizeof(std::size_t);
+         (found_.capacity() + keptPairs_.capacity()) * sizeof(BodyPair) + counts_.capacity() * sizeof(std::size_t) +
+         keptLarge_.capacity() * sizeof(Slot);
 }
 
 }  // namespace pba
