@@ -26,6 +26,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET64 IMPORTED_TARGET bullet-float64)
 pkg_check_modules(ODE IMPORTED_TARGET ode>=0.16)
 find_package(box2d 2.4 CONFIG QUIET)
+# DART: its core library only (FCL collision is part of it); DARTConfig pulls in FCL, assimp, Boost and octomap.
+find_package(DART 6.12 CONFIG QUIET COMPONENTS dart)
 find_package(tomlplusplus QUIET)
 if(NOT tomlplusplus_FOUND)
   pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)

@@ -17,6 +17,9 @@
 #ifdef PBA_HAVE_BOX2D
 #include "adapters/box2d/box2d_engine.h"
 #endif
+#ifdef PBA_HAVE_DART
+#include "adapters/dart/dart_engine.h"
+#endif
 
 namespace pba::crosscheck {
 namespace {
@@ -40,6 +43,11 @@ constexpr AdapterFactory kOde = nullptr;
 constexpr AdapterFactory kBox2d = adapters::makeBox2dEngine;
 #else
 constexpr AdapterFactory kBox2d = nullptr;
+#endif
+#ifdef PBA_HAVE_DART
+constexpr AdapterFactory kDart = adapters::makeDartEngine;
+#else
+constexpr AdapterFactory kDart = nullptr;
 #endif
 
 ProfileInfo analytic(std::string name, std::string description) {
@@ -186,6 +194,15 @@ const std::vector<ProfileInfo>& profileTable() {
       core("core-rk4", kNoOtherUse, {Integrator::RungeKutta4},
            "core with the classic Runge-Kutta 4 (fourth order): four slopes weighted 1, 2, 2, 1; particles and "
            "spheres"),
+      adapter("dart", Judged, kNoOtherUse, kDart, Textbook,
+              "DART 6.12 (double) set up as the textbook scene: one World::step per dt, FCL with analytic primitives, "
+              "the pair's restitution as a product of per-shape values, friction 0, CFM 1e-9, no sleeping (DART has "
+              "none), F7 as an external force. Left as DART has them: no bounce when e v_in < 0.1 m/s (a constant), "
+              "and penetration pushed out at most 1 mm/s (ERP 0.01)"),
+      adapter("dart-defaults", Informational, kNoOtherUse, kDart, Defaults,
+              "DART as a user gets it: the World's FCL with spheres and planes as meshes (a plane is a thin 1000 m "
+              "box), CFM 1e-5, friction 1 per shape (min rule), restitution set per shape (DART's default 0 never "
+              "bounces); damping through the joint's damping coefficient (implicit)"),
   });
   return table;
 }

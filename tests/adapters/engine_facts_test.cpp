@@ -161,10 +161,12 @@ TEST_P(SphereEngine, ParticleBouncesBackFromStaticSphere) {
 }
 
 // Oracle: a triangle lying flat is the plane y = 0 for a ball inside it: apex e² h0 = 6.4 m (docs/findings.md).
+// An engine without triangles (noTriangles) must refuse the scene with its reason instead.
 TEST_P(SphereEngine, FlatTriangleBouncesLikeThePlane) {
   const EngineUnderTest& e = GetParam();
   const double dt = 1e-3;
   auto engine = e.make(EngineProfile::Textbook);
+  if (e.noTriangles) return expectRefused(*engine, triangleDropScene(0.0, 0.8, dt), e.noTriangles);
   EXPECT_NEAR(firstApex(*engine, triangleDropScene(0.0, 0.8, dt)), 6.4,
               std::sqrt(2.0 * kG * 10.0) * dt + e.apexSlack.value)
       << e.apexSlack.reason;
@@ -176,6 +178,7 @@ TEST_P(SphereEngine, TiltedTriangleReflectsAboutItsNormal) {
   const Scene s = triangleDropScene(kTilt, 1.0, kH);
   const Vec3 n = s.triangles[0].normal();
   auto engine = GetParam().make(EngineProfile::Textbook);
+  if (GetParam().noTriangles) return expectRefused(*engine, s, GetParam().noTriangles);
   const Rebound r = firstRebound(*engine, s, n);
   ASSERT_GT(r.after.dot(n), 0.0);
   EXPECT_LE(reflectionAngleError(r, n), std::asin(kG * s.timeStep / r.before.norm()));

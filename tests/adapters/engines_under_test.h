@@ -20,6 +20,9 @@
 #ifdef PBA_HAVE_BOX2D
 #include "adapters/box2d/box2d_engine.h"
 #endif
+#ifdef PBA_HAVE_DART
+#include "adapters/dart/dart_engine.h"
+#endif
 
 namespace pba::adapters::testing {
 
@@ -54,6 +57,8 @@ struct EngineUnderTest {
   Bound spinAngle;  ///< rad: free spin against its oracle (floatState: the float recurrence; else θ0 + ω t)
   const char* defaultsApexReason = "";  ///< why the Defaults' first apex falls far short of e² h0 (spheres3D)
   Bound restHeight;                     ///< m: a resting sphere's centre at r, a particle's at 0 (spheres3D)
+  /// Part of the reason a spheres3D engine refuses triangles with (supports() false), or nullptr: it runs them.
+  const char* noTriangles = nullptr;
 
   /// Where the tilted box comes to lie (planar): its angle within `restTilt` of a multiple of π/2, its centre
   /// between `restLow` and `restHigh`, speed and spin at most `restSpeed`, `restSpin`.
@@ -153,6 +158,34 @@ inline EngineUnderTest box2dUnderTest() {
 }
 #endif
 
+#ifdef PBA_HAVE_DART
+inline EngineUnderTest dartUnderTest() {
+  EngineUnderTest e;
+  e.name = "Dart";
+  e.profile = "dart";
+  e.make = [](EngineProfile p) { return makeDartEngine(p, p == EngineProfile::Textbook ? "dart" : "dart-defaults"); };
+  e.spheres3D = true;
+  e.freeFall = e.freeFallSpeed = {1e-12, "DART's free flight is the double recurrence (measured: 0 difference)"};
+  e.dampingRel = {1e-9, "F = -k v as addExtForce matches (1 - k h/m)^N"};
+  e.defaultsDampingRel = e.dampingRel;
+  e.defaultsDamped = [] { return 10.0 * std::pow(1.0 + 0.5 * kH, -480); };
+  e.defaultsDampingLaw = "DART's joint damping is implicit, v /= 1 + h k/m per step (measured 3.682623, as Box2D)";
+  e.apexSlack = {0.002, "measured 6.4068 at e = 0.8, dt 1/1000: within v_imp·dt alone"};
+  e.defaultsApexReason =
+      "the World's own FCL meshes the sphere and makes the PlaneShape a thin box mesh: the ball sinks into it "
+      "(measured apex -0.009 m)";
+  // A body landing at v sinks up to v h in the landing step (F12 would lift it out); DART's only way out is ERP's
+  // velocity bias, at most 1 mm/s (dart_test.cpp), so 2 s later it is still nearly that deep (measured 9.8 mm for
+  // the ball let go 0.5 m above its rest, 0.9 mm for the particle let go 1 m above: the depth is where the step
+  // grid falls). The bound is the deeper landing, the particle's 1 m fall: sqrt(2 g 1 m) h = 18 mm.
+  e.restHeight = {std::sqrt(2.0 * kG * 1.0) * kH,
+                  "a landing sinks up to v_imp h and DART's ERP pushes out at most 1 mm/s (docs/findings.md, DART)"};
+  e.noTriangles = "DART 6.12 has no triangle shape";
+  e.textbookSettings = e.defaultsSettings = {"World::step() once per dt"};
+  return e;
+}
+#endif
+
 /// gtest prints a parameter by its name.
 inline void PrintTo(const EngineUnderTest& e, std::ostream* os) { *os << e.name; }
 
@@ -167,6 +200,9 @@ inline std::vector<EngineUnderTest> builtEngines() {
 #endif
 #ifdef PBA_HAVE_BOX2D
   engines.push_back(box2dUnderTest());
+#endif
+#ifdef PBA_HAVE_DART
+  engines.push_back(dartUnderTest());
 #endif
   return engines;
 }
