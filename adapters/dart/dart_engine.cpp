@@ -153,6 +153,14 @@ class DartEngine final : public Engine {
             "file), not from three vertices";
       return false;
     }
+    if (!textbook() && scene.bodies.size() > kDantzigMaxBodies) {
+      if (whyNot)
+        *whyNot =
+            "DART as shipped (Dantzig LCP on FCL's meshes) needs about 0.14 s a step for box_settle's 200 "
+            "spheres (measured: 7 min for the scene); this informational profile runs scenes of at most 20 "
+            "bodies";
+      return false;
+    }
     return perObjectMaterials(scene, nullptr, nullptr, whyNot);
   }
   void load(const Scene& scene) override;
