@@ -150,8 +150,8 @@ TEST(LoaderLimits, SweepTimeStepsDivideTheDurationAndFitInMemory) {
 }
 
 TEST(LoaderLimits, AllTheRunsOfAScenesChecksTogetherFitInMemory) {
-  // 12 runs of 64 MB at the scene's dt (1e6 steps), plus 4 dts x 5 profiles (4 judged and the reference) of 80 to
-  // 200 MB: 3.6 GB together, each run within 250 MB.
+  // 14 runs of 64 MB at the scene's dt (1e6 steps; one per report column), plus 4 dts x 5 profiles (4 judged and
+  // the reference) of 80 to 200 MB: 3.7 GB together, each run within 250 MB.
   std::string text = withCheck("convergence_order", "expected = 1\ndts = [1e-6, 8e-7, 5e-7, 4e-7, 3.2e-7]\n");
   text.replace(text.find("dt = 0.01"), 9, "dt = 0.000001");
   text.replace(text.find("profiles = [\"core\"]"), 19,
@@ -159,11 +159,11 @@ TEST(LoaderLimits, AllTheRunsOfAScenesChecksTogetherFitInMemory) {
   const auto m = errorsOf(text);
   ASSERT_EQ(m.size(), 1u);
   EXPECT_NE(m[0].find("checks[0]: with the runs of this check (20 more"), std::string::npos) << m[0];
-  EXPECT_NE(m[0].find("= 3.61 GB of states in memory, more than the limit of 3 GB (12 runs of 250 MB)"),
+  EXPECT_NE(m[0].find("= 3.74 GB of states in memory, more than the limit of 3 GB (14 runs of 250 MB)"),
             std::string::npos)
       << m[0];
   text.replace(text.find(", 3.2e-7"), 8, "");
-  EXPECT_TRUE(errorsOf(text).empty()) << "2.6 GB";
+  EXPECT_TRUE(errorsOf(text).empty()) << "2.7 GB";
 }
 
 TEST(LoaderNames, SceneAndBodyNamesAreFileSafe) {
