@@ -197,12 +197,14 @@ const std::vector<ProfileInfo>& profileTable() {
       adapter("dart", Judged, kNoOtherUse, kDart, Textbook,
               "DART 6.12 (double) set up as the textbook scene: one World::step per dt, FCL with analytic primitives, "
               "the pair's restitution as a product of per-shape values, friction 0, CFM 1e-9, no sleeping (DART has "
-              "none), F7 as an external force. Left as DART has them: no bounce when e v_in < 0.1 m/s (a constant), "
+              "none), F7 as an external force. Left as DART has them: no bounce when e v_in <= 0.1 m/s (a constant), "
               "and penetration pushed out at most 1 mm/s (ERP 0.01)"),
-      adapter("dart-defaults", Informational, kNoOtherUse, kDart, Defaults,
-              "DART as a user gets it: the World's FCL with spheres and planes as meshes (a plane is a thin 1000 m "
-              "box), CFM 1e-5, friction 1 per shape (min rule), restitution set per shape (DART's default 0 never "
-              "bounces); damping through the joint's damping coefficient (implicit)"),
+      adapter(
+          "dart-defaults", Informational, kNoOtherUse, kDart, Defaults,
+          "DART as a user gets it: the World's FCL with spheres and planes as meshes (a plane is a thin 1000 m "
+          "box), CFM 1e-5, friction 1 per shape (min rule), restitution set per shape (DART's default 0 never "
+          "bounces); damping through the joint's damping coefficient (implicit); n/a above 20 bodies (0.14 s a step "
+          "on box_settle as shipped)"),
   });
   return table;
 }
