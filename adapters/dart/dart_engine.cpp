@@ -73,6 +73,9 @@ constexpr const char* kDefaultsSettings =
     "(defaults); DantzigBoxedLcpSolver with PGS fallback (default) for every scene; F7 as the FreeJoint's damping "
     "coefficient k on its three linear dofs (DART's damping, implicit in the step); F8 and F9 as in 'dart'";
 
+/// More than kDantzigMaxBodies bodies under gravity: they come to rest on each other in one island of contacts.
+bool isPile(const Scene& s) { return s.bodies.size() > kDantzigMaxBodies && s.gravity != Vec3::Zero(); }
+
 /// What a collision object stands for: which pairs may touch is decided by these roles (F10 for particles).
 enum class Role { Sphere, Particle, StaticForSpheres, StaticForParticles };
 
@@ -151,6 +154,15 @@ class DartEngine final : public Engine {
         *whyNot =
             "DART 6.12 has no triangle shape: its MeshShape is built from an assimp aiScene (a loaded mesh "
             "file), not from three vertices";
+      return false;
+    }
+    if (textbook() && isPile(scene)) {
+      if (whyNot)
+        *whyNot =
+            "a pile (more than 20 bodies under gravity): DART's result there follows the order of its "
+            "contacts, which follows heap addresses (measured: two suite runs of box_settle gave a deepest "
+            "overlap of 7.7 and 13.4 mm), so its report would change run to run; it also takes 57 s (16 ms a "
+            "step with PGS on the dense matrix of the pile)";
       return false;
     }
     if (!textbook() && scene.bodies.size() > kDantzigMaxBodies) {

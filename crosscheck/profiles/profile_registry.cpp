@@ -198,7 +198,8 @@ const std::vector<ProfileInfo>& profileTable() {
               "DART 6.12 (double) set up as the textbook scene: one World::step per dt, FCL with analytic primitives, "
               "the pair's restitution as a product of per-shape values, friction 0, CFM 1e-9, no sleeping (DART has "
               "none), F7 as an external force. Left as DART has them: no bounce when e v_in <= 0.1 m/s (a constant), "
-              "and penetration pushed out at most 1 mm/s (ERP 0.01)"),
+              "and penetration pushed out at most 1 mm/s (ERP 0.01). Piles are n/a: their outcome follows the order of "
+              "DART's contacts, hence heap addresses"),
       adapter(
           "dart-defaults", Informational, kNoOtherUse, kDart, Defaults,
           "DART as a user gets it: the World's FCL with spheres and planes as meshes (a plane is a thin 1000 m "

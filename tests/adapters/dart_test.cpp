@@ -95,7 +95,9 @@ TEST(DartEngine, SettingsReportThisScenesLcpSolver) {
   engine->load(dropScene(0.8, 1e-3));
   EXPECT_NE(engine->settings().find("this scene (1 dynamic bodies): DantzigBoxedLcpSolver"), std::string::npos)
       << engine->settings();
-  engine->load(boxScene(200, 0.5));
+  Scene gas = boxScene(200, 0.5);  // without gravity: no pile (the textbook refuses piles, below)
+  gas.gravity = Vec3::Zero();
+  engine->load(gas);
   EXPECT_NE(engine->settings().find("this scene (200 dynamic bodies): PgsBoxedLcpSolver"), std::string::npos)
       << engine->settings();
 }

@@ -188,6 +188,7 @@ TEST_P(SphereEngine, TiltedTriangleReflectsAboutItsNormal) {
 TEST_P(SphereEngine, BoxSettleKeepsEveryBodyInside) {
   const Scene s = boxScene(200, 0.5);
   auto engine = GetParam().make(EngineProfile::Textbook);
+  if (GetParam().noPiles) return expectRefused(*engine, s, GetParam().noPiles);
   engine->load(s);
   for (int n = 0; n * s.timeStep < kSettleTime; ++n) engine->step();
   EXPECT_EQ(countOutside(s, engine->state()), 0);
@@ -224,7 +225,8 @@ TEST_P(SphereEngine, SupportsRestitutionPerPlane) {
   s.planes.push_back({"wall", Vec3(5.0, 0.0, 0.0), -Vec3::UnitX()});
   s.materials.push_back({"ball", "wall", 0.5, 0.0});
   EXPECT_TRUE(engine->supports(s, &why)) << why;
-  EXPECT_TRUE(engine->supports(boxScene(200, 0.5), &why)) << why;
+  EXPECT_EQ(engine->supports(boxScene(200, 0.5), &why), GetParam().noPiles == nullptr) << why;
+  if (GetParam().noPiles) why.clear();
   EXPECT_TRUE(why.empty()) << why;
 }
 

@@ -59,6 +59,8 @@ struct EngineUnderTest {
   Bound restHeight;                     ///< m: a resting sphere's centre at r, a particle's at 0 (spheres3D)
   /// Part of the reason a spheres3D engine refuses triangles with (supports() false), or nullptr: it runs them.
   const char* noTriangles = nullptr;
+  /// Part of the reason a spheres3D engine refuses a pile of 200 spheres settling in a box, or nullptr: it runs it.
+  const char* noPiles = nullptr;
 
   /// Where the tilted box comes to lie (planar): its angle within `restTilt` of a multiple of π/2, its centre
   /// between `restLow` and `restHigh`, speed and spin at most `restSpeed`, `restSpin`.
@@ -181,6 +183,7 @@ inline EngineUnderTest dartUnderTest() {
   e.restHeight = {std::sqrt(2.0 * kG * 1.0) * kH,
                   "a landing sinks up to v_imp h and DART's ERP pushes out at most 1 mm/s (docs/findings.md, DART)"};
   e.noTriangles = "DART 6.12 has no triangle shape";
+  e.noPiles = "follows heap addresses";
   e.textbookSettings = e.defaultsSettings = {"World::step() once per dt"};
   return e;
 }
