@@ -29,6 +29,8 @@ find_package(box2d 2.4 CONFIG QUIET)
 # Chipmunk2D 7 (libchipmunk-dev): neither a pkg-config file nor a CMake config ships with it.
 find_path(CHIPMUNK_INCLUDE_DIR chipmunk/chipmunk.h)
 find_library(CHIPMUNK_LIBRARY chipmunk)
+# DART: its core library only (FCL collision is part of it); DARTConfig pulls in FCL, assimp, Boost and octomap.
+find_package(DART 6.12 CONFIG QUIET COMPONENTS dart)
 find_package(tomlplusplus QUIET)
 if(NOT tomlplusplus_FOUND)
   pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)

@@ -11,15 +11,6 @@
 
 #include "adapters/profile.h"
 #include "crosscheck/profiles/profile_registry.h"
-#ifdef PBA_HAVE_BULLET
-#include "adapters/bullet/bullet_engine.h"
-#endif
-#ifdef PBA_HAVE_ODE
-#include "adapters/ode/ode_engine.h"
-#endif
-#ifdef PBA_HAVE_BOX2D
-#include "adapters/box2d/box2d_engine.h"
-#endif
 
 namespace pba::crosscheck {
 namespace {
@@ -27,22 +18,6 @@ namespace {
 // What a child sends back: one phase's cost, its four quality figures and the child's peak memory (kB) before the
 // state was read (so the quality's own memory is not counted).
 constexpr int kChildValues = 6;
-
-// The adapter factory of a profile whose walls can be boxes, or nullptr.
-using WallFactory = std::unique_ptr<Engine> (*)(adapters::EngineProfile, std::string, adapters::WallShape);
-WallFactory wallFactory(const std::string& profile) {
-#ifdef PBA_HAVE_BULLET
-  if (profile == "bullet") return adapters::makeBulletEngine;
-#endif
-#ifdef PBA_HAVE_ODE
-  if (profile == "ode") return adapters::makeOdeEngine;
-#endif
-#ifdef PBA_HAVE_BOX2D
-  if (profile == "box2d") return adapters::makeBox2dEngine;
-#endif
-  (void)profile;
-  return nullptr;
-}
 
 bool endsWith(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
@@ -111,8 +86,8 @@ bool inChild(const std::function<void(double*)>& work, double out[kChildValues],
 
 std::vector<std::string> boxWallEngines() {
   std::vector<std::string> out;
-  for (const char* p : {"bullet", "ode", "box2d"})
-    if (wallFactory(p)) out.push_back(p);
+  for (const std::string& p : profilesFor(kBenchCompared))
+    if (profileInfo(p).makeWithBoxWalls) out.push_back(p);
   return out;
 }
 
@@ -127,9 +102,8 @@ std::unique_ptr<Engine> benchEngine(const std::string& name, Scene& scene, int p
   }
   if (endsWith(name, kBoxWallsSuffix)) {
     const std::string profile = name.substr(0, name.size() - kBoxWallsSuffix.size());
-    const WallFactory make = wallFactory(profile);
-    // bench's engines are the registry's textbook profiles (bullet, ode, box2d), here with their walls as boxes
-    return make ? make(adapters::EngineProfile::Textbook, name, adapters::WallShape::Boxes) : nullptr;
+    const ProfileInfo* info = findProfile(profile);  // a profile bench compares, here with its walls as boxes
+    return info && info->makeWithBoxWalls ? info->makeWithBoxWalls(name) : nullptr;
   }
   return makeEngine(name);
 }

@@ -20,6 +20,9 @@
 #ifdef PBA_HAVE_CHIPMUNK
 #include "adapters/chipmunk/chipmunk_engine.h"
 #endif
+#ifdef PBA_HAVE_DART
+#include "adapters/dart/dart_engine.h"
+#endif
 
 namespace pba::crosscheck {
 namespace {
@@ -49,23 +52,47 @@ constexpr AdapterFactory kChipmunk = adapters::makeChipmunkEngine;
 #else
 constexpr AdapterFactory kChipmunk = nullptr;
 #endif
+#ifdef PBA_HAVE_DART
+constexpr AdapterFactory kDart = adapters::makeDartEngine;
+#else
+constexpr AdapterFactory kDart = nullptr;
+#endif
 
 ProfileInfo analytic(std::string name, std::string description) {
   EngineFactory make = [](const std::string& n) { return std::make_unique<AnalyticEngine>(n); };
-  return {std::move(name), Judged, kClosedForm, std::nullopt, std::move(make), std::move(description)};
+  return {std::move(name), Judged, kClosedForm, std::nullopt, std::move(make), {}, std::move(description)};
 }
 
 ProfileInfo core(std::string name, unsigned uses, CoreVariant variant, std::string description,
                  ProfileKind kind = Judged) {
   EngineFactory make = [variant](const std::string& n) { return std::make_unique<CoreEngine>(n, variant); };
-  return {std::move(name), kind, uses, variant, std::move(make), std::move(description)};
+  return {std::move(name), kind, uses, variant, std::move(make), {}, std::move(description)};
+}
+
+// The factory of the same engine that builds a scene's planes as static boxes, for the engines that have one.
+using WallFactory = std::unique_ptr<Engine> (*)(EngineProfile, std::string, adapters::WallShape);
+WallFactory boxWallFactoryOf(AdapterFactory factory) {
+#ifdef PBA_HAVE_BULLET
+  if (factory == kBullet) return adapters::makeBulletEngine;
+#endif
+#ifdef PBA_HAVE_ODE
+  if (factory == kOde) return adapters::makeOdeEngine;
+#endif
+#ifdef PBA_HAVE_BOX2D
+  if (factory == kBox2d) return adapters::makeBox2dEngine;
+#endif
+  (void)factory;
+  return nullptr;
 }
 
 ProfileInfo adapter(std::string name, ProfileKind kind, unsigned uses, AdapterFactory factory, EngineProfile setup,
                     std::string description) {
-  EngineFactory make;
+  EngineFactory make, makeWithBoxWalls;
   if (factory) make = [factory, setup](const std::string& n) { return factory(setup, n); };
-  return {std::move(name), kind, uses, std::nullopt, std::move(make), std::move(description)};
+  if (const WallFactory walls = factory ? boxWallFactoryOf(factory) : nullptr)
+    makeWithBoxWalls = [walls, setup](const std::string& n) { return walls(setup, n, adapters::WallShape::Boxes); };
+  return {std::move(name),       kind, uses, std::nullopt, std::move(make), std::move(makeWithBoxWalls),
+          std::move(description)};
 }
 
 // A model of `crosscheck verify`: `base`'s integrator with a classic mistake.
@@ -164,6 +191,18 @@ std::vector<ProfileInfo> withLaterEngines(std::vector<ProfileInfo> table) {
               "sleeping off; each body's "
               "shape has its e against the ground and the statics 1, multiplied by Chipmunk (two bodies get "
               "e_a e_b); damping through Chipmunk's law v *= pow(exp(-k/m), dt)"),
+      adapter("dart", Judged, kNoOtherUse, kDart, Textbook,
+              "DART 6.12 (double) set up as the textbook scene: one World::step per dt, FCL with analytic primitives, "
+              "the pair's restitution as a product of per-shape values, friction 0, CFM 1e-9, no sleeping (DART has "
+              "none), F7 as an external force. Left as DART has them: no bounce when e v_in <= 0.1 m/s (a constant), "
+              "and penetration pushed out at most 1 mm/s (ERP 0.01). Piles are n/a: their outcome follows the order of "
+              "DART's contacts, hence heap addresses"),
+      adapter(
+          "dart-defaults", Informational, kNoOtherUse, kDart, Defaults,
+          "DART as a user gets it: the World's FCL with spheres and planes as meshes (a plane is a thin 1000 m "
+          "box), CFM 1e-5, friction 1 per shape (min rule), restitution set per shape (DART's default 0 never "
+          "bounces); damping through the joint's damping coefficient (implicit); n/a above 20 bodies (0.14 s a step "
+          "on box_settle as shipped)"),
   };
   for (ProfileInfo& p : later) table.push_back(std::move(p));
   return table;

@@ -43,6 +43,8 @@ struct ProfileInfo {
   unsigned uses = kNoOtherUse;      ///< ProfileUse flags
   std::optional<CoreVariant> core;  ///< a core profile's integrator, formulas and mistake; empty for other engines
   EngineFactory make;               ///< empty when its engine was not built (its package missing at configure)
+  EngineFactory makeWithBoxWalls;   ///< the same engine with the scene's planes built as static boxes (the bench's
+                                    ///< wall variant, adapters::WallShape); empty where the engine has none
   std::string description;          ///< what the profile is, and for -defaults why it departs from the textbook
 
   bool informational() const { return kind == ProfileKind::Informational; }

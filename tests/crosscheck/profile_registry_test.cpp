@@ -105,9 +105,22 @@ TEST(ProfileRegistry, TheLiteralScanFindsCodeNotComments) {
 // Oracle: the report's columns before this registry (crosscheck/scene/names.cpp's list): their order sets every
 // report's columns and plot styles, so it must not change.
 TEST(ProfileRegistry, ReportColumnsInTheirOrder) {
-  const std::vector<std::string> columns = {
-      "analytic",     "core",  "core-symplectic", "core-printed",  "bullet",   "bullet-defaults", "ode",
-      "ode-defaults", "box2d", "box2d-defaults",  "core-midpoint", "core-rk4", "chipmunk",        "chipmunk-defaults"};
+  const std::vector<std::string> columns = {"analytic",
+                                            "core",
+                                            "core-symplectic",
+                                            "core-printed",
+                                            "bullet",
+                                            "bullet-defaults",
+                                            "ode",
+                                            "ode-defaults",
+                                            "box2d",
+                                            "box2d-defaults",
+                                            "core-midpoint",
+                                            "core-rk4",
+                                            "chipmunk",
+                                            "chipmunk-defaults",
+                                            "dart",
+                                            "dart-defaults"};
   EXPECT_EQ(profileNames(), columns);
   for (const std::string& p : columns)
     EXPECT_EQ(profileInfo(p).informational(), p.find("-defaults") != std::string::npos) << p;
