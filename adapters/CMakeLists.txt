@@ -14,3 +14,12 @@ if(box2d_FOUND)
   target_link_libraries(pba_box2d PUBLIC pba_api PRIVATE box2d::box2d)
   target_compile_definitions(pba_box2d PUBLIC PBA_HAVE_BOX2D=1)
 endif()
+# Jolt: the npm package's WebAssembly build, run by node (solve.mjs); found when node and
+# adapters/jolt/node_modules/jolt-physics (scripts/setup: npm ci from the lock file) are there.
+if(PBA_JOLT_FOUND)
+  add_library(pba_jolt STATIC jolt/jolt_engine.cpp jolt/jolt_scene_json.cpp jolt/node_process.cpp)
+  target_link_libraries(pba_jolt PUBLIC pba_api PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_definitions(pba_jolt PUBLIC PBA_HAVE_JOLT=1
+                             PRIVATE PBA_NODE_EXECUTABLE="${PBA_NODE_EXECUTABLE}"
+                                     PBA_JOLT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/jolt/solve.mjs")
+endif()

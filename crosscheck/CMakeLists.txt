@@ -28,7 +28,7 @@ function(pba_crosscheck_stage stage)
 endfunction()
 
 set(PBA_ENGINES "")
-foreach(a bullet ode box2d)
+foreach(a bullet ode box2d jolt)
   if(TARGET pba_${a})
     list(APPEND PBA_ENGINES pba_${a})
   endif()

@@ -10,7 +10,7 @@ file(GLOB PBA_ADAPTER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/adapte
 if(PBA_ADAPTER_TESTS)
   add_executable(adapter_tests ${PBA_ADAPTER_TESTS})
   target_link_libraries(adapter_tests PRIVATE pba_api GTest::gtest_main)
-  foreach(a bullet ode box2d)
+  foreach(a bullet ode box2d jolt)
     if(TARGET pba_${a})
       target_link_libraries(adapter_tests PRIVATE pba_${a})
     endif()

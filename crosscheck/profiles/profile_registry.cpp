@@ -17,6 +17,9 @@
 #ifdef PBA_HAVE_BOX2D
 #include "adapters/box2d/box2d_engine.h"
 #endif
+#ifdef PBA_HAVE_JOLT
+#include "adapters/jolt/jolt_engine.h"
+#endif
 
 namespace pba::crosscheck {
 namespace {
@@ -40,6 +43,11 @@ constexpr AdapterFactory kOde = nullptr;
 constexpr AdapterFactory kBox2d = adapters::makeBox2dEngine;
 #else
 constexpr AdapterFactory kBox2d = nullptr;
+#endif
+#ifdef PBA_HAVE_JOLT
+constexpr AdapterFactory kJolt = adapters::makeJoltEngine;
+#else
+constexpr AdapterFactory kJolt = nullptr;
 #endif
 
 ProfileInfo analytic(std::string name, std::string description) {
@@ -186,6 +194,18 @@ const std::vector<ProfileInfo>& profileTable() {
       core("core-rk4", kNoOtherUse, {Integrator::RungeKutta4},
            "core with the classic Runge-Kutta 4 (fourth order): four slopes weighted 1, 2, 2, 1; particles and "
            "spheres"),
+      adapter(
+          "jolt", Judged, kNoOtherUse, kJolt, Textbook,
+          "Jolt Physics (npm jolt-physics 1.1.2, WebAssembly, float) run by node, set up as the textbook scene: one dt "
+          "and one collision step per step, the pair's restitution set per contact, restitution at any speed, "
+          "no speculative contacts, no penetration slop, Baumgarte 1, no sleeping, friction 0, F7 as a force, "
+          "boxes without convex radius and held to the x-y plane (Plane2D). Left as Jolt has them: float "
+          "positions and velocities, 10 velocity and 2 position iterations"),
+      adapter("jolt-defaults", Informational, kNoOtherUse, kJolt, Defaults,
+              "Jolt as a user gets it: contacts solved from 0.02 m ahead (speculative), 0.02 m of overlap left "
+              "(slop), Baumgarte 0.2, no restitution under 1 m/s, restitution per body combined as max(e1, e2), "
+              "friction 0.2 per body, sleeping on, damping 0.05/s on every body (k/m for F7, v *= 1 - c dt), a 0.05 "
+              "m convex radius on boxes, velocities clamped at 500 m/s"),
   });
   return table;
 }
