@@ -15,12 +15,11 @@ namespace pba::adapters {
 namespace {
 
 constexpr const char* kTextbookSettings =
-    "Jolt Physics (npm jolt-physics 1.1.2, WebAssembly, float) as the textbook scene: Step(dt, 1 collision step), 10 "
-    "velocity "
-    "and 2 position iterations, the pair's restitution set per contact by a contact listener, restitution at any "
-    "speed (mMinVelocityForRestitution 0), speculative contact distance 0, penetration slop 0, Baumgarte 1, no "
-    "sleeping, friction 0, no damping but F7 as a force, linear velocity unclamped, boxes with convex radius 0 and "
-    "EAllowedDOFs Plane2D";
+    "Jolt Physics (npm jolt-physics 1.1.2, WebAssembly, float) as the textbook scene: Step(dt, 1 collision step), "
+    "10 velocity and 2 position iterations, the pair's restitution set per contact by a contact listener, "
+    "restitution at any speed (mMinVelocityForRestitution 0), speculative contact distance 1e-5 m, no body-pair "
+    "contact cache, penetration slop 0, Baumgarte 1, no sleeping, friction 0, no damping but F7 as a force, linear "
+    "velocity unclamped, boxes with convex radius 0 and EAllowedDOFs Plane2D";
 constexpr const char* kDefaultsSettings =
     "Jolt as a user gets it: speculative contacts 0.02 m ahead, penetration slop 0.02 m, Baumgarte 0.2, no "
     "restitution under 1 m/s, restitution per body combined as max(e1, e2), friction 0.2 per body (sqrt of the "

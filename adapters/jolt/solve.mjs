@@ -69,9 +69,12 @@ function configure(Jolt, system, textbook) {
   if (textbook) {
     s.mMinVelocityForRestitution = 0;  // ε at any approach speed, as F11 (Jolt: no bounce under 1 m/s)
     s.mAllowSleeping = false;          // the course never freezes a body
-    s.mSpeculativeContactDistance = 0; // a contact exists once the shapes touch, as F10 (Jolt: 0.02 m ahead)
+    s.mSpeculativeContactDistance = 1e-5; // a contact once the shapes touch, to 10 float ulps at 10 m, as F10
+                                          // (Jolt: 0.02 m ahead; at 0 a touching ball is missed every other step)
     s.mPenetrationSlop = 0;            // push the whole depth out (Jolt: 0.02 m of overlap left)
     s.mBaumgarte = 1;                  // the position step removes the whole depth at once, as F12 moves by D
+    s.mUseBodyPairContactCache = false; // find contacts anew each step (Jolt reuses a pair's last result while
+                                        // the bodies moved under 1 mm: a resting ball sank 1 mm in 3 steps)
   }
   system.SetPhysicsSettings(s);
 }

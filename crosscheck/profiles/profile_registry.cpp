@@ -198,7 +198,8 @@ const std::vector<ProfileInfo>& profileTable() {
           "jolt", Judged, kNoOtherUse, kJolt, Textbook,
           "Jolt Physics (npm jolt-physics 1.1.2, WebAssembly, float) run by node, set up as the textbook scene: one dt "
           "and one collision step per step, the pair's restitution set per contact, restitution at any speed, "
-          "no speculative contacts, no penetration slop, Baumgarte 1, no sleeping, friction 0, F7 as a force, "
+          "speculative contacts only 1e-5 m ahead, contacts found anew each step (no pair cache), no penetration slop, "
+          "Baumgarte 1, no sleeping, friction 0, F7 as a force, "
           "boxes without convex radius and held to the x-y plane (Plane2D). Left as Jolt has them: float "
           "positions and velocities, 10 velocity and 2 position iterations"),
       adapter("jolt-defaults", Informational, kNoOtherUse, kJolt, Defaults,
