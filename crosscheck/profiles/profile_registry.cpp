@@ -147,6 +147,18 @@ std::vector<ProfileInfo> withVerifyModels(std::vector<ProfileInfo> table) {
     }
   return table;
 }
+// The Jolt profiles' descriptions (docs/profiles.md, "jolt").
+const char* const kJoltTextbook =
+    "Jolt Physics (npm jolt-physics 1.1.2, WebAssembly, float) run by node, set up as the textbook scene: one dt and "
+    "one collision step per step, the pair's restitution set per contact, restitution at any speed, speculative "
+    "contacts only 1e-5 m ahead, contacts found anew each step (no pair cache), no penetration slop, Baumgarte 1, no "
+    "sleeping, friction 0, F7 as a force, boxes without convex radius and held to the x-y plane (Plane2D). Left as "
+    "Jolt has them: float positions and velocities, 10 velocity and 2 position iterations";
+const char* const kJoltDefaults =
+    "Jolt as a user gets it: contacts solved from 0.02 m ahead (speculative), 0.02 m of overlap left (slop), "
+    "Baumgarte 0.2, no restitution under 1 m/s, restitution per body combined as max(e1, e2), friction 0.2 per body, "
+    "sleeping on, damping 0.05/s on every body (k/m for F7, v *= 1 - c dt), a 0.05 m convex radius on boxes, "
+    "velocities clamped at 500 m/s";
 }  // namespace
 
 const std::vector<ProfileInfo>& profileTable() {
@@ -194,19 +206,8 @@ const std::vector<ProfileInfo>& profileTable() {
       core("core-rk4", kNoOtherUse, {Integrator::RungeKutta4},
            "core with the classic Runge-Kutta 4 (fourth order): four slopes weighted 1, 2, 2, 1; particles and "
            "spheres"),
-      adapter(
-          "jolt", Judged, kNoOtherUse, kJolt, Textbook,
-          "Jolt Physics (npm jolt-physics 1.1.2, WebAssembly, float) run by node, set up as the textbook scene: one dt "
-          "and one collision step per step, the pair's restitution set per contact, restitution at any speed, "
-          "speculative contacts only 1e-5 m ahead, contacts found anew each step (no pair cache), no penetration slop, "
-          "Baumgarte 1, no sleeping, friction 0, F7 as a force, "
-          "boxes without convex radius and held to the x-y plane (Plane2D). Left as Jolt has them: float "
-          "positions and velocities, 10 velocity and 2 position iterations"),
-      adapter("jolt-defaults", Informational, kNoOtherUse, kJolt, Defaults,
-              "Jolt as a user gets it: contacts solved from 0.02 m ahead (speculative), 0.02 m of overlap left "
-              "(slop), Baumgarte 0.2, no restitution under 1 m/s, restitution per body combined as max(e1, e2), "
-              "friction 0.2 per body, sleeping on, damping 0.05/s on every body (k/m for F7, v *= 1 - c dt), a 0.05 "
-              "m convex radius on boxes, velocities clamped at 500 m/s"),
+      adapter("jolt", Judged, kNoOtherUse, kJolt, Textbook, kJoltTextbook),
+      adapter("jolt-defaults", Informational, kNoOtherUse, kJolt, Defaults, kJoltDefaults),
   });
   return table;
 }

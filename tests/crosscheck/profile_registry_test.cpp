@@ -107,7 +107,8 @@ TEST(ProfileRegistry, TheLiteralScanFindsCodeNotComments) {
 TEST(ProfileRegistry, ReportColumnsInTheirOrder) {
   const std::vector<std::string> columns = {
       "analytic", "core",         "core-symplectic", "core-printed",   "bullet",        "bullet-defaults",
-      "ode",      "ode-defaults", "box2d",           "box2d-defaults", "core-midpoint", "core-rk4"};
+      "ode",      "ode-defaults", "box2d",           "box2d-defaults", "core-midpoint", "core-rk4",
+      "jolt",     "jolt-defaults"};  // the engines added later come after, so earlier reports keep their columns
   EXPECT_EQ(profileNames(), columns);
   for (const std::string& p : columns)
     EXPECT_EQ(profileInfo(p).informational(), p.find("-defaults") != std::string::npos) << p;
