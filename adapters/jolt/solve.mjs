@@ -6,7 +6,7 @@
 // (x, y, z, vx, vy, vz, angle, omega), which the C++ adapter (jolt_engine.cpp) reads. Exit 3: a scene Jolt cannot
 // express (the reason on standard error), 4: bad arguments.
 import { readFileSync, writeSync } from "node:fs";
-import initJolt from "jolt-physics/wasm-compat";
+import initJolt from "jolt-physics/wasm";  // the .wasm file beside it: no 2 MB of base64 to parse
 
 // m: a particle (F10) is a sphere this small meeting the static objects moved back by it, as the other adapters do
 // (adapters/profile.h kParticleRadius).
@@ -208,8 +208,7 @@ const length = (a) => Math.sqrt(dot(a, a));
 
 // The forces at t (F5 step 1), added to Jolt's accumulators for the next Step: F8 springs, F9 attractions, in the
 // textbook profile F7 as the force -k v, and the point forces of boxes with their moments (F18).
-function addForces(Jolt, bodies, ids, scene, states, t, textbook) {
-  const index = new Map(scene.bodies.map((b) => [b.name, b.index]));
+function addForces(Jolt, bodies, ids, scene, states, t, textbook, index) {
   const force = scene.bodies.map(() => [0, 0, 0]);
   const push = (i, f, sign) => { for (let c = 0; c < 3; ++c) force[i][c] += sign * f[c]; };
   for (const s of scene.springs) {
@@ -262,7 +261,14 @@ function makeWriter(format, scene) {
     const values = new Float64Array((scene.step_count + 1) * n * 8);
     let at = 0;
     return {
-      row(k, s) { for (const b of s) values.set([...b.x, ...b.v, b.angle, b.omega], (at += 8) - 8); },
+      row(k, s) {
+        for (const b of s) {
+          values[at] = b.x[0], values[at + 1] = b.x[1], values[at + 2] = b.x[2];
+          values[at + 3] = b.v[0], values[at + 4] = b.v[1], values[at + 5] = b.v[2];
+          values[at + 6] = b.angle, values[at + 7] = b.omega;
+          at += 8;
+        }
+      },
       end() { writeAll(new Uint8Array(values.buffer)); },
     };
   }
@@ -306,10 +312,13 @@ async function main() {
   if (textbook) listenForContacts(Jolt, system, scene);
   system.OptimizeBroadPhase();
   const writer = makeWriter(options.format, scene);
+  const index = new Map(scene.bodies.map((b) => [b.name, b.index]));
+  const forced = scene.springs.length > 0 || scene.attractions.length > 0 ||
+                 scene.bodies.some((b) => (textbook && b.damping > 0) || (b.point_forces ?? []).length > 0);
   let states = readStates(joltBodies, null, scene.dt);
   writer.row(0, states);
   for (let k = 1; k <= scene.step_count; ++k) {
-    addForces(Jolt, bodies, ids, scene, states, (k - 1) * scene.dt, textbook);
+    if (forced) addForces(Jolt, bodies, ids, scene, states, (k - 1) * scene.dt, textbook, index);
     jolt.Step(scene.dt, 1);  // one dt, one collision step
     states = readStates(joltBodies, states, scene.dt);
     writer.row(k, states);
