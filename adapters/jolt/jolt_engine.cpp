@@ -36,9 +36,22 @@ class JoltEngine final : public pba::Engine {
     if (whyNot && !why.empty()) *whyNot = why;
     return why.empty();
   }
-  void load(const Scene& scene) override;
+  void load(const Scene& scene) override {
+    std::string why;
+    if (!supports(scene, &why)) throw std::invalid_argument(why);
+    scene_ = scene;
+    run(scene_);
+    step_ = 0;
+  }
+  /// Past the scene's step_count (a test stepping on) the run is made again twice as long: Jolt is deterministic,
+  /// so the states so far are the same.
   void step() override {
-    if (step_ + 1 >= steps_) throw std::out_of_range("jolt: stepped past the scene's step_count");
+    if (step_ + 1 >= steps_) {
+      const std::size_t at = step_;
+      scene_.stepCount = 2 * scene_.stepCount + 1;
+      run(scene_);
+      step_ = at;
+    }
     ++step_;
   }
   std::vector<BodyState> state() const override;
@@ -47,17 +60,19 @@ class JoltEngine final : public pba::Engine {
   }
 
  private:
+  void run(const Scene& scene);
+
   EngineProfile profile_;
   std::string name_;
+  Scene scene_;
   std::vector<double> values_;  // kValuesPerBody per body per step, steps 0 .. step_count
   std::size_t bodies_ = 0, steps_ = 0, step_ = 0;
 };
 
 std::string tail(const std::string& text) { return text.size() > 800 ? "..." + text.substr(text.size() - 800) : text; }
 
-void JoltEngine::load(const Scene& scene) {
-  std::string why;
-  if (!supports(scene, &why)) throw std::invalid_argument(why);
+// Runs solve.mjs on `scene` and keeps every state it printed.
+void JoltEngine::run(const Scene& scene) {
   const std::vector<std::string> argv = {PBA_NODE_EXECUTABLE,
                                          "--disable-wasm-trap-handler",
                                          PBA_JOLT_SCRIPT,
@@ -65,21 +80,20 @@ void JoltEngine::load(const Scene& scene) {
                                          profile_ == EngineProfile::Textbook ? "textbook" : "defaults",
                                          "--format",
                                          "binary"};
-  const ProcessResult run = runProcess(argv, joltSceneJson(scene));
-  if (run.exitCode != 0)
+  const ProcessResult result = runProcess(argv, joltSceneJson(scene));
+  if (result.exitCode != 0)
     throw std::runtime_error("solve.mjs " +
-                             (run.signal ? "killed by signal " + std::to_string(run.signal)
-                                         : "exited with code " + std::to_string(run.exitCode)) +
-                             ": " + tail(run.errors));
+                             (result.signal ? "killed by signal " + std::to_string(result.signal)
+                                            : "exited with code " + std::to_string(result.exitCode)) +
+                             ": " + tail(result.errors));
   bodies_ = scene.bodies.size();
   steps_ = static_cast<std::size_t>(scene.stepCount) + 1;
   const std::size_t expected = steps_ * bodies_ * kValuesPerBody * sizeof(double);
-  if (run.output.size() != expected)
-    throw std::runtime_error("solve.mjs printed " + std::to_string(run.output.size()) + " bytes, not " +
+  if (result.output.size() != expected)
+    throw std::runtime_error("solve.mjs printed " + std::to_string(result.output.size()) + " bytes, not " +
                              std::to_string(expected));
   values_.resize(expected / sizeof(double));
-  std::memcpy(values_.data(), run.output.data(), expected);  // little-endian float64, as x86-64 and WebAssembly
-  step_ = 0;
+  std::memcpy(values_.data(), result.output.data(), expected);  // little-endian float64, as x86-64 and WebAssembly
 }
 
 std::vector<BodyState> JoltEngine::state() const {

@@ -205,6 +205,27 @@ TEST(JoltEngine, HoldsABoxToThePlane) {
   for (const BodyState& b : run(*engine, s)) EXPECT_EQ(b.position.z(), 0.0);
 }
 
+// The adapter computes the scene's step_count steps in load(); stepping on runs the scene again twice as long, and
+// Jolt being deterministic, the states already seen are the same to the bit.
+TEST(JoltEngine, SteppingPastTheSceneRunsItLonger) {
+  Scene s = freeFallScene();
+  s.stepCount = 10;
+  auto engine = textbook();
+  engine->load(s);
+  std::vector<BodyState> states;
+  for (int k = 0; k < 25; ++k) {
+    engine->step();
+    states.push_back(engine->state()[0]);
+  }
+  auto longer = textbook();
+  s.stepCount = 25;
+  longer->load(s);
+  for (int k = 0; k < 25; ++k) {
+    longer->step();
+    EXPECT_EQ(longer->state()[0].position.y(), states[k].position.y()) << k;
+  }
+}
+
 TEST(JoltEngine, RefusesPolygonsAndParticlesMixedWithSpheresOnStatics) {
   Scene polygon = scene2D(kH, 1.0);
   polygon.bodies.push_back(box2D("hexagon", Vec2(1.0, 1.0), 1.0, Vec3::Zero()));
