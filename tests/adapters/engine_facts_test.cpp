@@ -60,6 +60,7 @@ class PlanarEngine : public ::testing::TestWithParam<EngineUnderTest> {};
 TEST_P(EveryEngine, FreeFallMatchesSemiImplicitRecurrence) {
   const EngineUnderTest& e = GetParam();
   for (EngineProfile profile : {EngineProfile::Textbook, EngineProfile::Defaults}) {
+    if (profile == EngineProfile::Defaults && !e.defaultsFlyFreely) continue;  // it damps every body (Jolt)
     Scene s = oneBodyScene(e, Vec3(0.0, 10.5, 0.0), 1.0);
     s.gravity = Vec3(0.0, -kG, 0.0);
     auto engine = e.make(profile);
@@ -198,18 +199,31 @@ TEST_P(SphereEngine, ParticleAndSphereRestOnThePlane) {
   s.bodies.push_back(ball("dot", 0.0, Vec3(2.0, 1.0, 0.0)));
   s.materials.push_back({"dot", "ground", 0.0, 0.0});
   s.materials.push_back({"ball", "dot", 0.0, 0.0});  // Bullet's product rule needs ε = 0 · 0 here
-  auto engine = e.make(EngineProfile::Textbook);
-  engine->load(s);
-  for (int n = 0; n < 480; ++n) engine->step();
-  EXPECT_NEAR(engine->state()[0].position.y(), 0.5, e.restHeight.value) << e.restHeight.reason;
-  EXPECT_NEAR(engine->state()[1].position.y(), 0.0, e.restHeight.value) << e.restHeight.reason;
+  std::vector<Scene> scenes = {s};
+  if (!e.mixesParticlesAndSpheres) {  // one scene each, the dot alone in the second
+    scenes = {s, s};
+    scenes[0].bodies.pop_back();
+    scenes[1].bodies.erase(scenes[1].bodies.begin());
+  }
+  std::vector<double> heights;
+  for (const Scene& one : scenes) {
+    auto engine = e.make(EngineProfile::Textbook);
+    engine->load(one);
+    for (int n = 0; n < 480; ++n) engine->step();
+    for (const BodyState& b : engine->state()) heights.push_back(b.position.y());
+  }
+  ASSERT_EQ(heights.size(), 2u);
+  EXPECT_NEAR(heights[0], 0.5, e.restHeight.value) << e.restHeight.reason;
+  EXPECT_NEAR(heights[1], 0.0, e.restHeight.value) << e.restHeight.reason;
 }
 
-// Oracle: an engine as shipped does not give the course's bounce: its first apex is more than 1 m short of 6.4 m.
+// Oracle: an engine as shipped does not give the course's bounce: its first apex is short of 6.4 m by more than the
+// engine's defaultsApexShort (1 m for Bullet and ODE).
 TEST_P(SphereEngine, DefaultsFirstApexFallsFarShort) {
   const EngineUnderTest& e = GetParam();
   auto engine = e.make(EngineProfile::Defaults);
-  EXPECT_LT(firstApex(*engine, dropScene(0.8, 1e-3)), 6.4 - 1.0) << e.defaultsApexReason;
+  EXPECT_LT(firstApex(*engine, dropScene(0.8, 1e-3)), 6.4 - e.defaultsApexShort.value)
+      << e.defaultsApexReason << "; " << e.defaultsApexShort.reason;
 }
 
 // Oracle: ε per pair: a ball between two planes of different ε, and a box of 200 spheres at one ε, are expressible.

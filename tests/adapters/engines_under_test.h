@@ -20,6 +20,9 @@
 #ifdef PBA_HAVE_BOX2D
 #include "adapters/box2d/box2d_engine.h"
 #endif
+#ifdef PBA_HAVE_JOLT
+#include "adapters/jolt/jolt_engine.h"
+#endif
 
 namespace pba::adapters::testing {
 
@@ -60,6 +63,17 @@ struct EngineUnderTest {
   Bound restTilt, restLow, restHigh, restSpeed, restSpin;
 
   std::vector<std::string> textbookSettings, defaultsSettings;  ///< what each profile's settings() line names
+
+  /// Whether the Defaults profile adds no force in free flight (Jolt's damps every body by 0.05/s): then the free
+  /// fall and the pair forces are checked in both profiles, else in the textbook only.
+  bool defaultsFlyFreely = true;
+  /// Whether it runs particles and spheres together on a plane (Jolt's adapter moves the planes back for particles,
+  /// so it refuses the mix): then the rest test puts both in one scene, else one scene each.
+  bool mixesParticlesAndSpheres = true;
+  /// m: how far short of 6.4 m the Defaults' first apex of the e = 0.8 drop falls at least (spheres3D).
+  Bound defaultsApexShort = {1.0, "the shipped contacts (docs/findings.md)"};
+  /// m: the pair forces' 200 steps against the double recurrence (pair_forces_test.cpp).
+  Bound pairForces = {1e-12, "the engines' sums of the same doubles in another order, over 200 steps"};
 };
 
 #ifdef PBA_HAVE_BULLET
@@ -153,6 +167,43 @@ inline EngineUnderTest box2dUnderTest() {
 }
 #endif
 
+#ifdef PBA_HAVE_JOLT
+inline EngineUnderTest joltUnderTest() {
+  constexpr double kU = 5.9604645e-8;  // 2^-24, float's unit round-off (the WebAssembly build is single precision)
+  EngineUnderTest e;
+  e.name = "Jolt";
+  e.profile = "jolt";
+  e.make = [](EngineProfile p) { return makeJoltEngine(p, p == EngineProfile::Textbook ? "jolt" : "jolt-defaults"); };
+  e.spheres3D = e.planar = true;
+  e.freeFall = {240 * kU * (10.5 + 9.81), "float x and v over 240 steps: n 2^-24 (X + V t) (measured 1.8e-6 m)"};
+  e.freeFallSpeed = {240 * kU * 9.81 * 2, "240 float additions of g h to a speed up to 9.81 m/s"};
+  e.dampingRel = {480 * kU * 2, "480 float steps of v += -k v/m h, each rounding v by 2^-24"};
+  e.defaultsDampingRel = e.dampingRel;
+  e.defaultsDamped = [] { return 10.0 * std::pow(1.0 - 0.5 * kH, 480); };
+  e.defaultsDampingLaw = "Jolt's v *= max(0, 1 - c h) per step with c = k/m (MotionProperties): the same product as F7";
+  e.apexSlack = {1e-4, "float heights of about 10 m (ulp 1e-6) over the 2600 steps of fall and rise"};
+  e.forceRel = {4 * kU, "one float step of F/m and tau/I"};
+  e.impactRel = {0.01, "the impulse on this step's velocity, after gravity, as Bullet's"};
+  e.spinAngle = {2400 * 2 * kU * (20.3 + 2.0 * 10.0), "float quaternion over 2400 steps: n 2^-24 (theta + omega t)"};
+  e.defaultsApexReason = "jolt-defaults damps every body by 0.05/s and solves the impact 0.02 m early";
+  e.restHeight = {2 * kU, "a contact 1e-5 m ahead holds the sphere at r, to float rounding"};
+  e.restTilt = {5e-3, "the scenes' rest_tilt"};
+  e.restLow = {0.5 - kG * kH * kH, "half the side, less one step of gravity's travel before the position step"};
+  e.restHigh = {0.5 + 1e-5 + kG * kH * kH, "the 1e-5 m speculative distance, plus the g h^2 of a bounce from g h"};
+  e.restSpeed = {kG * kH, "micro-bounces start from at most g h"};
+  e.restSpin = {kG * kH / std::sqrt(0.5), "micro-bounces start from at most g h at a corner, sqrt(0.5) m from G"};
+  e.textbookSettings = {"Step(dt, 1 collision step)", "float"};
+  e.defaultsSettings = {"speculative contacts 0.02 m ahead"};
+  e.defaultsFlyFreely = false;
+  e.mixesParticlesAndSpheres = false;
+  // Damping 0.05/s alone: the fall of 10 m ends at (g/c)(1 - e^-ct) = 13.66 m/s instead of 14.0, and the rise at
+  // 0.8 of it loses about 2/3 c v/g = 3.7 % more: 5.86 m (measured 5.89 m, the early contact adding a little).
+  e.defaultsApexShort = {0.4, "0.05/s of damping on every body: 0.54 m short by itself"};
+  e.pairForces = {200 * 2 * kU * (3.0 + 8.0 * 0.84), "float x and v: n 2^-24 (X + V t), X 3 m, V 8 m/s, t 0.84 s"};
+  return e;
+}
+#endif
+
 /// gtest prints a parameter by its name.
 inline void PrintTo(const EngineUnderTest& e, std::ostream* os) { *os << e.name; }
 
@@ -167,6 +218,9 @@ inline std::vector<EngineUnderTest> builtEngines() {
 #endif
 #ifdef PBA_HAVE_BOX2D
   engines.push_back(box2dUnderTest());
+#endif
+#ifdef PBA_HAVE_JOLT
+  engines.push_back(joltUnderTest());
 #endif
   return engines;
 }

@@ -18,7 +18,6 @@ using pba::Vec3;
 using pba::adapters::EngineProfile;
 using pba::adapters::testing::ball;
 
-constexpr double kRoundoff = 1e-12;  ///< m: the engines' sums of the same doubles in another order, over 200 steps
 constexpr int kSteps = 200;
 
 /// Three particles (they never collide with each other) under gravity: a and b joined by a spring and pulled
@@ -61,13 +60,16 @@ class PairForceEngine : public ::testing::TestWithParam<pba::adapters::testing::
 TEST_P(PairForceEngine, BothProfilesRunTheSemiImplicitRecurrence) {
   const Scene s = coupledScene();
   const std::vector<Vec3> want = expectedPositions(s);
+  const pba::adapters::testing::EngineUnderTest& e = GetParam();
   for (EngineProfile profile : {EngineProfile::Textbook, EngineProfile::Defaults}) {
-    const std::unique_ptr<pba::Engine> engine = GetParam().make(profile);
+    if (profile == EngineProfile::Defaults && !e.defaultsFlyFreely) continue;  // it damps every body (Jolt)
+    const std::unique_ptr<pba::Engine> engine = e.make(profile);
     ASSERT_TRUE(engine->supports(s, nullptr)) << engine->name();
     engine->load(s);
     for (int n = 0; n < kSteps; ++n) engine->step();
     for (std::size_t i = 0; i < 3; ++i)
-      EXPECT_LE((engine->state()[i].position - want[i]).norm(), kRoundoff) << engine->name() << " body " << i;
+      EXPECT_LE((engine->state()[i].position - want[i]).norm(), e.pairForces.value)
+          << engine->name() << " body " << i << ": " << e.pairForces.reason;
   }
 }
 
