@@ -31,6 +31,17 @@ find_path(CHIPMUNK_INCLUDE_DIR chipmunk/chipmunk.h)
 find_library(CHIPMUNK_LIBRARY chipmunk)
 # DART: its core library only (FCL collision is part of it); DARTConfig pulls in FCL, assimp, Boost and octomap.
 find_package(DART 6.12 CONFIG QUIET COMPONENTS dart)
+# Jolt: node and the npm package jolt-physics in adapters/jolt/node_modules (scripts/setup installs it). Off unless
+# asked for: its WebAssembly build, a node process per run, costs about 31 s of CPU on the suite (three times the rest
+# of it, issue 16's 10 s budget on 2 cores), so its profiles are "not built" by default (docs/profiles.md, "jolt").
+option(PBA_WITH_JOLT "Build the jolt profiles (node + WebAssembly; about 31 s more CPU per suite run)" OFF)
+find_program(PBA_NODE_EXECUTABLE node)
+set(PBA_JOLT_FOUND OFF)
+if(PBA_WITH_JOLT AND PBA_NODE_EXECUTABLE
+   AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/adapters/jolt/node_modules/jolt-physics/package.json")
+  set(PBA_JOLT_FOUND ON)
+endif()
+message(STATUS "Jolt (PBA_WITH_JOLT ${PBA_WITH_JOLT}, node ${PBA_NODE_EXECUTABLE}, adapters/jolt/node_modules): ${PBA_JOLT_FOUND}")
 find_package(tomlplusplus QUIET)
 if(NOT tomlplusplus_FOUND)
   pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)

@@ -26,3 +26,12 @@ if(DART_FOUND)
   target_link_libraries(pba_dart PUBLIC pba_api PRIVATE dart)
   target_compile_definitions(pba_dart PUBLIC PBA_HAVE_DART=1)
 endif()
+# Jolt: the npm package's WebAssembly build, run by node (solve.mjs); found when node and
+# adapters/jolt/node_modules/jolt-physics (scripts/setup: npm ci from the lock file) are there.
+if(PBA_JOLT_FOUND)
+  add_library(pba_jolt STATIC jolt/jolt_engine.cpp jolt/jolt_scene_json.cpp jolt/node_process.cpp)
+  target_link_libraries(pba_jolt PUBLIC pba_api PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_definitions(pba_jolt PUBLIC PBA_HAVE_JOLT=1
+                             PRIVATE PBA_NODE_EXECUTABLE="${PBA_NODE_EXECUTABLE}"
+                                     PBA_JOLT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/jolt/solve.mjs")
+endif()

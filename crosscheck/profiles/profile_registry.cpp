@@ -23,6 +23,9 @@
 #ifdef PBA_HAVE_DART
 #include "adapters/dart/dart_engine.h"
 #endif
+#ifdef PBA_HAVE_JOLT
+#include "adapters/jolt/jolt_engine.h"
+#endif
 
 namespace pba::crosscheck {
 namespace {
@@ -56,6 +59,11 @@ constexpr AdapterFactory kChipmunk = nullptr;
 constexpr AdapterFactory kDart = adapters::makeDartEngine;
 #else
 constexpr AdapterFactory kDart = nullptr;
+#endif
+#ifdef PBA_HAVE_JOLT
+constexpr AdapterFactory kJolt = adapters::makeJoltEngine;
+#else
+constexpr AdapterFactory kJolt = nullptr;
 #endif
 
 ProfileInfo analytic(std::string name, std::string description) {
@@ -174,6 +182,19 @@ std::vector<ProfileInfo> withVerifyModels(std::vector<ProfileInfo> table) {
     }
   return table;
 }
+// The Jolt profiles' descriptions (docs/profiles.md, "jolt").
+const char* const kJoltTextbook =
+    "Jolt Physics (npm jolt-physics 1.1.2, WebAssembly, float) run by node, set up as the textbook scene: one dt and "
+    "one collision step per step, the pair's restitution set per contact, restitution at any speed, speculative "
+    "contacts only 1e-5 m ahead, contacts found anew each step (no pair cache), no penetration slop, Baumgarte 1, no "
+    "sleeping, friction 0, F7 as a force, boxes without convex radius and held to the x-y plane (Plane2D). Left as "
+    "Jolt has them: float positions and velocities, 10 velocity and 2 position iterations";
+const char* const kJoltDefaults =
+    "Jolt as a user gets it: contacts solved from 0.02 m ahead (speculative), 0.02 m of overlap left (slop), "
+    "Baumgarte 0.2, no restitution under 1 m/s, restitution per body combined as max(e1, e2), friction 0.2 per body, "
+    "sleeping on, damping 0.05/s on every body (k/m for F7, v *= 1 - c dt), a 0.05 m convex radius on boxes, "
+    "velocities clamped at 500 m/s";
+
 // The engines that came after the Runge-Kutta profiles, appended in the order they came (a profile's place sets its
 // column and plot style, so the earlier reports keep theirs).
 std::vector<ProfileInfo> withLaterEngines(std::vector<ProfileInfo> table) {
@@ -203,6 +224,8 @@ std::vector<ProfileInfo> withLaterEngines(std::vector<ProfileInfo> table) {
           "box), CFM 1e-5, friction 1 per shape (min rule), restitution set per shape (DART's default 0 never "
           "bounces); damping through the joint's damping coefficient (implicit); n/a above 20 bodies (0.14 s a step "
           "on box_settle as shipped)"),
+      adapter("jolt", Judged, kNoOtherUse, kJolt, Textbook, kJoltTextbook),
+      adapter("jolt-defaults", Informational, kNoOtherUse, kJolt, Defaults, kJoltDefaults),
   };
   for (ProfileInfo& p : later) table.push_back(std::move(p));
   return table;

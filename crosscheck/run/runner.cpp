@@ -68,7 +68,7 @@ Trajectory runEngine(const Scene& scene, std::unique_ptr<Engine> engine, const s
   tr.bodyCount = scene.bodies.size();
   if (!engine) {
     tr.status = RunStatus::NotBuilt;
-    tr.message = "not built (its Debian package was not found when configuring)";
+    tr.message = "not built (its engine was not found or not enabled when configuring: docs/profiles.md)";
     return tr;
   }
   tr.settings = engine->settings();

@@ -120,7 +120,9 @@ TEST(ProfileRegistry, ReportColumnsInTheirOrder) {
                                             "chipmunk",
                                             "chipmunk-defaults",
                                             "dart",
-                                            "dart-defaults"};
+                                            "dart-defaults",
+                                            "jolt",
+                                            "jolt-defaults"};
   EXPECT_EQ(profileNames(), columns);
   for (const std::string& p : columns)
     EXPECT_EQ(profileInfo(p).informational(), p.find("-defaults") != std::string::npos) << p;
