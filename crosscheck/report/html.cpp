@@ -316,7 +316,8 @@ std::string matrixHtml(const std::vector<SceneResult>& results) {
     }
     s += "</tr>\n";
   }
-  return s + "</tbody></table></div></section>\n";
+  const std::string missing = notBuiltSentence(results);
+  return s + "</tbody></table></div>" + (missing.empty() ? "" : "<p>" + esc(missing) + "</p>") + "</section>\n";
 }
 
 std::string errataHtml(const std::vector<SceneResult>& results) {

@@ -65,7 +65,8 @@ std::string matrix(const std::vector<SceneResult>& results) {
     for (const std::string& p : shown) s += " " + cell(r, p) + " |";
     s += "\n";
   }
-  return s;
+  const std::string missing = notBuiltSentence(results);
+  return missing.empty() ? s : s + "\n" + missing + "\n";
 }
 }  // namespace
 
@@ -215,12 +216,34 @@ std::vector<std::pair<std::string, std::string>> profileSettings(const std::vect
 }
 
 std::vector<std::string> shownProfiles(const std::vector<SceneResult>& results) {
-  std::set<std::string> shown;
-  for (const SceneResult& r : results) shown.insert(r.profiles.begin(), r.profiles.end());
+  std::set<std::string> shown, built;
+  for (const SceneResult& r : results) {
+    shown.insert(r.profiles.begin(), r.profiles.end());
+    for (const ReportedRun& run : r.runs)
+      if (run.status != RunStatus::NotBuilt) built.insert(run.profile);
+  }
   std::vector<std::string> ordered;
   for (const std::string& p : reportColumns())
-    if (shown.count(p)) ordered.push_back(p);
+    if (shown.count(p) && built.count(p)) ordered.push_back(p);
   return ordered;
+}
+
+std::vector<std::string> notBuiltProfiles(const std::vector<SceneResult>& results) {
+  const std::vector<std::string> columns = shownProfiles(results);
+  std::set<std::string> shown;
+  for (const SceneResult& r : results) shown.insert(r.profiles.begin(), r.profiles.end());
+  std::vector<std::string> out;
+  for (const std::string& p : reportColumns())
+    if (shown.count(p) && std::find(columns.begin(), columns.end(), p) == columns.end()) out.push_back(p);
+  return out;
+}
+
+std::string notBuiltSentence(const std::vector<SceneResult>& results) {
+  const std::vector<std::string> missing = notBuiltProfiles(results);
+  if (missing.empty()) return "";
+  std::string s = "Not built on the machine that wrote this report, so not in the matrix:";
+  for (const std::string& p : missing) s += " " + p + (&p == &missing.back() ? "" : ",");
+  return s + " (docs/profiles.md says what each needs).";
 }
 
 // The informational rows of a profile in a check: its departure sentence.

@@ -56,8 +56,13 @@ struct MatrixCell {
 MatrixCell matrixCell(const SceneResult& r, const std::string& profile);
 /// Each profile that ran (its engine's settings line) or is not built ("not built"), in catalog order.
 std::vector<std::pair<std::string, std::string>> profileSettings(const std::vector<SceneResult>& results);
-/// The profiles shown in any scene of the report, in catalog order (the matrix's columns).
+/// The profiles shown in any scene of the report and built (a run of them that is not NotBuilt), in catalog order:
+/// the matrix's columns. A profile whose engine was not built has nothing to show in any cell.
 std::vector<std::string> shownProfiles(const std::vector<SceneResult>& results);
+/// The profiles shown in a scene but built in none, in catalog order.
+std::vector<std::string> notBuiltProfiles(const std::vector<SceneResult>& results);
+/// "Not built on the machine that wrote this report, so not in the matrix: jolt, jolt-defaults (...)." or "".
+std::string notBuiltSentence(const std::vector<SceneResult>& results);
 
 /// A use as the report prints it, to 3 significant digits ("0.372", "7.92e-05", "inf"; "" for NaN).
 std::string formatUse(double use);

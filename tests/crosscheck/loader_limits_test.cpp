@@ -150,8 +150,8 @@ TEST(LoaderLimits, SweepTimeStepsDivideTheDurationAndFitInMemory) {
 }
 
 TEST(LoaderLimits, AllTheRunsOfAScenesChecksTogetherFitInMemory) {
-  // One run of 64 MB per report column (16) at the scene's dt (1e6 steps), plus 4 dts x 5 profiles (4 judged and the
-  // reference) of 80 to 200 MB: 3.9 GB together, each run within 250 MB.
+  // One run of 64 MB per report column (18) at the scene's dt (1e6 steps), plus 4 dts x 5 profiles (4 judged and the
+  // reference) of 80 to 200 MB: 4.0 GB together, each run within 250 MB.
   std::string text = withCheck("convergence_order", "expected = 1\ndts = [1e-6, 8e-7, 5e-7, 4e-7, 3.2e-7]\n");
   text.replace(text.find("dt = 0.01"), 9, "dt = 0.000001");
   text.replace(text.find("profiles = [\"core\"]"), 19,
@@ -159,7 +159,7 @@ TEST(LoaderLimits, AllTheRunsOfAScenesChecksTogetherFitInMemory) {
   const auto m = errorsOf(text);
   ASSERT_EQ(m.size(), 1u);
   EXPECT_NE(m[0].find("checks[0]: with the runs of this check (20 more"), std::string::npos) << m[0];
-  EXPECT_NE(m[0].find("= 3.86 GB of states in memory, more than the limit of 3 GB (12 runs of 250 MB)"),
+  EXPECT_NE(m[0].find("= 3.99 GB of states in memory, more than the limit of 3 GB (12 runs of 250 MB)"),
             std::string::npos)
       << m[0];
   text.replace(text.find(", 3.2e-7"), 8, "");
