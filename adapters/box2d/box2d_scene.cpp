@@ -8,12 +8,14 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
-#include <unordered_set>
 
 #include "adapters/box2d/convert.h"
+#include "adapters/planar_scene.h"
 
 namespace pba::adapters {
 namespace {
+
+constexpr PlanarEngineWords kWords{"Box2D", "world", "edge"};
 
 double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -84,12 +86,7 @@ std::string bodyProblem(const Body& b, double dt) {
     return what +
            " is a particle: Box2D has no point body, and a small circle would still meet the edges at "
            "b2_polygonRadius = 0.01 m (use a sphere, box or polygon)";
-  if (!(b.mass > 0.0)) return what + " needs mass > 0";
-  if (!(b.position.z() == 0.0) || !(b.velocity.z() == 0.0))
-    return what + " must lie and move in the xy plane (position z and velocity z = 0) for Box2D";
-  if (!b.position.allFinite() || !b.velocity.allFinite() || !std::isfinite(b.angle) ||
-      !std::isfinite(b.angularVelocity))
-    return what + " has a non-finite position, velocity, angle or angular velocity";
+  if (std::string state = planarBodyStateProblem(b, kWords); !state.empty()) return state;
   // Box2D keeps them in float: beyond its range b2Body's constructor asserts (bd->position.IsValid()).
   if (!inFloatRange(b.position) || !inFloatRange(b.velocity) || !inFloatRange(b.mass) ||
       !inFloatRange(b.radius + b.size.norm()))
@@ -109,41 +106,15 @@ std::string bodyProblem(const Body& b, double dt) {
   return {};
 }
 
-std::string staticsProblem(const Scene& s) {
-  if (!s.triangles.empty())
-    return "triangle '" + s.triangles[0].name +
-           "': static triangles are 3D surfaces; a 2D Box2D world has none "
-           "(use a plane, which becomes an edge)";
-  for (const Plane& p : s.planes) {
-    if (!(p.normal.z() == 0.0) || !(p.normal.head<2>().norm() > 0.0))
-      return "plane '" + p.name + "' needs a non-zero normal in the xy plane (z = 0) to be a Box2D edge";
-    if (!p.point.head<2>().allFinite()) return "plane '" + p.name + "' has a non-finite point";
-  }
-  for (const StaticSphere& q : s.staticSpheres) {
-    if (!(q.center.z() == 0.0)) return "static sphere '" + q.name + "' must have its centre at z = 0";
-    if (!(q.radius > 0.0)) return "static sphere '" + q.name + "' needs radius > 0";
-  }
-  return {};
-}
-
 std::string sceneProblem(const Scene& s) {
-  if (s.dimension != 2) return "Box2D is a 2D engine and the scene has dimension " + std::to_string(s.dimension);
-  if (!(s.timeStep > 0.0)) return "timeStep must be > 0";
-  if (!(s.gravity.z() == 0.0) || !s.gravity.allFinite()) return "gravity must be finite and in the xy plane (z = 0)";
+  if (std::string frame = planarFrameProblem(s, kWords); !frame.empty()) return frame;
   if (s.hasPairForces())
     return "springs (F8) and attractions (F9) are not set up for Box2D: its b2DistanceJoint is a soft constraint, "
            "not F8, and it has no attraction; the scenes with them are 3D scenes of particles and spheres";
-  std::unordered_set<std::string> names;
-  for (const Body& b : s.bodies) {
-    names.insert(b.name);
-    const std::string reason = bodyProblem(b, s.timeStep);
-    if (!reason.empty()) return reason;
-  }
-  for (const PointForce& f : s.pointForces) {
-    if (names.count(f.body) == 0) return "point force on '" + f.body + "': no body has that name";
-    if (!f.force.allFinite() || !f.point.allFinite()) return "point force on '" + f.body + "' is not finite";
-  }
-  return staticsProblem(s);
+  for (const Body& b : s.bodies)
+    if (std::string reason = bodyProblem(b, s.timeStep); !reason.empty()) return reason;
+  if (std::string forces = pointForcesProblem(s); !forces.empty()) return forces;
+  return planarStaticsProblem(s, kWords);
 }
 
 }  // namespace
