@@ -31,10 +31,10 @@ find_path(CHIPMUNK_INCLUDE_DIR chipmunk/chipmunk.h)
 find_library(CHIPMUNK_LIBRARY chipmunk)
 # DART: its core library only (FCL collision is part of it); DARTConfig pulls in FCL, assimp, Boost and octomap.
 find_package(DART 6.12 CONFIG QUIET COMPONENTS dart)
-# Jolt: node and the npm package jolt-physics in adapters/jolt/node_modules (scripts/setup installs it). Off unless
-# asked for: its WebAssembly build, a node process per run, costs about 31 s of CPU on the suite (three times the rest
-# of it, issue 16's 10 s budget on 2 cores), so its profiles are "not built" by default (docs/profiles.md, "jolt").
-option(PBA_WITH_JOLT "Build the jolt profiles (node + WebAssembly; about 31 s more CPU per suite run)" OFF)
+# Jolt: node and the npm package jolt-physics in adapters/jolt/node_modules (scripts/setup installs it). Its runs go
+# to node servers kept between runs (adapters/jolt/jolt_engine.h); -DPBA_WITH_JOLT=OFF leaves its profiles "not
+# built", for a quicker suite (docs/profiles.md, "jolt").
+option(PBA_WITH_JOLT "Build the jolt profiles (node + WebAssembly, when node and adapters/jolt/node_modules are there)" ON)
 find_program(PBA_NODE_EXECUTABLE node)
 set(PBA_JOLT_FOUND OFF)
 if(PBA_WITH_JOLT AND PBA_NODE_EXECUTABLE

@@ -48,7 +48,7 @@ pba_crosscheck_stage(oracle
 # The profile registry: every profile's name, kind, uses, description and engine (core's variants, the oracle, the
 # adapters that were built). Right after the oracle, because scene files name profiles.
 pba_crosscheck_stage(profiles
-  SOURCES profile_registry.cpp
+  SOURCES profile_registry.cpp engine_servers.cpp
   STAGES_PRIVATE oracle
   LIBS_PUBLIC pba_core
   LIBS_PRIVATE ${PBA_ENGINES})

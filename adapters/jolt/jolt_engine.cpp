@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: MIT
-// The Jolt engine: one node process per load() (the WebAssembly start costs tens of ms, once per run), its
-// states read back as float64 and walked through by step() and state().
+// The Jolt engine: each load() asks a node server (solve.mjs --serve, kept between runs: node's start, the
+// WebAssembly load and V8's warm-up cost about 0.19 s of CPU, paid once per server) for the run; its states come
+// back as float64 and step() and state() walk through them.
 #include "adapters/jolt/jolt_engine.h"
 
 #include <cstring>
+#include <map>
+#include <memory>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -71,29 +74,54 @@ class JoltEngine final : public pba::Engine {
 
 std::string tail(const std::string& text) { return text.size() > 800 ? "..." + text.substr(text.size() - 800) : text; }
 
-// Runs solve.mjs on `scene` and keeps every state it printed.
+/// The servers of this process: its own (started at its first run), and the slots a parent started before forking.
+struct Servers {
+  ServerProcess own;
+  std::map<std::size_t, std::unique_ptr<ServerProcess>> slots;
+  ServerProcess* used = nullptr;  ///< the slot server this process was given, if any
+};
+Servers& servers() {
+  static Servers s;
+  return s;
+}
+
+void startServer(ServerProcess& server) {
+  // Without the flag V8 reserves more address space for WebAssembly than a 4 GiB RLIMIT_AS allows.
+  server.start({PBA_NODE_EXECUTABLE, "--disable-wasm-trap-handler", PBA_JOLT_SCRIPT, "--serve"});
+}
+
+/// The server for the next run: the slot's while it is usable, else this process's own, started if need be.
+ServerProcess& server() {
+  Servers& s = servers();
+  if (s.used && s.used->usable()) return *s.used;
+  if (!s.own.usable()) startServer(s.own);
+  return s.own;
+}
+
+// Runs `scene` in a server and keeps every state it sent. A server that is gone before it answers (it retired, or
+// a slot's server was stopped) is replaced once.
 void JoltEngine::run(const Scene& scene) {
-  const std::vector<std::string> argv = {PBA_NODE_EXECUTABLE,
-                                         "--disable-wasm-trap-handler",
-                                         PBA_JOLT_SCRIPT,
-                                         "--profile",
-                                         profile_ == EngineProfile::Textbook ? "textbook" : "defaults",
-                                         "--format",
-                                         "binary"};
-  const ProcessResult result = runProcess(argv, joltSceneJson(scene));
-  if (result.exitCode != 0)
-    throw std::runtime_error("solve.mjs " +
-                             (result.signal ? "killed by signal " + std::to_string(result.signal)
-                                            : "exited with code " + std::to_string(result.exitCode)) +
-                             ": " + tail(result.errors));
+  const std::string json = joltSceneJson(scene);
+  ServerAnswer answer;
+  for (int attempt = 0;; ++attempt) {
+    ServerProcess& s = server();
+    try {
+      const char* profile = profile_ == EngineProfile::Textbook ? "textbook " : "defaults ";
+      answer = s.ask(profile + std::to_string(json.size()), json);
+      break;
+    } catch (const std::runtime_error& e) {
+      if (attempt == 1) throw std::runtime_error("solve.mjs --serve: " + std::string(e.what()));
+    }
+  }
+  if (answer.status != "ok") throw std::runtime_error("solve.mjs: " + answer.status + ": " + tail(answer.bytes));
   bodies_ = scene.bodies.size();
   steps_ = static_cast<std::size_t>(scene.stepCount) + 1;
   const std::size_t expected = steps_ * bodies_ * kValuesPerBody * sizeof(double);
-  if (result.output.size() != expected)
-    throw std::runtime_error("solve.mjs printed " + std::to_string(result.output.size()) + " bytes, not " +
+  if (answer.bytes.size() != expected)
+    throw std::runtime_error("solve.mjs sent " + std::to_string(answer.bytes.size()) + " bytes, not " +
                              std::to_string(expected));
   values_.resize(expected / sizeof(double));
-  std::memcpy(values_.data(), result.output.data(), expected);  // little-endian float64, as x86-64 and WebAssembly
+  std::memcpy(values_.data(), answer.bytes.data(), expected);  // little-endian float64, as x86-64 and WebAssembly
 }
 
 std::vector<BodyState> JoltEngine::state() const {
@@ -128,6 +156,22 @@ std::string joltUnsupported(const Scene& scene) {
   if (mixesParticlesWithStatics(scene))
     return "particles and spheres with static objects: the adapter moves the statics back for particles only";
   return "";
+}
+
+void startJoltServer(std::size_t slot) {
+  std::unique_ptr<ServerProcess>& server = servers().slots[slot];
+  if (!server) server = std::make_unique<ServerProcess>();
+  if (!server->usable()) startServer(*server);
+}
+
+void useJoltServer(std::size_t slot) {
+  const auto it = servers().slots.find(slot);
+  servers().used = it == servers().slots.end() ? nullptr : it->second.get();
+}
+
+void stopJoltServer(std::size_t slot) {
+  const auto it = servers().slots.find(slot);
+  if (it != servers().slots.end()) it->second->stop();
 }
 
 std::unique_ptr<pba::Engine> makeJoltEngine(EngineProfile profile, std::string name) {

@@ -3,8 +3,10 @@
 //   node adapters/jolt/solve.mjs [--profile textbook|defaults] [--format csv|binary] [scene.json]
 // reads the scene's JSON (the file, or standard input), runs it with Jolt and prints the trajectory: verify's CSV
 // (docs/verify.md, "The CSV"), or with --format binary the states as little-endian float64, 8 per body per step
-// (x, y, z, vx, vy, vz, angle, omega), which the C++ adapter (jolt_engine.cpp) reads. Exit 3: a scene Jolt cannot
-// express (the reason on standard error), 4: bad arguments.
+// (x, y, z, vx, vy, vz, angle, omega). Exit 3: a scene Jolt cannot express (the reason on standard error), 4: bad
+// arguments.
+//   node adapters/jolt/solve.mjs --serve
+// answers requests for scene after scene in one process (serve() below), as the C++ adapter (jolt_engine.cpp) asks.
 import { readFileSync, writeSync } from "node:fs";
 import initJolt from "jolt-physics/wasm";  // the .wasm file beside it: no 2 MB of base64 to parse
 
@@ -14,10 +16,11 @@ const kParticleRadius = 1e-3;
 const LAYER_STATIC = 0, LAYER_MOVING = 1, LAYER_PARTICLE = 2;
 
 function parseArguments(argv) {
-  const options = { profile: "textbook", format: "csv", file: null };
+  const options = { profile: "textbook", format: "csv", file: null, serve: false };
   for (let i = 0; i < argv.length; ++i) {
     const a = argv[i];
     if (a === "--profile" || a === "--format") options[a.slice(2)] = argv[++i];
+    else if (a === "--serve") options.serve = true;
     else if (a.startsWith("--")) fail(4, `unknown option ${a}`);
     else options.file = a;
   }
@@ -60,7 +63,9 @@ function makeWorld(Jolt, bodyCount) {
   settings.mObjectLayerPairFilter = pairs;
   settings.mBroadPhaseLayerInterface = broad;
   settings.mObjectVsBroadPhaseLayerFilter = new Jolt.ObjectVsBroadPhaseLayerFilterTable(broad, 2, pairs, 3);
-  return new Jolt.JoltInterface(settings);
+  const jolt = new Jolt.JoltInterface(settings);  // it owns the three tables from here on
+  Jolt.destroy(settings);
+  return jolt;
 }
 
 // The textbook profile: Jolt set up as the course's scene (docs/profiles.md, "jolt"); defaults: as Jolt ships.
@@ -125,6 +130,7 @@ function addBody(Jolt, bodies, b, scene, textbook, restitution) {
   }
   const body = bodies.CreateBody(creation);
   bodies.AddBody(body.GetID(), Jolt.EActivation_Activate);
+  Jolt.destroy(creation);  // the body keeps its own reference to the shape
   return body;
 }
 
@@ -134,7 +140,9 @@ function addStatic(Jolt, bodies, shape, index, restitution, textbook, at) {
   creation.mUserData = index;
   if (textbook) creation.mFriction = 0;
   else creation.mRestitution = restitution;
-  return bodies.CreateAndAddBody(creation, Jolt.EActivation_DontActivate);
+  const id = bodies.CreateAndAddBody(creation, Jolt.EActivation_DontActivate);
+  Jolt.destroy(creation);
+  return id;
 }
 
 const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -201,6 +209,7 @@ function listenForContacts(Jolt, system, scene) {
   listener.OnContactRemoved = () => {};
   listener.OnContactValidate = () => Jolt.ValidateResult_AcceptAllContactsForThisBodyPair;
   system.SetContactListener(listener);
+  return listener;
 }
 
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
@@ -228,15 +237,21 @@ function addForces(Jolt, bodies, ids, scene, states, t, textbook, index) {
   }
   scene.bodies.forEach((b, i) => {
     if (textbook && b.damping > 0) push(i, states[i].v, -b.damping);  // F7
-    if (force[i].some((c) => c !== 0)) bodies.AddForce(ids[i], new Jolt.Vec3(...force[i]), Jolt.EActivation_Activate);
+    if (force[i].some((c) => c !== 0)) {
+      const f = new Jolt.Vec3(...force[i]);
+      bodies.AddForce(ids[i], f, Jolt.EActivation_Activate);
+      Jolt.destroy(f);  // a server runs scene after scene: nothing made each step is left on the heap
+    }
     for (const pf of b.point_forces ?? []) {
       if (!(t < pf.until)) continue;
       const c = Math.cos(states[i].angle), s = Math.sin(states[i].angle);
       const turn = ([x, y]) => [c * x - s * y, s * x + c * y];
       const f = pf.frame === "body" ? turn(pf.force) : pf.force;
       const r = turn(pf.point), g = states[i].x;
-      bodies.AddForce(ids[i], new Jolt.Vec3(f[0], f[1], 0), new Jolt.RVec3(g[0] + r[0], g[1] + r[1], g[2]),
-                      Jolt.EActivation_Activate);
+      const force3 = new Jolt.Vec3(f[0], f[1], 0), at = new Jolt.RVec3(g[0] + r[0], g[1] + r[1], g[2]);
+      bodies.AddForce(ids[i], force3, at, Jolt.EActivation_Activate);
+      Jolt.destroy(force3);
+      Jolt.destroy(at);
     }
   });
 }
@@ -269,7 +284,8 @@ function makeWriter(format, scene) {
           at += 8;
         }
       },
-      end() { writeAll(new Uint8Array(values.buffer)); },
+      bytes() { return new Uint8Array(values.buffer); },
+      end() { writeAll(this.bytes()); },
     };
   }
   const lines = ["t,body,x,y,z,vx,vy,vz,angle,omega"];
@@ -291,17 +307,23 @@ function writeAll(bytes) {
   }
 }
 
-async function main() {
-  const options = parseArguments(process.argv.slice(2));
-  const scene = JSON.parse(readFileSync(options.file ?? 0, "utf8"));
+// Runs `scene` with Jolt and gives every state to `writer` (makeWriter). Throws a SolveError for a scene Jolt
+// cannot express. Every object made on Jolt's heap for it is destroyed before it returns, so that a server
+// (--serve) runs any number of scenes in one WebAssembly instance.
+class SolveError extends Error {
+  constructor(code, message) { super(message); this.code = code; }
+}
+
+function solve(Jolt, scene, profile, writer) {
   const why = unsupported(scene);
-  if (why) fail(3, why);
-  const textbook = options.profile === "textbook";
-  const Jolt = await initJolt();
+  if (why) throw new SolveError(3, why);
+  const textbook = profile === "textbook";
   const jolt = makeWorld(Jolt, scene.bodies.length);
   const system = jolt.GetPhysicsSystem(), bodies = system.GetBodyInterface();
   configure(Jolt, system, textbook);
-  system.SetGravity(new Jolt.Vec3(...scene.gravity));
+  const gravity = new Jolt.Vec3(...scene.gravity);
+  system.SetGravity(gravity);
+  Jolt.destroy(gravity);
   const defaultsE = scene.default_material.restitution;
   const joltBodies = scene.bodies.map((b) => {
     const first = scene.contacts.find((c) => c.body === b.name || c.other === b.name);
@@ -309,9 +331,8 @@ async function main() {
   });
   const ids = joltBodies.map((b) => b.GetID());
   addStatics(Jolt, bodies, scene, textbook, 0);
-  if (textbook) listenForContacts(Jolt, system, scene);
+  const listener = textbook ? listenForContacts(Jolt, system, scene) : null;
   system.OptimizeBroadPhase();
-  const writer = makeWriter(options.format, scene);
   const index = new Map(scene.bodies.map((b) => [b.name, b.index]));
   const forced = scene.springs.length > 0 || scene.attractions.length > 0 ||
                  scene.bodies.some((b) => (textbook && b.damping > 0) || (b.point_forces ?? []).length > 0);
@@ -323,7 +344,71 @@ async function main() {
     states = readStates(joltBodies, states, scene.dt);
     writer.row(k, states);
   }
+  Jolt.destroy(jolt);  // the physics system with its bodies, and the layer tables it was given
+  if (listener) Jolt.destroy(listener);
+}
+
+// One scene from the command line, its trajectory on standard output.
+async function solveOnce(options) {
+  const scene = JSON.parse(readFileSync(options.file ?? 0, "utf8"));
+  if (unsupported(scene)) fail(3, unsupported(scene));
+  const Jolt = await initJolt();
+  const writer = makeWriter(options.format, scene);
+  solve(Jolt, scene, options.profile, writer);
   writer.end();
 }
 
-await main();
+// --serve: one WebAssembly instance for many scenes, so that node's start, the module's load and V8's warm-up are
+// paid once (adapters/jolt/jolt_server.cpp is the other side). A request on standard input is the line
+// "<profile> <n>\n" and n bytes of scene JSON; the answer on standard output is "ok <n>\n" and the n bytes of the
+// binary trajectory, or "unsupported <n>\n" or "error <n>\n" and n bytes of message. After an error, or once
+// Jolt's heap has grown kRetireBytes past its size after the first scene, it answers "... retiring" on the line
+// and exits: the next request goes to a new server.
+const kRetireBytes = 256 * 1024 * 1024;
+
+async function serve() {
+  const Jolt = await initJolt();
+  const heapUsed = () => Jolt.JoltInterface.prototype.sGetTotalMemory() - Jolt.JoltInterface.prototype.sGetFreeMemory();
+  let firstUsed = null;
+  let pending = Buffer.alloc(0);
+  const answer = (status, bytes, retiring) => {
+    writeAll(Buffer.from(`${status} ${bytes.length}${retiring ? " retiring" : ""}\n`, "ascii"));
+    writeAll(bytes);
+    if (retiring) process.exit(0);
+  };
+  const handle = (profile, json) => {
+    let scene;
+    try {
+      scene = JSON.parse(json);
+      if (!["textbook", "defaults"].includes(profile)) throw new SolveError(4, `unknown profile '${profile}'`);
+      const why = unsupported(scene);
+      if (why) return answer("unsupported", Buffer.from(why), false);
+      const writer = makeWriter("binary", scene);
+      solve(Jolt, scene, profile, writer);
+      firstUsed ??= heapUsed();
+      answer("ok", writer.bytes(), heapUsed() - firstUsed > kRetireBytes);
+    } catch (e) {
+      answer("error", Buffer.from(String(e?.stack ?? e)), true);  // Jolt's instance may be broken: start anew
+    }
+  };
+  process.stdin.on("data", (chunk) => {
+    pending = pending.length ? Buffer.concat([pending, chunk]) : chunk;
+    for (;;) {
+      const eol = pending.indexOf(10);
+      if (eol < 0) return;
+      const [profile, size, extra] = pending.subarray(0, eol).toString("ascii").split(" ");
+      const length = Number(size);
+      if (extra !== undefined || !Number.isSafeInteger(length) || length < 0)
+        return answer("error", Buffer.from(`bad request line '${pending.subarray(0, eol)}'`), true);
+      if (pending.length < eol + 1 + length) return;
+      const json = pending.subarray(eol + 1, eol + 1 + length).toString("utf8");
+      pending = pending.subarray(eol + 1 + length);
+      handle(profile, json);
+    }
+  });
+  process.stdin.on("end", () => process.exit(0));
+}
+
+const options = parseArguments(process.argv.slice(2));
+if (options.serve) await serve();
+else await solveOnce(options);

@@ -99,8 +99,9 @@ ProfileInfo adapter(std::string name, ProfileKind kind, unsigned uses, AdapterFa
   if (factory) make = [factory, setup](const std::string& n) { return factory(setup, n); };
   if (const WallFactory walls = factory ? boxWallFactoryOf(factory) : nullptr)
     makeWithBoxWalls = [walls, setup](const std::string& n) { return walls(setup, n, adapters::WallShape::Boxes); };
-  return {std::move(name),       kind, uses, std::nullopt, std::move(make), std::move(makeWithBoxWalls),
-          std::move(description)};
+  const bool keepsAServer = factory != nullptr && factory == kJolt;  // node, solve.mjs --serve
+  return {std::move(name),        kind,        uses, std::nullopt, std::move(make), std::move(makeWithBoxWalls),
+          std::move(description), keepsAServer};
 }
 
 // A model of `crosscheck verify`: `base`'s integrator with a classic mistake.

@@ -46,6 +46,7 @@ struct ProfileInfo {
   EngineFactory makeWithBoxWalls;   ///< the same engine with the scene's planes built as static boxes (the bench's
                                     ///< wall variant, adapters::WallShape); empty where the engine has none
   std::string description;          ///< what the profile is, and for -defaults why it departs from the textbook
+  bool keepsAServer = false;        ///< its engine runs in a process kept between runs (engine_servers.h)
 
   bool informational() const { return kind == ProfileKind::Informational; }
   bool reportColumn() const { return kind != ProfileKind::HintModel && kind != ProfileKind::ReadingModel; }

@@ -22,6 +22,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "crosscheck/profiles/engine_servers.h"
 #include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/scene/loader_fields.h"
 #include "crosscheck/workers/result_message.h"
@@ -73,6 +74,7 @@ struct Worker {
   RunInProgress* page = nullptr;
   std::size_t index = 0;
   std::optional<RunKey> ahead;  ///< set: it makes this run of case `index` ahead of the case, not the case
+  std::size_t slot = 0;         ///< which of the run's `jobs` places it holds (EngineServerSlots)
 };
 
 /// A scene split across workers: its engine runs are made first, each in its own worker, then the case itself, in a
@@ -199,11 +201,21 @@ void becomeWorker(pid_t parent, const StopSignalsBlocked& blocked) {
   sigprocmask(SIG_SETMASK, &blocked.old, nullptr);
 }
 
-/// Forks the worker of case `index`, told the runs of that case that crashed before; the parent keeps the read end
-/// of its pipe and the page where the worker notes its run.
+/// The lowest slot no running worker holds.
+std::size_t freeSlot(const Workers& workers) {
+  std::size_t slot = 0;
+  while (std::any_of(workers.list.begin(), workers.list.end(), [&](const Worker& w) { return w.slot == slot; })) ++slot;
+  return slot;
+}
+
+/// Forks the worker of case `index`, told the runs of that case that crashed before, into the lowest free slot; the
+/// parent keeps the read end of its pipe and the page where the worker notes its run.
 Worker spawn(std::size_t index, const std::optional<RunKey>& ahead, const std::vector<SceneFile>& files,
              const std::vector<std::string>& engines, const std::map<RunKey, std::string>& crashed,
-             PreloadedRuns& preloaded, const Workers& workers, const StopSignalsBlocked& blocked) {
+             PreloadedRuns& preloaded, const Workers& workers, EngineServerSlots& servers,
+             const StopSignalsBlocked& blocked) {
+  const std::size_t slot = freeSlot(workers);
+  servers.beforeFork(slot);
   std::fflush(nullptr);  // what the parent has buffered must not be written twice
   RunInProgress* page = mapRunInProgress();
   int p[2];
@@ -221,6 +233,7 @@ Worker spawn(std::size_t index, const std::optional<RunKey>& ahead, const std::v
   }
   if (pid == 0) {
     becomeWorker(parent, blocked);
+    servers.inWorker(slot);
     ::close(p[0]);
     for (const Worker& w : workers.list) ::close(w.fd);
     if (ahead) runAheadMain(files[index], *ahead, p[1]);
@@ -237,6 +250,7 @@ Worker spawn(std::size_t index, const std::optional<RunKey>& ahead, const std::v
   w.page = page;
   w.index = index;
   w.ahead = ahead;
+  w.slot = slot;
   return w;
 }
 
@@ -276,6 +290,7 @@ std::string crashMessage(int signal, int step) {
 struct Taken {
   std::optional<SceneResult> result;
   bool internalError = false;
+  bool exitedZero = false;  ///< the worker exited 0 (otherwise what it left in its slot's servers is suspect)
 };
 
 /// Takes the case of a worker whose pipe is readable: reads its message to the end of the pipe, decodes it,
@@ -298,14 +313,16 @@ Taken takeCase(const Worker& w, const std::vector<SceneFile>& files, const std::
   } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     why = "exited with status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1);
   } else if (result) {
-    return {std::move(result), !crashed.empty()};
+    return {std::move(result), !crashed.empty(), true};
   }
-  return {internalErrorResult(files[w.index], engines, "internal error: the worker running this scene " + why), true};
+  return {internalErrorResult(files[w.index], engines, "internal error: the worker running this scene " + why), true,
+          WIFEXITED(status) && WEXITSTATUS(status) == 0};
 }
 
-/// Takes the run of a worker making a run ahead: read to the end of its pipe, then reaped. Nothing when it crashed,
-/// failed or sent bytes that do not decode: the case will make that run itself.
-std::optional<Trajectory> takeRunAhead(const Worker& w, const StopSignalsBlocked& blocked, const RunOptions& opt) {
+/// Takes the run of a worker making a run ahead: read to the end of its pipe, then reaped (`exitedZero` says how it
+/// ended). Nothing when it crashed, failed or sent bytes that do not decode: the case will make that run itself.
+std::optional<Trajectory> takeRunAhead(const Worker& w, const StopSignalsBlocked& blocked, const RunOptions& opt,
+                                       bool& exitedZero) {
   std::vector<pollfd> fds;
   const ByteSource pipe = pipeOf(w, fds, blocked, opt);
   std::optional<Trajectory> run;
@@ -320,7 +337,8 @@ std::optional<Trajectory> takeRunAhead(const Worker& w, const StopSignalsBlocked
   while (::waitpid(w.pid, &status, 0) < 0) {
     if (errno != EINTR) throw systemError("waitpid");
   }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
+  exitedZero = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  if (!exitedZero) return std::nullopt;
   return run;
 }
 
@@ -426,7 +444,8 @@ struct Cases {
 std::vector<SceneResult> runWorkers(const std::vector<SceneFile>& files, const std::vector<std::string>& engines,
                                     const RunOptions& opt, RunOutcome& out) {
   const std::size_t jobs = static_cast<std::size_t>(std::max(opt.jobs, 1));
-  const StopSignalsBlocked blocked;  // declared before the workers: they are reaped with the signals still blocked
+  const StopSignalsBlocked blocked;    // declared before the workers: they are reaped with the signals still blocked
+  EngineServerSlots servers(engines);  // before the workers: each is killed before its slot's servers are stopped
   Workers workers;
   Cases cases(files, engines, jobs);
   std::vector<pollfd> fds;
@@ -438,7 +457,7 @@ std::vector<SceneResult> runWorkers(const std::vector<SceneFile>& files, const s
         if (!job) break;
         const std::size_t i = job->index;
         workers.list.push_back(
-            spawn(i, job->ahead, files, engines, cases.crashed[i], cases.preloaded[i], workers, blocked));
+            spawn(i, job->ahead, files, engines, cases.crashed[i], cases.preloaded[i], workers, servers, blocked));
       }
       if (workers.list.empty()) throw std::logic_error("runCases: cases left, none runnable and no worker running");
       fds.clear();
@@ -449,8 +468,9 @@ std::vector<SceneResult> runWorkers(const std::vector<SceneFile>& files, const s
         const Worker w = workers.list[i];
         std::optional<Trajectory> run;
         Taken taken;
-        if (w.ahead) run = takeRunAhead(w, blocked, opt);
+        if (w.ahead) run = takeRunAhead(w, blocked, opt, taken.exitedZero);
         else taken = takeCase(w, files, engines, blocked, opt, cases.crashed[w.index]);
+        if (!taken.exitedZero) servers.afterFailure(w.slot);
         ::close(w.fd);
         unmap(w.page);
         workers.list.erase(workers.list.begin() + static_cast<std::ptrdiff_t>(i));

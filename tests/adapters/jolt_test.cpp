@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "adapters/jolt/jolt_engine.h"
+#include "adapters/jolt/node_process.h"
 #include "tests/adapters/adapter_scenes.h"
 
 namespace {
@@ -236,6 +237,82 @@ TEST(JoltEngine, RefusesPolygonsAndParticlesMixedWithSpheresOnStatics) {
   Scene mixed = dropScene(0.5, kH);
   mixed.bodies.push_back(ball("dot", 0.0, Vec3(3.0, 5.0, 0.0)));
   expectRefused(*engine, mixed, "particles and spheres");
+}
+
+/// Every state of every body of a run of `s`.
+std::vector<BodyState> allStates(pba::Engine& engine, const Scene& s) {
+  engine.load(s);
+  std::vector<BodyState> out = engine.state();
+  for (int k = 0; k < s.stepCount; ++k) {
+    engine.step();
+    for (const BodyState& b : engine.state()) out.push_back(b);
+  }
+  return out;
+}
+
+void expectSameStates(const std::vector<BodyState>& a, const std::vector<BodyState>& b, const char* what) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    ASSERT_EQ(a[k].position, b[k].position) << what << ", state " << k;
+    ASSERT_EQ(a[k].velocity, b[k].velocity) << what << ", state " << k;
+    ASSERT_EQ(a[k].angle, b[k].angle) << what << ", state " << k;
+  }
+}
+
+// One server runs scene after scene in one WebAssembly instance: a scene run in a fresh server, in the same server
+// after other scenes (both profiles), and in another server after that one was stopped (a parent stops a slot's
+// server when its worker died) gives the same states bit for bit.
+TEST(JoltServer, AServerUsedBeforeGivesTheStatesOfAFreshOne) {
+  constexpr std::size_t kSlot = 7;
+  pba::adapters::startJoltServer(kSlot);
+  pba::adapters::useJoltServer(kSlot);
+  const Scene scene = headOnScene(2.0, 0.8);
+  const std::vector<BodyState> fresh = allStates(*textbook(), scene);
+  allStates(*defaults(), dropScene(0.5, kH));
+  allStates(*textbook(), tiltedBoxDropScene(kH));
+  expectSameStates(fresh, allStates(*textbook(), scene), "after other scenes in the same server");
+  pba::adapters::stopJoltServer(kSlot);  // the next run goes to this process's own server
+  expectSameStates(fresh, allStates(*textbook(), scene), "in a new server after the slot's was stopped");
+  pba::adapters::useJoltServer(kSlot + 1);  // no such slot: this process's own server from here on
+}
+
+// The answers a ServerProcess takes, and those it refuses (a server that is not one fails its run, with its message).
+TEST(JoltServer, ReadsAnAnswerAndRefusesWhatIsNotOne) {
+  using pba::adapters::ServerProcess;
+  const auto shell = [](const std::string& script) { return std::vector<std::string>{"/bin/sh", "-c", script}; };
+  ServerProcess server;
+  server.start(shell("read line; printf 'ok 3\\nabcunsupported 2 retiring\\nno'; exec sleep 5"));
+  pba::adapters::ServerAnswer a = server.ask("textbook 0", "");
+  EXPECT_EQ(a.status, "ok");
+  EXPECT_EQ(a.bytes, "abc");
+  EXPECT_FALSE(a.retiring);
+  a = server.ask("textbook 0", "");
+  EXPECT_EQ(a.status, "unsupported");
+  EXPECT_EQ(a.bytes, "no");
+  EXPECT_TRUE(a.retiring);
+  EXPECT_FALSE(server.usable());  // it said it exits: stopped here
+  const auto failure = [&](const std::string& script) {
+    server.start(shell("read line; " + script));  // it answers the request (it has not exited before it)
+    try {
+      server.ask("textbook 0", "");
+    } catch (const std::runtime_error& e) {
+      EXPECT_FALSE(server.usable());
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(failure("echo nonsense"), "the server answered 'nonsense', not '<status> <n>'");
+  EXPECT_EQ(failure("echo 'ok 2 later'"), "the server answered 'ok 2 later', not '<status> <n>'");
+  EXPECT_EQ(failure("echo oops >&2; exit 3"), "the server exited before it answered: oops\n");
+  EXPECT_EQ(failure("printf 'ok 10\\nabc'"), "the server exited before it answered");
+  server.start(shell("echo gone >&2"));
+  while (server.usable()) {}  // until it has exited
+  try {
+    server.ask("textbook 0", "");
+    ADD_FAILURE() << "a server that exited answered";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "the server is not running: gone\n");
+  }
 }
 
 }  // namespace

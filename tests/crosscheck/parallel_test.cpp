@@ -29,6 +29,7 @@
 #include <nlohmann/json.hpp>
 
 #include "crosscheck/metrics/metrics.h"
+#include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/report/report_folder.h"
 #include "crosscheck/scene/suite.h"
 #include "crosscheck/workers/parallel.h"
@@ -628,14 +629,40 @@ TEST(Parallel, WorkersDieWithTheMainProcess) {
     workers = childrenOf(pid);
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the workers are in their scenes' runs
+  workers = childrenOf(pid);  // the two workers, and the engines' servers of their slots where there are (Jolt's)
   ASSERT_EQ(::kill(pid, SIGKILL), 0);
   int status = 0;
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
-  EXPECT_EQ(workers.size(), 2u) << "workers seen";
+  EXPECT_GE(workers.size(), 2u) << "workers seen";
   std::this_thread::sleep_for(std::chrono::seconds(2));
   for (const auto& [worker, state] : workers) {
     EXPECT_FALSE(running(worker)) << "worker " << worker << " is still running 2 s after its parent was killed";
     if (running(worker)) ::kill(worker, SIGKILL);  // not left to burn the CPU for the rest of the tests
+  }
+}
+
+// Oracle: an engine's server busy with a long run (Jolt's, box_settle: seconds of node) dies with the main process
+// too: after kill -9 of the main process, none of its children or theirs is alive 2 s later.
+TEST(Parallel, EngineServersDieWithTheMainProcess) {
+  std::string served;
+  for (const ProfileInfo& p : profileTable())
+    if (p.keepsAServer && p.make && served.empty()) served = p.name;
+  if (served.empty()) GTEST_SKIP() << "no engine with a server was built";
+  const fs::path d = freshDir("parallel_kill9_servers");
+  const pid_t pid = startRun(d, {"run", "box_settle", "--engine", served, "--out", (d / "rep").string(), "-j", "2"});
+  ASSERT_GT(pid, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // its runs ahead have started, the server's too
+  std::map<pid_t, char> family = childrenOf(pid);
+  for (const auto& [child, state] : childrenOf(pid))
+    for (const auto& grandchild : childrenOf(child)) family.insert(grandchild);
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  EXPECT_GE(family.size(), 2u) << "a worker and a server seen";
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  for (const auto& [process, state] : family) {
+    EXPECT_FALSE(running(process)) << "process " << process << " is still running 2 s after the main one was killed";
+    if (running(process)) ::kill(process, SIGKILL);
   }
 }
 
