@@ -2,6 +2,8 @@
 // F5: the simulation loop of the course, for particles and spheres against static colliders and each other.
 #include "core/engine/core_engine.h"
 
+#include <cstring>
+#include <map>
 #include <stdexcept>
 
 #include "core/collision/point_plane.h"
@@ -50,17 +52,15 @@ void CoreEngine::load(const Scene& scene) {
   const std::size_t n = scene.bodies.size();
   bodies_.clear();
   radius_.clear();
-  staticRestitution_.clear();
+  bodies_.reserve(n);  // exactly n: no growth, no copy left behind
+  radius_.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Body& b = scene.bodies[i];
     PBA_ASSERT(b.mass > 0.0);
     bodies_.push_back({b.position, b.velocity, 1.0 / b.mass});
     radius_.push_back(b.radius);
-    for (const Plane& p : scene.planes) staticRestitution_.push_back(scene.material(b.name, p.name).restitution);
-    for (const StaticSphere& s : scene.staticSpheres)
-      staticRestitution_.push_back(scene.material(b.name, s.name).restitution);
-    for (const Triangle& t : scene.triangles) staticRestitution_.push_back(scene.material(b.name, t.name).restitution);
   }
+  loadStaticRestitution(scene);
   explicitPairs_.clear();
   for (const Material& m : scene.materials) {  // only body–body entries; the rest is the default
     std::int64_t a = -1, b = -1;
@@ -76,7 +76,30 @@ void CoreEngine::load(const Scene& scene) {
   for (const Triangle& t : scene.triangles) triangleNormals_.push_back(t.normal());
   forceField_.load(scene_, variant_.formulas);
   broadPhase_ = makeBroadPhase(settings_.broadPhase);
-  previousPositions_.resize(n);
+  std::vector<Vec3>().swap(previousPositions_);  // only the triangle test reads them
+  if (!scene.triangles.empty()) previousPositions_.resize(n);
+}
+
+// Each body's ε against every static collider, as an index into rows of distinct values: most scenes give all bodies
+// one row, so this holds 4 bytes per body rather than 8 per body and collider.
+void CoreEngine::loadStaticRestitution(const Scene& scene) {
+  const std::size_t statics = scene.planes.size() + scene.staticSpheres.size() + scene.triangles.size();
+  staticRestitution_.clear();
+  staticRow_.assign(scene.bodies.size(), 0);
+  std::map<std::vector<std::uint64_t>, std::uint32_t> rowOf;  // a row by its values' bits (exact, NaN-safe order)
+  std::vector<double> row(statics);
+  std::vector<std::uint64_t> bits(statics);
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+    const std::string& body = scene.bodies[i].name;
+    std::size_t k = 0;
+    for (const Plane& p : scene.planes) row[k++] = scene.material(body, p.name).restitution;
+    for (const StaticSphere& s : scene.staticSpheres) row[k++] = scene.material(body, s.name).restitution;
+    for (const Triangle& t : scene.triangles) row[k++] = scene.material(body, t.name).restitution;
+    for (k = 0; k < statics; ++k) std::memcpy(&bits[k], &row[k], sizeof(double));
+    const auto [it, added] = rowOf.try_emplace(bits, static_cast<std::uint32_t>(rowOf.size()));
+    if (added) staticRestitution_.insert(staticRestitution_.end(), row.begin(), row.end());
+    staticRow_[i] = it->second;
+  }
 }
 
 // F5, one line per phase. The course's loop reads: t += dt; resolve collisions; compute F/m; integrate; display.
@@ -93,6 +116,7 @@ void CoreEngine::step() {
 }
 
 void CoreEngine::rememberPositions() {
+  if (previousPositions_.empty()) return;  // no triangles
   for (std::size_t i = 0; i < bodies_.size(); ++i) previousPositions_[i] = bodies_[i].position;
 }
 
@@ -181,7 +205,7 @@ void CoreEngine::respondStatic(std::size_t i, const Vec3& normal, double s, doub
 void CoreEngine::resolveStaticContacts() {
   const std::size_t statics = scene_.planes.size() + scene_.staticSpheres.size() + scene_.triangles.size();
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
-    const double* e = statics ? &staticRestitution_[i * statics] : nullptr;
+    const double* e = statics ? &staticRestitution_[std::size_t{staticRow_[i]} * statics] : nullptr;
     for (const Plane& pl : scene_.planes) {
       // F10: behind the plane at t+dt. A body pushed behind by a pair correction (F15) counts too.
       const double s = signedDistance(bodies_[i].position, pl.point, pl.normal, staticRadius(i));

@@ -31,7 +31,8 @@ class CoreEngine final : public Engine {
   std::string settings() const override;
 
  private:
-  void rememberPositions();      // x(t) into previousPositions_
+  void loadStaticRestitution(const Scene& scene);  // staticRestitution_ and staticRow_ from the materials
+  void rememberPositions();                        // x(t) into previousPositions_ (scenes with triangles)
   bool usesStageForces() const;  // midpoint and RK4 evaluate F6–F9 at their stages, not once per step
   void computeForces();          // F6–F9 on the state at t into forces_ (Euler schemes)
   void integrate();              // F4, semi-implicit, midpoint or RK4
@@ -53,9 +54,10 @@ class CoreEngine final : public Engine {
   ForceField forceField_;                  // F6–F9 on a whole state
   std::vector<Vec3> forces_;               // per step, the forces at the start of the step (Euler schemes)
   RungeKuttaScratch scratch_;              // stages of the midpoint and RK4 steps
-  std::vector<Vec3> previousPositions_;    // positions at t, for the triangle crossing test (F10)
+  std::vector<Vec3> previousPositions_;    // positions at t, for the triangle crossing test (F10); empty without
   std::vector<Vec3> triangleNormals_;      // unit normals of scene_.triangles, from load()
-  std::vector<double> staticRestitution_;  // [body * statics + k]: planes, then spheres, then triangles
+  std::vector<double> staticRestitution_;  // [row * statics + k]: planes, then spheres, then triangles; distinct rows
+  std::vector<std::uint32_t> staticRow_;   // per body: its row of staticRestitution_
   std::unordered_map<std::uint64_t, double> explicitPairs_;  // body–body ε given in the scene
   std::unique_ptr<BroadPhase> broadPhase_;
   std::vector<double> sx_, sy_, sz_;  // broad-phase input (structure of arrays)
