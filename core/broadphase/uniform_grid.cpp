@@ -37,9 +37,14 @@ struct RadiusBins {
 };
 
 // `found` (each pair i < j) into `pairs` sorted by (i, j), the order of sortPairs: a counting sort by i, then each
-// i's pairs by j in place, so no second buffer of pairs is held (`ends`: n + 1 entries, kept by the caller).
-void sortByBody(const std::vector<BodyPair>& found, std::size_t n, std::vector<std::size_t>& ends,
+// i's pairs by j in place (`ends`: n + 1 entries, kept by the caller). The counts are 32-bit; over 2³² − 1 pairs, a
+// comparison sort gives the same order.
+void sortByBody(const std::vector<BodyPair>& found, std::size_t n, std::vector<std::uint32_t>& ends,
                 std::vector<BodyPair>& pairs) {
+  if (found.size() > std::numeric_limits<std::uint32_t>::max()) {
+    pairs = found;
+    return std::sort(pairs.begin(), pairs.end());
+  }
   ends.assign(n + 1, 0);
   for (const BodyPair& p : found) ++ends[static_cast<std::size_t>(p.first) + 1];
   for (std::size_t i = 1; i <= n; ++i) ends[i] += ends[i - 1];
@@ -112,9 +117,11 @@ void UniformGrid::findPairs(const double* x, const double* y, const double* z, c
                             double margin, std::vector<BodyPair>& pairs) {
   PBA_ASSERT(std::isfinite(margin) && margin >= 0.0);
   PBA_ASSERT(n <= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()));
-  if (!keptPairsHold(x, y, z, r, n, margin) && !keepPairs(x, y, z, r, n, margin))
-    return search(x, y, z, r, n, margin, pairs);
+  // Without kept pairs (skin_ = 0), keptPairs_ holds nothing to keep: its buffer is the search's scratch.
+  if (!keptPairsHold(x, y, z, r, n, margin) && !keepPairs(x, y, z, r, n, margin, pairs))
+    return search(x, y, z, r, n, margin, keptPairs_, pairs);
   pairs.clear();
+  pairs.reserve(keptPairs_.size());       // a subset of them: it never grows while filling, so no copy is left behind
   for (const BodyPair& p : keptPairs_) {  // F29's exact test, with the operands a fresh search uses
     const auto i = static_cast<std::size_t>(p.first), j = static_cast<std::size_t>(p.second);
     if (withinReach(x[i] - x[j], y[i] - y[j], z[i] - z[j], r[i], r[j], margin)) pairs.push_back(p);
@@ -138,7 +145,7 @@ bool UniformGrid::keptPairsHold(const double* x, const double* y, const double* 
 }
 
 bool UniformGrid::keepPairs(const double* x, const double* y, const double* z, const double* r, std::size_t n,
-                            double margin) {
+                            double margin, std::vector<BodyPair>& scratch) {
   skin_ = 0.0;
   double rSum = 0.0, far = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
@@ -149,7 +156,7 @@ bool UniformGrid::keepPairs(const double* x, const double* y, const double* z, c
   const double skin = n > 0 ? kSkinShare * rSum / static_cast<double>(n) : 0.0;
   // The skin must dwarf the rounding of the distances (far · 2⁻⁵³), so that the move bound decides, not rounding.
   if (!(skin > kSkinOverRounding * far * std::numeric_limits<double>::epsilon()) || n < 2) return false;
-  search(x, y, z, r, n, margin + skin, keptPairs_);  // every body finite: each is in slots_ or large_
+  search(x, y, z, r, n, margin + skin, scratch, keptPairs_);  // every body finite: each is in slots_ or large_
   keptLarge_.clear();
   for (const std::int32_t i : large_) keptLarge_.push_back({x[i], y[i], z[i], r[i]});
   keptMargin_ = margin;
@@ -157,8 +164,11 @@ bool UniformGrid::keepPairs(const double* x, const double* y, const double* z, c
   return true;
 }
 
+// The pairs are found into the buffer of `scratch` (held in found_ meanwhile), whose contents the caller no longer
+// needs, so that the grid keeps no list of pairs of its own for this.
 void UniformGrid::search(const double* x, const double* y, const double* z, const double* r, std::size_t n,
-                         double margin, std::vector<BodyPair>& pairs) {
+                         double margin, std::vector<BodyPair>& scratch, std::vector<BodyPair>& pairs) {
+  found_.swap(scratch);
   found_.clear();
   const Bounds b = measure(x, y, z, r, n);
   const double rCut = chooseRadiusCut(r, n, b, margin);
@@ -167,7 +177,8 @@ void UniformGrid::search(const double* x, const double* y, const double* z, cons
   scanCells(margin);
   queryLarge(x, y, z, r, rCut, margin);
   testListAgainstAll(x, y, z, r, n, margin, outliers_, found_);
-  sortByBody(found_, n, counts_, pairs);
+  sortByBody(found_, n, ends_, pairs);
+  found_.swap(scratch);
 }
 
 UniformGrid::Bounds UniformGrid::measure(const double* x, const double* y, const double* z, const double* r,
@@ -296,7 +307,8 @@ std::size_t UniformGrid::testRanges(std::uint32_t k, const std::uint32_t* begin,
                                     double margin, std::size_t count) {
   std::size_t need = count;
   for (int q = 0; q < 5; ++q) need += end[q] - begin[q];
-  if (need > found_.size()) found_.resize(std::max(need, 2 * found_.size()));
+  // A quarter more each time: the buffer's capacity still doubles, but only what is resized is written (resident).
+  if (need > found_.size()) found_.resize(std::max(need, found_.size() + found_.size() / 4));
   BodyPair* out = found_.data();
   const Slot a = slots_[k];
   const std::int32_t i = slotBody_[k];
@@ -350,7 +362,7 @@ void UniformGrid::queryLarge(const double* x, const double* y, const double* z, 
 std::size_t UniformGrid::memoryBytes() const {
   return (key_.capacity() + cellStart_.capacity()) * sizeof(std::uint32_t) + slots_.capacity() * sizeof(Slot) +
          (slotBody_.capacity() + large_.capacity() + outliers_.capacity()) * sizeof(std::int32_t) +
-         (found_.capacity() + keptPairs_.capacity()) * sizeof(BodyPair) + counts_.capacity() * sizeof(std::size_t) +
+         (found_.capacity() + keptPairs_.capacity()) * sizeof(BodyPair) + ends_.capacity() * sizeof(std::uint32_t) +
          keptLarge_.capacity() * sizeof(Slot);
 }
 

@@ -29,11 +29,14 @@ class UniformGrid final : public BroadPhase {
   bool keptPairsHold(const double* x, const double* y, const double* z, const double* r, std::size_t n,
                      double margin) const;
   /// A fresh search within reach + skin, kept with the bodies it was made from; false (nothing kept) for scenes
-  /// where a skin cannot be used (non-finite data, points only, a skin lost in rounding).
-  bool keepPairs(const double* x, const double* y, const double* z, const double* r, std::size_t n, double margin);
-  /// The search itself: every pair within reach, sorted.
+  /// where a skin cannot be used (non-finite data, points only, a skin lost in rounding). `scratch` as in search.
+  bool keepPairs(const double* x, const double* y, const double* z, const double* r, std::size_t n, double margin,
+                 std::vector<BodyPair>& scratch);
+  /// The search itself: every pair within reach, sorted into `pairs`. The pairs are found into `scratch`, a buffer
+  /// whose contents are no longer needed (the caller's output, or keptPairs_ when nothing is kept), so that a
+  /// search holds two lists of pairs, not three.
   void search(const double* x, const double* y, const double* z, const double* r, std::size_t n, double margin,
-              std::vector<BodyPair>& pairs);
+              std::vector<BodyPair>& scratch, std::vector<BodyPair>& pairs);
 
   /// Centre (m) and radius (m) of a small body, in cell order so that each cell's bodies are contiguous.
   struct Slot {
@@ -63,8 +66,8 @@ class UniformGrid final : public BroadPhase {
   std::vector<std::int32_t> slotBody_;    ///< body index of each slot
   std::vector<std::int32_t> large_;       ///< finite bodies with r > r_cut, ascending: they query the grid
   std::vector<std::int32_t> outliers_;    ///< bodies with non-finite data, ascending: tested against all
-  std::vector<BodyPair> found_;           ///< pairs before ordering
-  std::vector<std::size_t> counts_;       ///< scratch of the pair sort
+  std::vector<BodyPair> found_;           ///< during a search, the caller's scratch being filled; else empty
+  std::vector<std::uint32_t> ends_;       ///< scratch of the pair sort: where each body's pairs end
   std::vector<BodyPair> keptPairs_;       ///< the pairs within reach + skin of the last search, sorted
   std::vector<Slot> keptLarge_;           ///< the large bodies at that search (the others are in slots_)
   double keptMargin_ = 0.0;               ///< m, the margin asked when they were kept
