@@ -82,5 +82,41 @@ TEST(CoreEngine, ZeroRestitutionLandsOnThePlane) {
   EXPECT_NEAR(core.state()[0].position.y(), 0.5, 9.81 * 1e-6 + 1e-12);  // at most one step of g dt² below
 }
 
+// Oracle: F11 with each body's own ε against the plane. Three balls fall side by side (never touching); a and c share
+// ε = 0.5 (one row of restitutions), b has 0.8: each rebounds at ε times its impact speed within one step of gravity,
+// and a and c move alike bit for bit.
+TEST(CoreEngine, EachBodyBouncesWithItsOwnPlaneRestitution) {
+  Scene s = dropScene(0.5);
+  s.bodies[0].name = "a";
+  s.bodies.push_back(s.bodies[0]);
+  s.bodies.push_back(s.bodies[0]);
+  s.bodies[1].name = "b";
+  s.bodies[2].name = "c";
+  s.bodies[1].position.x() = 3.0;
+  s.bodies[2].position.x() = 6.0;
+  s.materials = {Material{"a", "ground", 0.5, 0.0}, Material{"ground", "b", 0.8, 0.0},
+                 Material{"c", "ground", 0.5, 0.0}};
+  CoreEngine core("core-symplectic", {Integrator::SymplecticEuler, FormulaVariant::Corrected});
+  core.load(s);
+  const double e[3] = {0.5, 0.8, 0.5};
+  double vBefore[3] = {0.0, 0.0, 0.0}, vAfter[3] = {0.0, 0.0, 0.0};
+  for (int i = 0; i < 1600; ++i) {  // impact near 1.35 s, the first rebound only
+    const std::vector<BodyState> before = core.state();
+    core.step();
+    const std::vector<BodyState> after = core.state();
+    for (int k = 0; k < 3; ++k) {
+      const double vy = before[k].velocity.y();
+      if (vy < 0.0 && after[k].velocity.y() > 0.0 && vAfter[k] == 0.0)
+        vBefore[k] = vy, vAfter[k] = after[k].velocity.y();
+    }
+    EXPECT_EQ(after[0].position.y(), after[2].position.y());
+    EXPECT_EQ(after[0].velocity.y(), after[2].velocity.y());
+  }
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_GT(vAfter[k], 0.0) << k;
+    EXPECT_NEAR(vAfter[k], -e[k] * vBefore[k], 9.81 * 0.001 + 1e-12) << k;
+  }
+}
+
 }  // namespace
 }  // namespace pba
