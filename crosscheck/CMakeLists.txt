@@ -90,7 +90,7 @@ pba_crosscheck_stage(workers
   LIBS_PRIVATE nlohmann_json::nlohmann_json)
 # The report: checks.csv, results.json, summary.md, plots, index.html, errata, the report folder.
 pba_crosscheck_stage(report
-  SOURCES errata.cpp html.cpp plots.cpp report.cpp report_folder.cpp summary.cpp
+  SOURCES errata.cpp html.cpp html_matrix.cpp html_text.cpp plots.cpp report.cpp report_folder.cpp summary.cpp
   STAGES_PUBLIC checks
   STAGES_PRIVATE run metrics scene
   LIBS_PRIVATE nlohmann_json::nlohmann_json)

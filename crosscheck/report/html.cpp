@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// index.html: the report as one self-contained page (docs/report.md). Every text that comes from a file is
-// escaped; the replay data is sampled to a fixed budget so the page stays small; no network is needed to open it.
+// index.html: the report as one self-contained page (docs/report.md); its matrix is html_matrix.cpp's. Every text
+// that comes from a file is escaped; the replay data is sampled to a fixed budget so the page stays small; no network
+// is needed to open it.
 #include "crosscheck/report/html.h"
 
 #include <algorithm>
@@ -15,6 +16,8 @@
 #include "crosscheck/metrics/metric_registry.h"
 #include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/report/errata.h"
+#include "crosscheck/report/html_matrix.h"
+#include "crosscheck/report/html_text.h"
 #include "crosscheck/report/plots.h"
 #include "crosscheck/report/report.h"
 #include "crosscheck/report/report_assets.h"  // generated from report_assets/: kReportCss, kReportJs
@@ -24,34 +27,6 @@
 namespace pba::crosscheck {
 namespace {
 using Json = nlohmann::ordered_json;
-
-std::string esc(const std::string& s) {
-  std::string o;
-  o.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      case '\'': o += "&#39;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
-
-// Class of a verdict's cell: colour plus the verdict's own text, never colour alone.
-std::string verdictClass(Verdict v) {
-  if (v == Verdict::Pass) return "v-pass";
-  if (v == Verdict::Fail) return "v-fail";
-  if (v == Verdict::Info) return "v-info";
-  if (v == Verdict::Diverged || v == Verdict::Error) return "v-error";
-  return "v-na";
-}
-
-// A matrix cell's class: its verdict's, or "v-ref" for a profile that is only a reference.
-std::string cellClass(const MatrixCell& c) { return c.isReference() ? "v-ref" : verdictClass(c.verdict); }
 
 // ---- Replay data -------------------------------------------------------------------------------------------------
 
@@ -230,8 +205,8 @@ std::string tocHtml(const std::vector<SceneResult>& results) {
       "type=\"button\" id=\"open-all\">open every section</button> <button type=\"button\" id=\"fold-all\">fold "
       "every section</button></p>\n<ol class=\"scenes\">";
   for (const SceneResult& r : results)
-    s += "<li><a href=\"#" + esc(r.file.scene.name) + "\" title=\"" + esc(r.file.scene.title) + "\">" +
-         esc(r.file.scene.name) + "</a></li>";
+    s += "<li><a href=\"#" + escapeHtml(r.file.scene.name) + "\" title=\"" + escapeHtml(r.file.scene.title) + "\">" +
+         escapeHtml(r.file.scene.name) + "</a></li>";
   return s + "</ol></nav>\n";
 }
 
@@ -243,81 +218,10 @@ std::string profilesHtml(const std::vector<SceneResult>& results) {
       "<th>what it is</th><th>settings</th></tr></thead><tbody>\n";
   for (const auto& [p, settings] : profileSettings(results)) {
     s += "<tr><td><span class=\"swatch\" style=\"background:" + std::string(profileColour(p)) + "\"></span>" +
-         profileStyleSvg(p) + " <code>" + esc(p) + "</code></td><td>" + esc(columnDescription(p)) +
-         "</td><td><details><summary>settings</summary>" + esc(settings) + "</details></td></tr>\n";
+         profileStyleSvg(p) + " <code>" + escapeHtml(p) + "</code></td><td>" + escapeHtml(columnDescription(p)) +
+         "</td><td><details><summary>settings</summary>" + escapeHtml(settings) + "</details></td></tr>\n";
   }
   return s + "</tbody></table></details></section>\n";
-}
-
-// A matrix header: the profile's name in two lines at its first '-' (the table fits a 1280 px window), its style.
-std::string matrixHeader(const std::string& p) {
-  const std::size_t dash = p.find('-');
-  const std::string name =
-      dash == std::string::npos ? esc(p) : esc(p.substr(0, dash + 1)) + "<br>" + esc(p.substr(dash + 1));
-  return "<th scope=\"col\" title=\"" + esc(columnDescription(p)) + "\">" + name + "<br>" + profileStyleSvg(p) +
-         "</th>";
-}
-
-// What a matrix cell's tooltip says beyond its label: the row behind an info cell's departure, the checks a
-// reference cell is the reference of, the reason a profile did not run.
-std::string cellTitle(const SceneResult& r, const std::string& p, const MatrixCell& c) {
-  if (c.departing)
-    return "largest departure from the reference: " + departureSentence(*c.departing) + " in " + c.departing->check +
-           " (" + formatUse(rowUse(*c.departing)) + " times the judged profiles' tolerance); reported, not judged";
-  std::string s;
-  if (c.isReference()) {
-    s = "reference of " + std::to_string(c.referenceChecks) + " check" + (c.referenceChecks > 1 ? "s" : "") + ":";
-    for (const CheckSpec& check : r.file.checks)
-      if (check.reference == p) s += " " + check.metric + (check.body.empty() ? "" : "(" + check.body + ")") + ";";
-    s += " their judged rows: " + std::to_string(c.referencePassed) + " of " + std::to_string(c.referenceJudged) +
-         " pass" + (c.referenceUntil > 0.0 ? ", on the runs up to t = " + formatNumber(c.referenceUntil) + " s" : "");
-  }
-  for (const ReportedRun& tr : r.runs)
-    if (tr.profile == p && !tr.ok() && !tr.message.empty()) s += (s.empty() ? "" : ". The whole run: ") + tr.message;
-  if (s.empty() && c.judged) s = "worst |deviation| / tolerance of its judged rows: " + formatUse(c.worst);
-  return s;
-}
-
-// A matrix cell's label in short lines, so that the table fits a 1280 px window: "pass 3<br>(0.42)",
-// "ref 8:<br>16/16 pass<br>t ≤ 0.6 s", "FAIL 1/3<br>(2.10)<br>diverged".
-std::string cellLines(const std::string& label) {
-  std::string s = esc(label);
-  for (const char* at : {" (", ": ", ", "}) {
-    for (std::size_t i = s.find(at); i != std::string::npos; i = s.find(at, i + 4))
-      s.replace(i, 2, at[0] == ' ' ? "<br>(" : std::string(1, at[0]) + "<br>");
-  }
-  return s;
-}
-
-std::string matrixHtml(const std::vector<SceneResult>& results) {
-  const std::vector<std::string> shown = shownProfiles(results);
-  std::string s =
-      "<section id=\"matrix-section\"><h2>Scene × profile</h2>\n<p>Each cell: the worst verdict of the "
-      "profile's checks in that scene and, in brackets, its worst |deviation| / tolerance (1.00 = at the "
-      "edge of the tolerance); an <em>info</em> cell gives instead its largest departure from the reference, in % of "
-      "the reference, or absolute with its unit where the reference is within the tolerance of 0; <em>ref N: p/j "
-      "pass</em>: no check judges the profile, N checks take it as their reference and p of their j judged rows "
-      "pass (<em>t ≤ T s</em>: on the runs up to T). Hover a cell for its detail, a profile for what it is. <span "
-      "class=\"v-pass key\">pass</span> <span class=\"v-fail key\">FAIL</span> <span class=\"v-info key\">info: "
-      "reported, not judged</span> <span class=\"v-ref key\">ref: a reference</span> <span class=\"v-error "
-      "key\">diverged / error</span> <span class=\"v-na key\">n/a: the engine cannot express the scene</span></p>\n"
-      "<div id=\"matrix-box\"><table id=\"matrix\"><thead><tr><th scope=\"col\">scene</th>";
-  for (const std::string& p : shown) s += matrixHeader(p);
-  s += "</tr></thead><tbody>\n";
-  for (const SceneResult& r : results) {
-    const std::string& name = r.file.scene.name;
-    s += "<tr data-scene=\"" + esc(name) + "\"><th scope=\"row\"><a href=\"#" + esc(name) + "\">" + esc(name) +
-         "</a></th>";
-    for (const std::string& p : shown) {
-      const MatrixCell c = matrixCell(r, p);
-      const std::string title = cellTitle(r, p, c);
-      s += "<td class=\"" + cellClass(c) + "\"" + (title.empty() ? "" : " title=\"" + esc(title) + "\"") + ">" +
-           cellLines(c.label()) + "</td>";
-    }
-    s += "</tr>\n";
-  }
-  const std::string missing = notBuiltSentence(results);
-  return s + "</tbody></table></div>" + (missing.empty() ? "" : "<p>" + esc(missing) + "</p>") + "</section>\n";
 }
 
 std::string errataHtml(const std::vector<SceneResult>& results) {
@@ -331,10 +235,10 @@ std::string errataHtml(const std::vector<SceneResult>& results) {
       "<th>as printed</th><th>corrected</th><th>scene</th><th>printed form (core-printed)</th><th>corrected "
       "form</th></tr></thead><tbody>\n";
   for (const Erratum& e : errata()) {
-    s += "<tr><td>" + esc(e.id) + "</td><td>" + esc(e.what) + "</td><td><code>" + esc(e.printed) +
-         "</code></td><td><code>" + esc(e.corrected) + "</code></td><td><a href=\"#" + esc(e.scene) + "\">" +
-         esc(e.scene) + "</a></td><td>" + esc(erratumMeasured(results, e, true)) + "</td><td>" +
-         esc(erratumMeasured(results, e, false)) + "</td></tr>\n";
+    s += "<tr><td>" + escapeHtml(e.id) + "</td><td>" + escapeHtml(e.what) + "</td><td><code>" + escapeHtml(e.printed) +
+         "</code></td><td><code>" + escapeHtml(e.corrected) + "</code></td><td><a href=\"#" + escapeHtml(e.scene) +
+         "\">" + escapeHtml(e.scene) + "</a></td><td>" + escapeHtml(erratumMeasured(results, e, true)) + "</td><td>" +
+         escapeHtml(erratumMeasured(results, e, false)) + "</td></tr>\n";
   }
   return s + "</tbody></table></div></details></section>\n";
 }
@@ -343,7 +247,7 @@ std::string replayHtml(const SceneResult& r, const Replay& rp) {
   const Scene& sc = r.file.scene;
   std::string s;
   if (rp.runs.empty()) return "<p class=\"sampling\">No replay: no profile ran this scene to the end.</p>\n";
-  s += "<div class=\"replay\" data-scene=\"" + esc(sc.name) + "\" data-frame=\"0\" data-frames=\"" +
+  s += "<div class=\"replay\" data-scene=\"" + escapeHtml(sc.name) + "\" data-frame=\"0\" data-frames=\"" +
        std::to_string(rp.frames) +
        "\">\n<div class=\"controls\"><button type=\"button\" class=\"play\">Play</button> "
        "<input type=\"range\" class=\"time\" min=\"0\" max=\"" +
@@ -356,9 +260,9 @@ std::string replayHtml(const SceneResult& r, const Replay& rp) {
   for (const ReportedRun* tr : rp.runs) {
     const MatrixCell c = matrixCell(r, tr->profile);
     s += "<figure><canvas width=\"" + std::to_string(rp.width) + "\" height=\"" + std::to_string(rp.height) +
-         "\" aria-label=\"replay of " + esc(tr->profile) +
+         "\" aria-label=\"replay of " + escapeHtml(tr->profile) +
          "\"></canvas><figcaption><span class=\"swatch\" style=\"background:" + profileColour(tr->profile) +
-         "\"></span>" + esc(tr->profile) + " <span class=\"" + cellClass(c) + " key\">" + esc(c.label()) +
+         "\"></span>" + escapeHtml(tr->profile) + " <span class=\"" + cellClass(c) + " key\">" + escapeHtml(c.label()) +
          "</span></figcaption></figure>";
   }
   s += "</div>\n<p class=\"sampling\">Seen along −z, the same scale in every view. One frame every " +
@@ -370,7 +274,7 @@ std::string replayHtml(const SceneResult& r, const Replay& rp) {
   std::size_t cannotCount = 0;
   for (const ReportedRun& tr : r.runs) {
     if (tr.ok()) continue;
-    const std::string item = "<li><code>" + esc(tr.profile) + "</code>: " + esc(tr.message) + "</li>";
+    const std::string item = "<li><code>" + escapeHtml(tr.profile) + "</code>: " + escapeHtml(tr.message) + "</li>";
     if (tr.status == RunStatus::Diverged || tr.status == RunStatus::Error) failed += item;
     else cannot += item, ++cannotCount;
   }
@@ -390,11 +294,11 @@ std::string rowsTableHtml(const SceneResult& r, std::size_t i) {
   std::set<std::string> notes;
   for (const Row& w : r.rows) {
     if (w.checkIndex != i) continue;
-    s += "<tr><td>" + esc(w.engine) + "</td><td>" + esc(w.quantity) + "</td><td>" + formatNumber(w.measured) +
-         "</td><td>" + formatNumber(w.reference) + "</td><td>" + formatNumber(w.deviation) + "</td><td>" +
-         formatNumber(w.tolerance) + "</td><td>" + formatUse(rowUse(w)) + "</td><td>" + esc(w.unit) +
-         "</td><td class=\"" + verdictClass(w.verdict) + "\">" +
-         esc(w.verdict == Verdict::Fail ? std::string("FAIL") : verdictText(w.verdict)) + "</td></tr>\n";
+    s += "<tr><td>" + escapeHtml(w.engine) + "</td><td>" + escapeHtml(w.quantity) + "</td><td>" +
+         formatNumber(w.measured) + "</td><td>" + formatNumber(w.reference) + "</td><td>" + formatNumber(w.deviation) +
+         "</td><td>" + formatNumber(w.tolerance) + "</td><td>" + formatUse(rowUse(w)) + "</td><td>" +
+         escapeHtml(w.unit) + "</td><td class=\"" + verdictClass(w.verdict) + "\">" +
+         escapeHtml(w.verdict == Verdict::Fail ? std::string("FAIL") : verdictText(w.verdict)) + "</td></tr>\n";
     if (!w.note.empty()) notes.insert(w.engine + ": " + w.note);
     if (w.verdict == Verdict::Info)
       notes.insert(w.engine + " is informational, not judged." + largestDepartureOf(r, i, w.engine) +
@@ -403,29 +307,36 @@ std::string rowsTableHtml(const SceneResult& r, std::size_t i) {
   s += "</tbody></table></div>\n";
   if (!notes.empty()) {
     s += "<ul class=\"notes\">";
-    for (const std::string& n : notes) s += "<li>" + esc(n) + "</li>";
+    for (const std::string& n : notes) s += "<li>" + escapeHtml(n) + "</li>";
     s += "</ul>\n";
   }
   return s;
 }
 
+// A check's heading: its number, metric and bodies, what it is compared with (a reference profile or an expected
+// value, an expected offset), its window and its tolerance.
+std::string checkHeading(const CheckSpec& c, std::size_t i) {
+  std::string head = "Check " + std::to_string(i + 1) + ": <code>" + escapeHtml(c.metric) + "</code> of " +
+                     (c.body.empty() ? std::string("all bodies") : "<code>" + escapeHtml(c.body) + "</code>") + " " +
+                     (c.mode == CheckMode::Differ ? "must <strong>differ</strong> from " : "against ");
+  if (c.reference.empty()) {
+    head += "<code>" + escapeHtml(c.expected) + "</code>";
+  } else {
+    head += "<code>" + escapeHtml(c.reference) + "</code>";
+    if (!c.expected.empty()) head += " (expected <code>" + escapeHtml(c.expected) + "</code>)";
+  }
+  if (!c.offset.empty())
+    head += ", expected offset <code>" + escapeHtml(c.offset) + "</code> " + metricDef(c.metric).offsetUnit;
+  if (c.until > 0.0) head += ", on the runs up to t = " + formatNumber(c.until) + " s";
+  return head + ", tolerance <code>" + escapeHtml(c.tolerance) + "</code>";
+}
+
 std::string checkHtml(const SceneResult& r, std::size_t i) {
   const CheckSpec& c = r.file.checks[i];
-  std::string head =
-      "Check " + std::to_string(i + 1) + ": <code>" + esc(c.metric) + "</code> of " +
-      (c.body.empty() ? std::string("all bodies") : "<code>" + esc(c.body) + "</code>") + " " +
-      (c.mode == CheckMode::Differ ? "must <strong>differ</strong> from " : "against ") +
-      (c.reference.empty() ? "<code>" + esc(c.expected) + "</code>"
-                           : "<code>" + esc(c.reference) + "</code>" +
-                                 (c.expected.empty() ? "" : " (expected <code>" + esc(c.expected) + "</code>)")) +
-      (c.offset.empty() ? ""
-                        : ", expected offset <code>" + esc(c.offset) + "</code> " + metricDef(c.metric).offsetUnit) +
-      (c.until > 0.0 ? ", on the runs up to t = " + formatNumber(c.until) + " s" : "") + ", tolerance <code>" +
-      esc(c.tolerance) + "</code>";
-  std::string s =
-      "<div class=\"check\"><h3>" + head + "</h3>\n<p class=\"why\">Why this tolerance: " + esc(c.why) + "</p>\n";
+  std::string s = "<div class=\"check\"><h3>" + checkHeading(c, i) +
+                  "</h3>\n<p class=\"why\">Why this tolerance: " + escapeHtml(c.why) + "</p>\n";
   const std::string use = checkUseSentence(r, i);
-  if (!use.empty()) s += "<p class=\"use\">" + esc(use) + "</p>\n";
+  if (!use.empty()) s += "<p class=\"use\">" + escapeHtml(use) + "</p>\n";
   return s + rowsTableHtml(r, i) + "</div>\n";
 }
 
@@ -457,11 +368,12 @@ std::string sceneDigest(const SceneResult& r) {
 
 std::string sceneHtml(const SceneResult& r, const Replay& rp) {
   const Scene& sc = r.file.scene;
-  std::string s = "<section class=\"scene\" id=\"" + esc(sc.name) + "\"><details class=\"fold\"><summary><h2>" +
-                  esc(sc.name) + ": " + esc(sc.title) + "</h2> <span class=\"digest\">" + esc(sceneDigest(r)) +
+  std::string s = "<section class=\"scene\" id=\"" + escapeHtml(sc.name) + "\"><details class=\"fold\"><summary><h2>" +
+                  escapeHtml(sc.name) + ": " + escapeHtml(sc.title) + "</h2> <span class=\"digest\">" +
+                  escapeHtml(sceneDigest(r)) +
                   "</span></summary>\n<p><a class=\"top\" href=\"#matrix-section\">matrix ↑</a></p>\n<p "
                   "class=\"note\">" +
-                  esc(sc.note) + "</p>\n";
+                  escapeHtml(sc.note) + "</p>\n";
   s += "<p class=\"facts\">dt = " + formatNumber(sc.timeStep) + " s, " + std::to_string(sc.stepCount) + " steps (" +
        formatNumber(sc.duration()) + " s), " + std::to_string(sc.bodies.size()) + " bodies, " +
        std::to_string(sc.planes.size()) + " planes.</p>\n";

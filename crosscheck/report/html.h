@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// index.html (html.cpp): the whole report as one self-contained page.
+// index.html (html.cpp; its scene × profile matrix: html_matrix.cpp): the whole report as one self-contained page.
 #pragma once
 #include <string>
 #include <vector>
