@@ -190,7 +190,8 @@ class DartEngine final : public Engine {
 
   EngineProfile profile_;
   std::string name_;
-  bool pgs_ = false;  ///< this scene's LCP solver: PGS, else Dantzig
+  bool pgs_ = false;      ///< this scene's LCP solver: PGS, else Dantzig
+  bool stepped_ = false;  ///< step() was called since load()
   std::shared_ptr<dart::simulation::World> world_;
   std::shared_ptr<SceneFilter> filter_;
   std::vector<dd::BodyNode*> bodies_;  ///< scene order; owned by world_
@@ -205,16 +206,30 @@ std::string DartEngine::settings() const {
          " dynamic bodies): " + (pgs_ ? "PgsBoxedLcpSolver" : "DantzigBoxedLcpSolver");
 }
 
-/// FCL with analytic primitives and DART's contact points. DART warns on stderr that FCL's primitives are
-/// incomplete; sphere-sphere and sphere-box are analytic and measured right (docs/findings.md, DART), so that one
-/// warning is not printed (anything else DART writes then still is).
-std::shared_ptr<dc::FCLCollisionDetector> primitiveFcl() {
-  auto fcl = dc::FCLCollisionDetector::create();
+/// Calls `f` with std::cerr caught: what DART wrote there is written on unless it holds `known`, a warning of
+/// DART's whose cause is measured and documented (anything else DART writes then still is).
+template <class F>
+void withoutKnownWarning(const char* known, F&& f) {
   std::ostringstream said;
   std::streambuf* const stderrBuf = std::cerr.rdbuf(said.rdbuf());
-  fcl->setPrimitiveShapeType(dc::FCLCollisionDetector::PRIMITIVE);
+  try {
+    f();
+  } catch (...) {
+    std::cerr.rdbuf(stderrBuf);
+    std::cerr << said.str();
+    throw;
+  }
   std::cerr.rdbuf(stderrBuf);
-  if (said.str().find("primitive shape collision feature") == std::string::npos) std::cerr << said.str();
+  if (said.str().find(known) == std::string::npos) std::cerr << said.str();
+}
+
+/// FCL with analytic primitives and DART's contact points. DART warns on stderr that FCL's primitives are
+/// incomplete; sphere-sphere and sphere-box are analytic and measured right (docs/findings.md, DART), so that one
+/// warning is not printed.
+std::shared_ptr<dc::FCLCollisionDetector> primitiveFcl() {
+  auto fcl = dc::FCLCollisionDetector::create();
+  withoutKnownWarning("primitive shape collision feature",
+                      [&] { fcl->setPrimitiveShapeType(dc::FCLCollisionDetector::PRIMITIVE); });
   fcl->setContactPointComputationMethod(dc::FCLCollisionDetector::DART);
   return fcl;
 }
@@ -247,6 +262,7 @@ void DartEngine::load(const Scene& scene) {
   bodies_.clear();
   k_.clear();
   pgs_ = false;
+  stepped_ = false;
   createWorld(scene);
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) addBody(scene.bodies[i], e[i], friction, scene.dampingOf(i));
   addStatics(scene, e, friction);
@@ -336,7 +352,12 @@ void DartEngine::step() {
   ContactParams::setMaxErrorReductionVelocity(kDartMaxErv);
   ContactParams::setConstraintForceMixing(textbook() ? kTextbookCfm : kDartCfm);
   addForces();
-  world_->step();  // clears the external forces after the step
+  // Defaults: at its first step DART's FCL finds a PlaneShape, which it builds as a thin box mesh, and says so on
+  // stderr, once per scene (documented in docs/profiles.md, dart-defaults): not printed.
+  if (!textbook() && !stepped_)
+    withoutKnownWarning("PlaneShape is not supported by FCLCollisionDetector", [&] { world_->step(); });
+  else world_->step();  // clears the external forces after the step
+  stepped_ = true;
 }
 
 std::vector<BodyState> DartEngine::state() const {

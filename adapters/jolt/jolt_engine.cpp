@@ -94,6 +94,7 @@ void startServer(ServerProcess& server) {
 ServerProcess& server() {
   Servers& s = servers();
   if (s.used && s.used->usable()) return *s.used;
+  if (!s.own.startedHere()) s.own.forget();  // a forked worker's copy of its parent's own server: not its to use
   if (!s.own.usable()) startServer(s.own);
   return s.own;
 }

@@ -141,10 +141,7 @@ void ServerProcess::stop() {
     if (owner_ == getpid())
       while (waitpid(pid_, nullptr, 0) < 0 && errno == EINTR) {}
   }
-  pid_ = -1;
-  closeFd(input_);
-  closeFd(output_);
-  closeFd(errors_);
+  forget();
 }
 
 // Keeps what is in its standard error now (what it wrote before it went), without waiting.
@@ -160,6 +157,15 @@ void ServerProcess::drainErrors() {
 std::string ServerProcess::withErrors(const std::string& what) const {
   const std::string tail = errorText_.size() > 800 ? "..." + errorText_.substr(errorText_.size() - 800) : errorText_;
   return what + (tail.empty() ? "" : ": " + tail);
+}
+
+bool ServerProcess::startedHere() const { return pid_ >= 0 && owner_ == getpid(); }
+
+void ServerProcess::forget() {
+  pid_ = -1;
+  closeFd(input_);
+  closeFd(output_);
+  closeFd(errors_);
 }
 
 void ServerProcess::fail(const std::string& what) {

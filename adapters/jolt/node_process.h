@@ -35,6 +35,10 @@ class ServerProcess {
   bool usable();
   /// Kills it (SIGKILL) and, in the process that started it, reaps it; then it is not usable.
   void stop();
+  /// Whether this process started it (not a forked copy of its starter's object).
+  bool startedHere() const;
+  /// Lets go of it without stopping it (a forked process's copy of a server that another process uses).
+  void forget();
   /// Writes `header` (a line, without its newline) and `body`, and reads the answer. A server that is not running
   /// (it exited), dies before it answers, answers what is not an answer or says it is retiring is stopped (not
   /// usable afterwards); all but the last throw std::runtime_error with the tail of its standard error.
