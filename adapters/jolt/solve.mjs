@@ -307,16 +307,10 @@ function writeAll(bytes) {
   }
 }
 
-// Runs `scene` with Jolt and gives every state to `writer` (makeWriter). Throws a SolveError for a scene Jolt
-// cannot express. Every object made on Jolt's heap for it is destroyed before it returns, so that a server
-// (--serve) runs any number of scenes in one WebAssembly instance.
-class SolveError extends Error {
-  constructor(code, message) { super(message); this.code = code; }
-}
-
+// Runs `scene` (one unsupported() accepts) with Jolt and gives every state to `writer` (makeWriter). Every object
+// made on Jolt's heap for it is destroyed before it returns, so that a server (--serve) runs any number of scenes in
+// one WebAssembly instance.
 function solve(Jolt, scene, profile, writer) {
-  const why = unsupported(scene);
-  if (why) throw new SolveError(3, why);
   const textbook = profile === "textbook";
   const jolt = makeWorld(Jolt, scene.bodies.length);
   const system = jolt.GetPhysicsSystem(), bodies = system.GetBodyInterface();
@@ -351,7 +345,8 @@ function solve(Jolt, scene, profile, writer) {
 // One scene from the command line, its trajectory on standard output.
 async function solveOnce(options) {
   const scene = JSON.parse(readFileSync(options.file ?? 0, "utf8"));
-  if (unsupported(scene)) fail(3, unsupported(scene));
+  const why = unsupported(scene);
+  if (why) fail(3, why);
   const Jolt = await initJolt();
   const writer = makeWriter(options.format, scene);
   solve(Jolt, scene, options.profile, writer);
@@ -359,7 +354,7 @@ async function solveOnce(options) {
 }
 
 // --serve: one WebAssembly instance for many scenes, so that node's start, the module's load and V8's warm-up are
-// paid once (adapters/jolt/jolt_server.cpp is the other side). A request on standard input is the line
+// paid once (ServerProcess in adapters/jolt/node_process.cpp is the other side). A request on standard input is the line
 // "<profile> <n>\n" and n bytes of scene JSON; the answer on standard output is "ok <n>\n" and the n bytes of the
 // binary trajectory, or "unsupported <n>\n" or "error <n>\n" and n bytes of message. After an error, or once
 // Jolt's heap has grown kRetireBytes past its size after the first scene, it answers "... retiring" on the line
@@ -377,10 +372,9 @@ async function serve() {
     if (retiring) process.exit(0);
   };
   const handle = (profile, json) => {
-    let scene;
     try {
-      scene = JSON.parse(json);
-      if (!["textbook", "defaults"].includes(profile)) throw new SolveError(4, `unknown profile '${profile}'`);
+      const scene = JSON.parse(json);
+      if (!["textbook", "defaults"].includes(profile)) throw new Error(`unknown profile '${profile}'`);
       const why = unsupported(scene);
       if (why) return answer("unsupported", Buffer.from(why), false);
       const writer = makeWriter("binary", scene);

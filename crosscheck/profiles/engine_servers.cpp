@@ -13,7 +13,7 @@ namespace pba::crosscheck {
 EngineServerSlots::EngineServerSlots(const std::vector<std::string>& engines) {
   for (const ProfileInfo& p : profileTable()) {
     const bool asked = engines.empty() || std::find(engines.begin(), engines.end(), p.name) != engines.end();
-    if (asked && p.make && p.keepsAServer) jolt_ = true;
+    if (asked && p.make && p.keepsAServer) wanted_ = true;
   }
 }
 
@@ -22,7 +22,7 @@ EngineServerSlots::~EngineServerSlots() {
 }
 
 void EngineServerSlots::beforeFork(std::size_t slot) {
-  if (!jolt_) return;
+  if (!wanted_) return;
 #ifdef PBA_HAVE_JOLT
   adapters::startJoltServer(slot);
 #endif
@@ -30,7 +30,7 @@ void EngineServerSlots::beforeFork(std::size_t slot) {
 }
 
 void EngineServerSlots::inWorker(std::size_t slot) const {
-  if (!jolt_) return;
+  if (!wanted_) return;
 #ifdef PBA_HAVE_JOLT
   adapters::useJoltServer(slot);
 #else
@@ -39,7 +39,7 @@ void EngineServerSlots::inWorker(std::size_t slot) const {
 }
 
 void EngineServerSlots::afterFailure(std::size_t slot) const {
-  if (!jolt_) return;
+  if (!wanted_) return;
 #ifdef PBA_HAVE_JOLT
   adapters::stopJoltServer(slot);
 #else

@@ -28,7 +28,7 @@ class EngineServerSlots {
   void afterFailure(std::size_t slot) const;
 
  private:
-  bool jolt_ = false;
+  bool wanted_ = false;  ///< an engine of the run keeps a server (ProfileInfo::keepsAServer)
   std::vector<std::size_t> started_;
 };
 
