@@ -160,6 +160,7 @@ SceneResult runScene(const SceneFile& file, const std::vector<std::string>& engi
   for (const std::string& p : r.profiles) runs.push_back(cache.release(p));
   if (!solverColumns().empty() && solverColumnRunner()) solverColumnRunner()(file, r.profiles, runs, r.rows);
   r.runs = reportedRuns(file.scene, runs);
+  r.runSeconds = cache.runSeconds();
   return r;
 }
 

@@ -3,6 +3,7 @@
 // its checks (what a worker sends the parent and the report is written from).
 #pragma once
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,7 @@ struct SceneResult {
   std::vector<std::string> profiles;  ///< the profiles shown for this scene, in report order
   std::vector<ReportedRun> runs;      ///< same order as profiles
   std::vector<Row> rows;
+  std::map<std::string, double> runSeconds;  ///< RunCache::runSeconds(): printed by `run`, not in the report
 };
 
 /// What adds the solver columns (solverColumns() of the profile registry) to a scene: their names to `profiles`, their

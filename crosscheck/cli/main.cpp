@@ -115,6 +115,7 @@ int runCommand(const std::vector<std::string>& targets, const std::vector<std::s
   times.loaded = secondsSince(started);
   const std::vector<SceneResult> results = runCases(files, engines, opt, &outcome);
   times.ran = secondsSince(started);
+  times.addRuns(results);
   progress.finish();
   if (outcome.interrupted || gInterrupted) {
     std::cout << "crosscheck: interrupted; the previous report in " << out << " was left as it was\n";

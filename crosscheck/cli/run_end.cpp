@@ -2,6 +2,7 @@
 // The end of a run (run_end.h).
 #include "crosscheck/cli/run_end.h"
 
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -17,6 +18,11 @@ void RunTimes::finished(const CaseDone& d, const std::string& scene) {
   longestScene = scene;
 }
 
+void RunTimes::addRuns(const std::vector<SceneResult>& results) {
+  for (const SceneResult& r : results)
+    for (const auto& [profile, seconds] : r.runSeconds) runSeconds[profile] += seconds;
+}
+
 void RunTimes::print(std::ostream& out, std::size_t scenes, const RunOptions& opt, double total) const {
   std::ostringstream line;
   line << std::fixed << std::setprecision(2) << "crosscheck: " << scenes << " scene(s) in " << total
@@ -24,6 +30,20 @@ void RunTimes::print(std::ostream& out, std::size_t scenes, const RunOptions& op
        << "): loading " << loaded << " s, running " << ran - loaded << " s, the report " << total - ran << " s";
   if (!longestScene.empty()) line << "; the longest case " << longestScene << " " << longest << " s";
   out << line.str() << "\n";
+  std::vector<std::pair<std::string, double>> most(runSeconds.begin(), runSeconds.end());
+  std::stable_sort(most.begin(), most.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  double all = 0.0;
+  for (const auto& p : most) all += p.second;
+  if (most.empty()) return;
+  std::ostringstream where;
+  where << std::fixed << std::setprecision(2) << "crosscheck: engine runs " << all
+        << " s in all (each run's wall time, summed):";
+  const char* separator = " ";
+  for (const auto& [profile, seconds] : most) {
+    where << separator << profile << " " << seconds << " s";
+    separator = ", ";
+  }
+  out << where.str() << "\n";
 }
 
 void printFailures(const SceneResult& r) {

@@ -3,6 +3,7 @@
 // line and the exit code.
 #pragma once
 #include <cstddef>
+#include <map>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -18,9 +19,12 @@ struct RunTimes {
   double ran = 0.0;      ///< s from the start: every case run
   double longest = 0.0;  ///< s: the longest case, from its first worker's start to its result
   std::string longestScene;
+  std::map<std::string, double> runSeconds;  ///< per profile, summed over the scenes (SceneResult::runSeconds)
   void finished(const CaseDone& d, const std::string& scene);
+  void addRuns(const std::vector<SceneResult>& results);
   /// "crosscheck: 43 scenes in 6.12 s of wall time (-j 2): loading 0.05 s, running 5.80 s, the report 0.27 s; the
-  /// longest case box_settle 3.95 s"
+  /// longest case box_settle 3.95 s", then where the running went: "crosscheck: engine runs 30.12 s in all (each
+  /// run's wall time, summed): jolt 9.41 s, dart 3.05 s, ..." (most first; every profile that stepped a scene)
   void print(std::ostream& out, std::size_t scenes, const RunOptions& opt, double total) const;
 };
 

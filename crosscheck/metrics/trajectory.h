@@ -32,6 +32,7 @@ struct Trajectory {
   double dt = 0.0;       ///< s
   std::size_t bodyCount = 0;
   std::vector<BodyState> states;  ///< (steps + 1) × bodyCount, step-major; step 0 is the initial state
+  double seconds = 0.0;           ///< wall time the run took where it was made (printed by `run`, not in the report)
 
   std::size_t sampleCount() const { return bodyCount ? states.size() / bodyCount : 0; }
   const BodyState& at(std::size_t step, std::size_t body) const { return states[step * bodyCount + body]; }

@@ -5,6 +5,7 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
@@ -40,6 +41,9 @@ std::string divergence(const Scene& scene, int k, const std::vector<BodyState>& 
   return s;
 }
 
+// An engine stepped the scene (whatever came of it): not a profile that is not built or cannot express it.
+bool ran(const Trajectory& tr) { return tr.status != RunStatus::NotBuilt && tr.status != RunStatus::NotApplicable; }
+
 }  // namespace
 
 // CROSSCHECK_TEST_CRASH (runner.h): a crash of this run, as if inside the engine's step (or of the harness itself,
@@ -57,7 +61,10 @@ void testCrashHook(const Scene& scene, const std::string& profile) {
 }
 
 Trajectory runProfile(const Scene& scene, const std::string& profile, const std::function<void(int)>& stepping) {
-  return runEngine(scene, makeEngine(profile), profile, stepping);
+  const auto started = std::chrono::steady_clock::now();
+  Trajectory tr = runEngine(scene, makeEngine(profile), profile, stepping);
+  tr.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return tr;
 }
 
 Trajectory runEngine(const Scene& scene, std::unique_ptr<Engine> engine, const std::string& profile,
@@ -151,6 +158,7 @@ Trajectory RunCache::release(const std::string& profile) {
 }
 
 void RunCache::preload(const RunKey& key, Trajectory tr) {
+  if (ran(tr)) seconds_[key.profile] += tr.seconds;
   runs_[std::make_tuple(key.profile, key.dt, key.passes, key.steps)] = std::move(tr);
 }
 
@@ -167,6 +175,7 @@ const Trajectory& RunCache::get(const std::string& profile, double dt) {
   if (found != runs_.end()) return found->second;
   const auto injected = injected_.find(profile);
   Trajectory tr = injected != injected_.end() ? injectedRun(injected->second, key) : run(sceneOf(key), key);
+  if (injected == injected_.end() && ran(tr)) seconds_[key.profile] += tr.seconds;
   return runs_.emplace(std::make_tuple(key.profile, key.dt, key.passes, key.steps), std::move(tr)).first->second;
 }
 

@@ -84,6 +84,9 @@ class RunCache {
   /// cut to the window; at another dt it is "n/a" (a file has one time step). It is judged by the divergence rule of
   /// an engine's run (stopAtDivergence).
   void inject(const std::string& profile, Trajectory tr);
+  /// Per profile that stepped the scene, the wall time of every run this cache made or was given by preload(),
+  /// references and runs at other time steps or passes included (what `run` prints of where its time went).
+  const std::map<std::string, double>& runSeconds() const { return seconds_; }
 
  private:
   Trajectory run(const Scene& s, const RunKey& key) const;  ///< runProfile() under the watch, if any
@@ -95,6 +98,7 @@ class RunCache {
   double until_ = 0.0;
   std::map<std::tuple<std::string, double, int, int>, Trajectory> runs_;
   std::map<std::string, Trajectory> injected_;
+  std::map<std::string, double> seconds_;
 };
 
 }  // namespace pba::crosscheck

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <type_traits>
@@ -159,7 +160,7 @@ constexpr char kRunMagic[8] = {'p', 'b', 'a', '-', 'r', 'u', 'n', '1'};
 struct RunHeader {
   char magic[8];
   std::int32_t status;
-  double dt;
+  double dt, seconds;
   std::uint64_t bodyCount, stateCount, profileBytes, messageBytes, settingsBytes;
 };
 static_assert(std::is_trivially_copyable_v<RunHeader>);
@@ -187,6 +188,7 @@ void writeRun(const Trajectory& tr, const ByteSink& write) {
   std::memcpy(h.magic, kRunMagic, sizeof h.magic);
   h.status = static_cast<std::int32_t>(tr.status);
   h.dt = tr.dt;
+  h.seconds = tr.seconds;
   h.bodyCount = tr.bodyCount;
   h.stateCount = tr.states.size();
   h.profileBytes = tr.profile.size();
@@ -220,6 +222,7 @@ Trajectory readRun(const ByteSource& read) {
   Trajectory tr;
   tr.status = static_cast<RunStatus>(h.status);
   tr.dt = h.dt;
+  tr.seconds = h.seconds;
   tr.bodyCount = static_cast<std::size_t>(h.bodyCount);
   tr.profile = readString(read, h.profileBytes);
   tr.message = readString(read, h.messageBytes);
@@ -249,6 +252,7 @@ std::string encodeResult(const SceneResult& r) {
   j["rows"] = Json::array();
   for (const ReportedRun& run : r.runs) j["runs"].push_back(runJson(run));
   for (const Row& row : r.rows) j["rows"].push_back(rowJson(row));
+  j["run_seconds"] = r.runSeconds;
   const std::vector<std::uint8_t> bytes = Json::to_cbor(j);
   return std::string(bytes.begin(), bytes.end());
 }
@@ -265,6 +269,9 @@ SceneResult decodeResult(const std::string& bytes, const SceneFile& file) {
     r.profiles = j.at("profiles").get<std::vector<std::string>>();
     for (const Json& run : arrayAt(j, "runs")) r.runs.push_back(runOf(run, file.scene.bodies.size()));
     for (const Json& row : arrayAt(j, "rows")) r.rows.push_back(rowOf(row));
+    const Json& seconds = j.at("run_seconds");
+    if (!seconds.is_object()) throw std::runtime_error("run_seconds is not a map");
+    r.runSeconds = seconds.get<std::map<std::string, double>>();
     return r;
   } catch (const Json::exception& e) {
     throw std::runtime_error(e.what());

@@ -12,13 +12,14 @@
 namespace pba::crosscheck {
 
 /// The version of the message's fields, in the message: a message of another version is refused.
-constexpr int kResultMessageVersion = 2;
+constexpr int kResultMessageVersion = 3;
 
 /// The most a result's message may be: the states a scene may hold at the loader's limit, sampled at most once
 /// more for the plots and the replay; more is a worker gone wrong (or a shard's file that is not one), not read.
 extern const std::size_t kMaxResultMessageBytes;
 
-/// The result's profiles, runs (as reportedRuns() made them: outcome and sampled states) and rows, as a CBOR map.
+/// The result's profiles, runs (as reportedRuns() made them: outcome and sampled states), rows and run seconds, as a
+/// CBOR map.
 /// Every double comes back bit for bit: CBOR keeps a float of 64 bits, or of 32 or 16 when that holds the same
 /// value (so -0.0, subnormals and infinities too); a NaN comes back a NaN (the report prints every NaN as "").
 /// `r.file` is not in it.

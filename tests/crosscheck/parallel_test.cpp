@@ -143,9 +143,12 @@ TEST(Codec, RoundTripOfARealResultIsBitExact) {
   s.velocity = Vec3(L::infinity(), -L::infinity(), 0.1);
   s.angle = -L::min();
   s.angularVelocity = 1.0f + 1e-30;
+  ASSERT_GT(r.runSeconds.count("core"), 0u);  // each profile's runs timed, the references' too
+  EXPECT_GT(r.runSeconds.at("core"), 0.0);
   const std::string bytes = encodeResult(r);
   const SceneResult d = decodeResult(bytes, files[0]);
   EXPECT_EQ(d.file.scene.name, "bounce_e08");
+  EXPECT_EQ(d.runSeconds, r.runSeconds);
   expectSame(r, d);
   EXPECT_TRUE(std::isnan(d.rows.front().measured));
   EXPECT_EQ(encodeResult(d), bytes);
@@ -191,6 +194,9 @@ TEST(Codec, TruncatedOrBadBytesThrow) {
   refused([](nlohmann::json& j) { j["runs"][0]["csv"]["states"].erase(0); });  // 7 doubles short
   refused([](nlohmann::json& j) { j["runs"][0]["bodyCount"] = 2; });           // the scene has 1
   refused([](nlohmann::json& j) { j["runs"][0]["replay"]["every"] = 0; });
+  refused([](nlohmann::json& j) { j.erase("run_seconds"); });
+  refused([](nlohmann::json& j) { j["run_seconds"] = 1.0; });
+  refused([](nlohmann::json& j) { j["run_seconds"] = {{"core", "fast"}}; });
   // An array that says it holds 2^60 elements: refused at the end of the bytes, without a huge allocation.
   EXPECT_THROW(decodeResult(std::string("\x9b\x10\0\0\0\0\0\0\0\x01", 10), files[0]), std::runtime_error);
 }
@@ -242,6 +248,8 @@ TEST(Codec, ARunAheadComesBackBitForBit) {
   EXPECT_EQ(std::tie(back.profile, back.status, back.message, back.settings, back.bodyCount),
             std::tie(tr.profile, tr.status, tr.message, tr.settings, tr.bodyCount));
   EXPECT_TRUE(sameBits(back.dt, tr.dt));
+  EXPECT_GT(tr.seconds, 0.0);  // runProfile() timed it
+  EXPECT_TRUE(sameBits(back.seconds, tr.seconds));
   ASSERT_EQ(back.states.size(), tr.states.size());
   for (std::size_t k = 0; k < tr.states.size(); ++k) expectSameBits(back.states[k], tr.states[k]);
   Trajectory none;  // an n/a run: no state, no body
@@ -393,6 +401,14 @@ TEST(Parallel, SplitScenesGiveTheSameReport) {
   EXPECT_TRUE(files == tree(d / "r2"));
   EXPECT_NE(split.err.find("crosscheck: 6 scene(s) in "), std::string::npos) << split.err;
   EXPECT_NE(split.err.find(" s of wall time (-j 2): loading "), std::string::npos) << split.err;
+  // Where the running went, the runs made ahead included: every profile of these scenes that ran is named.
+  for (const Result* r : {&one, &split}) {
+    const std::size_t at = r->err.find("crosscheck: engine runs ");
+    ASSERT_NE(at, std::string::npos) << r->err;
+    const std::string line = r->err.substr(at, r->err.find('\n', at) - at);
+    for (const char* profile : {" core ", " bullet ", " ode ", " analytic "})
+      EXPECT_NE(line.find(profile), std::string::npos) << profile << " in " << line;
+  }
 }
 
 // Oracle: the task: not on a terminal, one "[k/N] <scene> (1.23 s)" line per case, k = 1..N, every scene once.
