@@ -75,17 +75,14 @@ std::string matrixRowHtml(const SceneResult& r, const std::vector<std::string>& 
 
 std::string matrixHtml(const std::vector<SceneResult>& results) {
   const std::vector<std::string> shown = shownProfiles(results);
-  std::string s =
-      "<section id=\"matrix-section\"><h2>Scene × profile</h2>\n<p>Each cell: the worst verdict of the "
-      "profile's checks in that scene and, in brackets, its worst |deviation| / tolerance (1.00 = at the "
-      "edge of the tolerance); an <em>info</em> cell gives instead its largest departure from the reference, in % of "
-      "the reference, or absolute with its unit where the reference is within the tolerance of 0; <em>ref N: p/j "
-      "pass</em>: no check judges the profile, N checks take it as their reference and p of their j judged rows "
-      "pass (<em>t ≤ T s</em>: on the runs up to T). Hover a cell for its detail, a profile for what it is. <span "
-      "class=\"v-pass key\">pass</span> <span class=\"v-fail key\">FAIL</span> <span class=\"v-info key\">info: "
-      "reported, not judged</span> <span class=\"v-ref key\">ref: a reference</span> <span class=\"v-error "
-      "key\">diverged / error</span> <span class=\"v-na key\">n/a: the engine cannot express the scene</span></p>\n"
-      "<div id=\"matrix-box\"><table id=\"matrix\"><thead><tr><th scope=\"col\">scene</th>";
+  std::string s = "<section id=\"matrix-section\"><h2>Scene × profile</h2>\n<p>";
+  for (const ExplanationPiece& piece : matrixExplanation())
+    s += piece.cellText ? "<em>" + escapeHtml(piece.text) + "</em>" : escapeHtml(piece.text);
+  s += " Hover a cell for its detail, a profile for what it is. <span "
+       "class=\"v-pass key\">pass</span> <span class=\"v-fail key\">FAIL</span> <span class=\"v-info key\">info: "
+       "reported, not judged</span> <span class=\"v-ref key\">ref: a reference</span> <span class=\"v-error "
+       "key\">diverged / error</span> <span class=\"v-na key\">n/a: the engine cannot express the scene</span></p>\n"
+       "<div id=\"matrix-box\"><table id=\"matrix\"><thead><tr><th scope=\"col\">scene</th>";
   for (const std::string& p : shown) s += matrixHeader(p);
   s += "</tr></thead><tbody>\n";
   for (const SceneResult& r : results) s += matrixRowHtml(r, shown);

@@ -50,13 +50,9 @@ std::string header(const std::vector<SceneResult>& results) {
 
 std::string matrix(const std::vector<SceneResult>& results) {
   const std::vector<std::string> shown = shownProfiles(results);
-  std::string s =
-      "\n## Scene × profile\n\nEach cell: the worst verdict of the profile's checks in that scene and, in "
-      "brackets, its worst |deviation| / tolerance (1.00 = at the edge of the tolerance). An `info` cell gives instead "
-      "its largest departure from the reference: in % of the reference, or absolute with its unit where the reference "
-      "is within the tolerance of 0. `ref N: p/j pass`: no check judges the profile, but N checks take it as their "
-      "reference and p of their j judged rows pass (`t ≤ T s`: those checks look at the runs up to T only).\n\n"
-      "| scene |";
+  std::string s = "\n## Scene × profile\n\n";
+  for (const ExplanationPiece& piece : matrixExplanation()) s += piece.cellText ? "`" + piece.text + "`" : piece.text;
+  s += "\n\n| scene |";
   std::string rule = "|---|";
   for (const std::string& p : shown) s += " " + p + " |", rule += "---|";
   s += "\n" + rule + "\n";
@@ -69,6 +65,20 @@ std::string matrix(const std::vector<SceneResult>& results) {
   return missing.empty() ? s : s + "\n" + missing + "\n";
 }
 }  // namespace
+
+const std::vector<ExplanationPiece>& matrixExplanation() {
+  static const std::vector<ExplanationPiece> pieces = {
+      {"Each cell: the worst verdict of the profile's checks in that scene and, in brackets, its worst |deviation| / "
+       "tolerance (1.00 = at the edge of the tolerance). An "},
+      {"info", true},
+      {" cell gives instead its largest departure from the reference: in % of the reference, or absolute with its "
+       "unit where the reference is within the tolerance of 0. "},
+      {"ref N: p/j pass", true},
+      {": no check judges the profile, but N checks take it as their reference and p of their j judged rows pass ("},
+      {"t ≤ T s", true},
+      {": those checks look at the runs up to T only)."}};
+  return pieces;
+}
 
 namespace {
 // What `profile` is the reference of in the scene: checks naming it whose rows of other profiles were judged.

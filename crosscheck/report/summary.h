@@ -54,6 +54,13 @@ struct MatrixCell {
   std::string label() const;
 };
 MatrixCell matrixCell(const SceneResult& r, const std::string& profile);
+/// A piece of the matrix's explanation: prose, or what a cell prints (code in Markdown, emphasis in HTML).
+struct ExplanationPiece {
+  std::string text;
+  bool cellText = false;
+};
+/// What a matrix cell says, written once for summary.md and index.html: "Each cell: the worst verdict ...".
+const std::vector<ExplanationPiece>& matrixExplanation();
 /// Each profile that ran (its engine's settings line) or is not built ("not built"), in catalog order.
 std::vector<std::pair<std::string, std::string>> profileSettings(const std::vector<SceneResult>& results);
 /// The profiles shown in any scene of the report and built (a run of them that is not NotBuilt), in catalog order:
