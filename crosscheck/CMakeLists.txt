@@ -84,7 +84,7 @@ pba_crosscheck_stage(checks
   STAGES_PRIVATE oracle metrics scene)
 # Workers: a suite's scenes in worker processes, their results sent back to the parent as CBOR.
 pba_crosscheck_stage(workers
-  SOURCES parallel.cpp result_message.cpp shard.cpp solver_process.cpp
+  SOURCES case_schedule.cpp parallel.cpp result_message.cpp shard.cpp solver_process.cpp
   STAGES_PUBLIC checks
   STAGES_PRIVATE scene
   LIBS_PRIVATE nlohmann_json::nlohmann_json)

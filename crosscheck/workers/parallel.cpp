@@ -25,6 +25,7 @@
 #include "crosscheck/profiles/engine_servers.h"
 #include "crosscheck/profiles/profile_registry.h"
 #include "crosscheck/scene/loader_fields.h"
+#include "crosscheck/workers/case_schedule.h"
 #include "crosscheck/workers/result_message.h"
 
 namespace pba::crosscheck {
@@ -76,22 +77,6 @@ struct Worker {
   std::optional<RunKey> ahead;  ///< set: it makes this run of case `index` ahead of the case, not the case
   std::size_t slot = 0;         ///< which of the run's `jobs` places it holds (EngineServerSlots)
 };
-
-/// A scene split across workers: its engine runs are made first, each in its own worker, then the case itself, in a
-/// worker forked with them (RunCache::preload()), runs its checks. A run ahead costs a fork and its states through a
-/// pipe (64 B per body and step: a few ms per 10⁵), while 10⁵ body-steps cost about 10 ms in the cheapest engine
-/// (core, ~100 ns per body-step, reports/bench.md) and 0.3 s in Bullet: from there on a split gains.
-constexpr double kSplitBodySteps = 1e5;
-
-/// kSplitBodySteps, or CROSSCHECK_TEST_SPLIT when set (test only: 0 splits every scene).
-double splitBodySteps() {
-  const char* text = std::getenv("CROSSCHECK_TEST_SPLIT");
-  return text ? std::atof(text) : kSplitBodySteps;
-}
-
-double bodySteps(const Scene& scene) {
-  return static_cast<double>(scene.bodies.size()) * static_cast<double>(scene.stepCount);
-}
 
 /// The running workers; whatever is left when it goes (interruption, exception) is killed and reaped.
 struct Workers {
@@ -366,88 +351,13 @@ std::vector<SceneResult> runInProcess(const std::vector<SceneFile>& files, const
   return results;
 }
 
-/// What a worker is started on: case `index`, or one of its runs ahead.
-struct Job {
-  std::size_t index = 0;
-  std::optional<RunKey> ahead;
-};
-
-/// The cases of a run of runWorkers(): which is next, which run again (a run of theirs crashed), the runs ahead of
-/// the split ones, and their state.
-struct Cases {
-  std::size_t next = 0, finished = 0, inOrder = 0;
-  std::vector<std::size_t> again;
-  std::vector<std::optional<SceneResult>> done;
-  std::vector<std::map<RunKey, std::string>> crashed;  ///< each case's runs that killed a worker, with the message
-  std::vector<Clock::time_point> start;
-  std::vector<Job> ahead;                ///< runs ahead not started yet, the next one last
-  std::vector<std::size_t> split;        ///< the split cases, the most costly first
-  std::vector<std::size_t> pending;      ///< per case: its runs ahead not back yet
-  std::vector<PreloadedRuns> preloaded;  ///< per case: its runs ahead that came back
-  std::vector<bool> started;
-
-  Cases(const std::vector<SceneFile>& files, const std::vector<std::string>& engines, std::size_t jobs)
-      : done(files.size()),
-        crashed(files.size()),
-        start(files.size()),
-        pending(files.size()),
-        preloaded(files.size()),
-        started(files.size()) {
-    const double splitFrom = splitBodySteps();
-    for (std::size_t i = 0; i < files.size(); ++i)
-      if (jobs > 1 && bodySteps(files[i].scene) >= splitFrom) split.push_back(i);
-    std::stable_sort(split.begin(), split.end(), [&](std::size_t a, std::size_t b) {
-      return bodySteps(files[a].scene) > bodySteps(files[b].scene);
-    });
-    for (auto i = split.rbegin(); i != split.rend(); ++i) {
-      const std::vector<RunKey> runs = plannedRuns(files[*i], engines);
-      for (auto key = runs.rbegin(); key != runs.rend(); ++key) ahead.push_back({*i, *key});
-      pending[*i] = runs.size();
-    }
-  }
-  /// The next job: a case to run again first (the cases after it wait for it to be reported in order), then a split
-  /// case whose runs are back (it is among the longest), then the runs ahead, then the others in order. Nothing
-  /// while the only cases left wait for their runs.
-  std::optional<Job> take() {
-    if (!again.empty()) {
-      const std::size_t i = again.back();
-      again.pop_back();
-      return Job{i, std::nullopt};
-    }
-    for (std::size_t i : split)
-      if (pending[i] == 0 && !done[i] && !isRunning(i)) return startCase(i);
-    if (!ahead.empty()) {
-      const Job j = ahead.back();
-      ahead.pop_back();
-      if (!started[j.index]) start[j.index] = Clock::now(), started[j.index] = true;
-      return j;
-    }
-    while (next < done.size() && (started[next] || pending[next] > 0)) ++next;
-    if (next < done.size()) return startCase(next);
-    return std::nullopt;
-  }
-  void runAheadBack(std::size_t index, const RunKey& key, std::optional<Trajectory> run) {
-    if (run) preloaded[index].emplace_back(key, std::move(*run));
-    --pending[index];
-  }
-
- private:
-  std::vector<bool> caseTaken = std::vector<bool>(done.size());  ///< its case (not a run ahead) was started
-  bool isRunning(std::size_t i) const { return caseTaken[i]; }
-  Job startCase(std::size_t i) {
-    if (!started[i]) start[i] = Clock::now(), started[i] = true;
-    caseTaken[i] = true;
-    return Job{i, std::nullopt};
-  }
-};
-
 std::vector<SceneResult> runWorkers(const std::vector<SceneFile>& files, const std::vector<std::string>& engines,
                                     const RunOptions& opt, RunOutcome& out) {
   const std::size_t jobs = static_cast<std::size_t>(std::max(opt.jobs, 1));
   const StopSignalsBlocked blocked;    // declared before the workers: they are reaped with the signals still blocked
   EngineServerSlots servers(engines);  // before the workers: each is killed before its slot's servers are stopped
   Workers workers;
-  Cases cases(files, engines, jobs);
+  CaseSchedule cases(files, engines, jobs);
   std::vector<pollfd> fds;
   try {
     while (cases.finished < files.size()) {
