@@ -277,13 +277,17 @@ std::vector<Row> rowsAt(const SceneFile& file, std::size_t index, RunCache& runs
   }
   return rows;
 }
-// F16 sweeps: a check with `passes` is evaluated for core at each collision-pass count.
+// F16 sweeps: a check with `passes` is evaluated for core at each collision-pass count; 0 is the scene's own.
+std::vector<int> passesOf(const CheckSpec& c, const std::string& profile) {
+  return !c.passes.empty() && isCoreProfile(profile) ? c.passes : std::vector<int>{0};
+}
+
 std::vector<Row> rowsFor(const SceneFile& file, std::size_t index, RunCache& runs, const std::string& profile,
                          bool informational) {
   const CheckSpec& c = file.checks[index];
   if (c.passes.empty() || !isCoreProfile(profile)) return rowsAt(file, index, runs, profile, informational);
   std::vector<Row> rows;
-  for (int n : c.passes) {
+  for (int n : passesOf(c, profile)) {
     runs.setCorePasses(n);
     std::vector<Row> r = rowsAt(file, index, runs, profile, informational);
     for (Row& row : r) row.quantity += "@passes=" + std::to_string(n);
@@ -291,6 +295,17 @@ std::vector<Row> rowsFor(const SceneFile& file, std::size_t index, RunCache& run
   }
   runs.setCorePasses(0);
   return rows;
+}
+
+// The check's profiles in `selected`, judged ones first, each with whether it is informational (what both
+// evaluateCheck() and plannedCheckRuns() go through).
+std::vector<std::pair<std::string, bool>> selectedProfiles(const CheckSpec& c,
+                                                           const std::vector<std::string>& selected) {
+  std::vector<std::pair<std::string, bool>> out;
+  for (const auto* list : {&c.profiles, &c.info})
+    for (const std::string& p : *list)
+      if (std::find(selected.begin(), selected.end(), p) != selected.end()) out.emplace_back(p, list == &c.info);
+  return out;
 }
 }  // namespace
 
@@ -319,17 +334,13 @@ std::vector<RunKey> plannedCheckRuns(const SceneFile& file, std::size_t index, R
   const double dt = file.scene.timeStep;
   std::vector<RunKey> keys;
   runs.setWindow(c.until);  // as evaluateCheck() and rowsFor() set them
-  for (const auto* list : {&c.profiles, &c.info}) {
-    for (const std::string& p : *list) {
-      if (std::find(selected.begin(), selected.end(), p) == selected.end()) continue;
-      const bool sweep = !c.passes.empty() && isCoreProfile(p);
-      for (int n : sweep ? c.passes : std::vector<int>{0}) {
-        runs.setCorePasses(n);
-        keys.push_back(runs.keyOf(p, dt));
-        if (!c.reference.empty()) keys.push_back(runs.keyOf(c.reference, dt));
-      }
-      runs.setCorePasses(0);
+  for (const auto& [p, informational] : selectedProfiles(c, selected)) {
+    for (int n : passesOf(c, p)) {
+      runs.setCorePasses(n);
+      keys.push_back(runs.keyOf(p, dt));
+      if (!c.reference.empty()) keys.push_back(runs.keyOf(c.reference, dt));
     }
+    runs.setCorePasses(0);
   }
   return keys;
 }
@@ -339,12 +350,9 @@ std::vector<Row> evaluateCheck(const SceneFile& file, std::size_t index, RunCach
   const CheckSpec& c = file.checks[index];
   std::vector<Row> rows;
   runs.setWindow(c.until);
-  for (const auto* list : {&c.profiles, &c.info}) {
-    for (const std::string& p : *list) {
-      if (std::find(selected.begin(), selected.end(), p) == selected.end()) continue;
-      std::vector<Row> r = rowsFor(file, index, runs, p, list == &c.info);
-      rows.insert(rows.end(), r.begin(), r.end());
-    }
+  for (const auto& [p, informational] : selectedProfiles(c, selected)) {
+    std::vector<Row> r = rowsFor(file, index, runs, p, informational);
+    rows.insert(rows.end(), r.begin(), r.end());
   }
   runs.setWindow(0.0);
   return rows;
