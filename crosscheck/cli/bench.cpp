@@ -202,36 +202,17 @@ void logRun(const std::string& e, int n, const RunFigures& f) {
                f.active.quality.deepestOverlap, f.settled.quality.deepestOverlap);
 }
 
-// The smallest k in 1..maxPasses that `reaches`, by doubling then bisection (assumes that more passes never leave a
-// deeper overlap; every k tried is its own timed child).
+// The smallest k in 1..maxPasses that reaches the targets, every k tried in turn from 1, each in its own timed
+// child. Not a bisection: a pile's deepest overlap does not fall steadily with k (10^3 boxes, active phase: 17.6 mm
+// at 32 passes, 19.0 mm at 48), so a bisection can step over the fewest k.
 EqualQuality searchPasses(const BenchOptions& o, const PhaseScene& scene, int n, long baseKb, EqualQuality eq) {
-  std::map<int, RunFigures> tried;
-  auto at = [&](int k) -> const RunFigures& {
-    if (!tried.count(k)) {
-      tried[k] = measureInChild("core:grid", scene, n, o.steps, k, baseKb);
-      logRun("core:grid (search)", n, tried[k]);
-    }
-    return tried[k];
-  };
-  auto reaches = [&](const RunFigures& f) {
-    return f.measured && f.active.quality.deepestOverlap <= eq.targetActive &&
-           f.settled.quality.deepestOverlap <= eq.targetSettled;
-  };
-  int failing = 0, passing = -1;
-  for (int k = 1;; k = std::min(2 * k, o.maxPasses)) {
-    if (reaches(at(k))) {
-      passing = k;
-      break;
-    }
-    failing = k;
-    if (k == o.maxPasses) break;
+  for (int k = 1; k <= o.maxPasses; ++k) {
+    eq.figures = measureInChild("core:grid", scene, n, o.steps, k, baseKb);
+    logRun("core:grid (search)", n, eq.figures);
+    eq.reached = eq.figures.measured && eq.figures.active.quality.deepestOverlap <= eq.targetActive &&
+                 eq.figures.settled.quality.deepestOverlap <= eq.targetSettled;
+    if (eq.reached) break;
   }
-  while (passing > 0 && passing - failing > 1) {
-    const int mid = (failing + passing) / 2;
-    (reaches(at(mid)) ? passing : failing) = mid;
-  }
-  eq.reached = passing > 0;
-  eq.figures = tried[eq.reached ? passing : o.maxPasses];
   return eq;
 }
 
@@ -362,7 +343,7 @@ void equalTable(const BenchOptions& o, const EqualByN& equal, Tables& t) {
   if (equal.empty()) return;
   const Baseline base = baselineOf(o);
   t.md += "\nEqual quality: core:grid at the fewest collision passes k (1 to " + std::to_string(o.maxPasses) +
-          ", doubling then bisection) whose deepest overlap at the end of both phases is at most the shallower of " +
+          ", each tried in turn) whose deepest overlap at the end of both phases is at most the shallower of " +
           base.label +
           "'s wall variants in that phase:\n\n| N | k | matches (active) | target active m | core active "
           "m | matches (settled) | target settled m | core settled m |\n|---|---|---|---|---|---|---|---|\n";

@@ -68,13 +68,14 @@ TEST(BenchEqualQuality, TheRowIsNoDeeperThanTheStricterBulletAndItsPassesAreTheF
       EXPECT_EQ(eq[c], plain[c]);  // one pass is the plain row's run again
     }
   }
-  // The fewest: at k - 1 passes (if k > 1) core is deeper than the stricter Bullet in some phase. Rerun it.
-  if (k > 1) {
-    const pba::crosscheck::PhaseScene scene = [](bool s) { return pba::crosscheck::benchScene(300, s); };
-    const auto fewer = pba::crosscheck::measureInChild("core:grid", scene, 300, o.steps, k - 1, 0);
-    const bool deeper = fewer.active.quality.deepestOverlap > std::min(std::stod(b[active]), std::stod(bw[active])) ||
-                        fewer.settled.quality.deepestOverlap > std::min(std::stod(b[settled]), std::stod(bw[settled]));
-    EXPECT_TRUE(deeper) << "k - 1 = " << k - 1 << " passes already reach Bullet's overlap";
+  // The fewest: at every k' < k passes core is deeper than the stricter Bullet in some phase (a pile's overlap need
+  // not fall steadily with k, so each is rerun, not only k - 1).
+  const pba::crosscheck::PhaseScene scene = [](bool s) { return pba::crosscheck::benchScene(300, s); };
+  for (int fewer = 1; fewer < k; ++fewer) {
+    const auto f = pba::crosscheck::measureInChild("core:grid", scene, 300, o.steps, fewer, 0);
+    const bool deeper = f.active.quality.deepestOverlap > std::min(std::stod(b[active]), std::stod(bw[active])) ||
+                        f.settled.quality.deepestOverlap > std::min(std::stod(b[settled]), std::stod(bw[settled]));
+    EXPECT_TRUE(deeper) << fewer << " passes already reach Bullet's overlap";
   }
   EXPECT_NE(md.find("Equal quality"), std::string::npos) << md;
   fs::remove_all(d);
