@@ -23,27 +23,33 @@ void RunTimes::addRuns(const std::vector<SceneResult>& results) {
     for (const auto& [profile, seconds] : r.runSeconds) runSeconds[profile] += seconds;
 }
 
+namespace {
+// "crosscheck: engine runs 30.12 s in all (each run's wall time, summed): jolt 9.41 s, ...", most first; "" if none.
+std::string engineRunsLine(const std::map<std::string, double>& runSeconds) {
+  std::vector<std::pair<std::string, double>> most(runSeconds.begin(), runSeconds.end());
+  std::stable_sort(most.begin(), most.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  double all = 0.0;
+  for (const auto& p : most) all += p.second;
+  if (most.empty()) return "";
+  std::ostringstream line;
+  line << std::fixed << std::setprecision(2) << "crosscheck: engine runs " << all
+       << " s in all (each run's wall time, summed):";
+  const char* separator = " ";
+  for (const auto& [profile, seconds] : most) {
+    line << separator << profile << " " << seconds << " s";
+    separator = ", ";
+  }
+  return line.str() + "\n";
+}
+}  // namespace
+
 void RunTimes::print(std::ostream& out, std::size_t scenes, const RunOptions& opt, double total) const {
   std::ostringstream line;
   line << std::fixed << std::setprecision(2) << "crosscheck: " << scenes << " scene(s) in " << total
        << " s of wall time (" << (opt.inProcess ? std::string("in process") : "-j " + std::to_string(opt.jobs))
        << "): loading " << loaded << " s, running " << ran - loaded << " s, the report " << total - ran << " s";
   if (!longestScene.empty()) line << "; the longest case " << longestScene << " " << longest << " s";
-  out << line.str() << "\n";
-  std::vector<std::pair<std::string, double>> most(runSeconds.begin(), runSeconds.end());
-  std::stable_sort(most.begin(), most.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
-  double all = 0.0;
-  for (const auto& p : most) all += p.second;
-  if (most.empty()) return;
-  std::ostringstream where;
-  where << std::fixed << std::setprecision(2) << "crosscheck: engine runs " << all
-        << " s in all (each run's wall time, summed):";
-  const char* separator = " ";
-  for (const auto& [profile, seconds] : most) {
-    where << separator << profile << " " << seconds << " s";
-    separator = ", ";
-  }
-  out << where.str() << "\n";
+  out << line.str() << "\n" << engineRunsLine(runSeconds);
 }
 
 void printFailures(const SceneResult& r) {
