@@ -277,15 +277,20 @@ std::vector<Row> rowsAt(const SceneFile& file, std::size_t index, RunCache& runs
   }
   return rows;
 }
-// F16 sweeps: a check with `passes` is evaluated for core at each collision-pass count; 0 is the scene's own.
+// F16 sweeps: a check with `passes` is evaluated for core at each collision-pass count.
+bool sweepsPasses(const CheckSpec& c, const std::string& profile) {
+  return !c.passes.empty() && isCoreProfile(profile);
+}
+
+// The pass counts the check runs `profile` at: its sweep, or 0 (the scene's own).
 std::vector<int> passesOf(const CheckSpec& c, const std::string& profile) {
-  return !c.passes.empty() && isCoreProfile(profile) ? c.passes : std::vector<int>{0};
+  return sweepsPasses(c, profile) ? c.passes : std::vector<int>{0};
 }
 
 std::vector<Row> rowsFor(const SceneFile& file, std::size_t index, RunCache& runs, const std::string& profile,
                          bool informational) {
   const CheckSpec& c = file.checks[index];
-  if (c.passes.empty() || !isCoreProfile(profile)) return rowsAt(file, index, runs, profile, informational);
+  if (!sweepsPasses(c, profile)) return rowsAt(file, index, runs, profile, informational);
   std::vector<Row> rows;
   for (int n : passesOf(c, profile)) {
     runs.setCorePasses(n);

@@ -26,11 +26,11 @@ void RunTimes::addRuns(const std::vector<SceneResult>& results) {
 namespace {
 // "crosscheck: engine runs 30.12 s in all (each run's wall time, summed): jolt 9.41 s, ...", most first; "" if none.
 std::string engineRunsLine(const std::map<std::string, double>& runSeconds) {
+  if (runSeconds.empty()) return "";
   std::vector<std::pair<std::string, double>> most(runSeconds.begin(), runSeconds.end());
   std::stable_sort(most.begin(), most.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
   double all = 0.0;
   for (const auto& p : most) all += p.second;
-  if (most.empty()) return "";
   std::ostringstream line;
   line << std::fixed << std::setprecision(2) << "crosscheck: engine runs " << all
        << " s in all (each run's wall time, summed):";
